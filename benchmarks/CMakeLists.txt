@@ -1,0 +1,13 @@
+# Each benchmarks/bench_*.cpp becomes one Google Benchmark executable.
+file(GLOB bench_srcs CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp")
+foreach(src ${bench_srcs})
+  get_filename_component(name "${src}" NAME_WE)
+  add_executable(${name} "${src}")
+  target_link_libraries(${name} PRIVATE orbitank::orbitank benchmark::benchmark)
+  target_include_directories(${name} PRIVATE "${PROJECT_SOURCE_DIR}/tests")
+  if(TARGET orbitank_mujoco)
+    target_link_libraries(${name} PRIVATE orbitank_mujoco)
+    target_compile_definitions(${name} PRIVATE ORBITANK_HAVE_MUJOCO=1)
+  endif()
+  orbitank_set_warnings(${name})
+endforeach()

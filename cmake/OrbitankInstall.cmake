@@ -1,0 +1,18 @@
+# Install rules and the exported orbitank::orbitank target for find_package(orbitank).
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+install(TARGETS orbitank EXPORT orbitankTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY include/orbitank DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY models scenarios DESTINATION ${CMAKE_INSTALL_DATADIR}/orbitank)
+install(EXPORT orbitankTargets NAMESPACE orbitank:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/orbitank)
+configure_package_config_file(cmake/orbitankConfig.cmake.in
+  "${PROJECT_BINARY_DIR}/orbitankConfig.cmake"
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/orbitank)
+write_basic_package_version_file("${PROJECT_BINARY_DIR}/orbitankConfigVersion.cmake"
+  COMPATIBILITY SameMinorVersion)
+install(FILES "${PROJECT_BINARY_DIR}/orbitankConfig.cmake" "${PROJECT_BINARY_DIR}/orbitankConfigVersion.cmake"
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/orbitank)

@@ -1,0 +1,15 @@
+// Downstream use of an installed orbitank: load the built-in robot and compute its mass matrix.
+#include <cstdio>
+
+#include <orbitank/dynamics/algorithms.hpp>
+#include <orbitank/robot/robot_loader.hpp>
+
+int main() {
+  const orbitank::Robot robot = orbitank::LoadBuiltinRobot();
+  orbitank::Data data(robot.model);
+  const orbitank::VectorX q = robot.model.Neutral();
+  const auto& M = orbitank::Crba(robot.model, data, q);
+  std::printf("%s: nq=%d nv=%d, total mass %.3f kg\n", robot.name.c_str(), robot.model.nq,
+              robot.model.nv, M(0, 0));
+  return M(0, 0) > 0.0 ? 0 : 1;
+}

@@ -1,0 +1,30 @@
+#pragma once
+// Controller lifecycle (ros2_control style): construct + Configure may allocate and throw
+// (ConfigError); Activate and Update are real-time safe: no allocation, no exception.
+#include <cstdint>
+
+#include "orbitank/control/measurement.hpp"
+
+namespace orbitank {
+
+/// Bit flags a controller reports from Update.
+enum ControlStatus : std::uint32_t {
+  kControlOk = 0,
+  kControlSaturated = 1u << 0,      ///< torque or torque-rate limit active
+  kControlSingular = 1u << 1,       ///< singularity-robust inversion active
+  kControlBadInput = 1u << 2,       ///< non-finite measurement: safe fallback applied
+  kControlTankEmpty = 1u << 3,      ///< energy tank at its lower bound, non-passive terms off
+};
+
+class Controller {
+ public:
+  virtual ~Controller() = default;
+  /// Reset internal states (integrators, observers, tank, filters) to the measured state so
+  /// that the first command is continuous. Real-time safe.
+  virtual void Activate(const Measurement& m) = 0;
+  /// One control tick of period dt: read m, write cmd->u. Real-time safe. Returns ControlStatus bits.
+  virtual std::uint32_t Update(const Measurement& m, double dt, Command* cmd) = 0;
+  virtual const char* name() const = 0;
+};
+
+}  // namespace orbitank

@@ -1,0 +1,37 @@
+# One test executable per module folder: tests/<module>/*_test.cpp -> orbitank_<module>_tests.
+# tests/testing/ holds shared helpers (compare, malloc guard, random models).
+include(GoogleTest)
+file(GLOB ORBITANK_TEST_HELPERS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/testing/*.cpp")
+add_library(orbitank_testing STATIC ${ORBITANK_TEST_HELPERS})
+target_link_libraries(orbitank_testing PUBLIC orbitank::orbitank GTest::gtest)
+target_include_directories(orbitank_testing PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_compile_definitions(orbitank_testing PUBLIC
+  ORBITANK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+if(TARGET orbitank_mujoco)
+  target_link_libraries(orbitank_testing PUBLIC orbitank_mujoco)
+  target_compile_definitions(orbitank_testing PUBLIC ORBITANK_HAVE_MUJOCO=1)
+endif()
+orbitank_set_warnings(orbitank_testing)
+
+foreach(module common dynamics robot plant control scenario)
+  file(GLOB srcs CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${module}/*_test.cpp")
+  if(srcs)
+    add_executable(orbitank_${module}_tests ${srcs})
+    target_link_libraries(orbitank_${module}_tests PRIVATE orbitank_testing GTest::gtest_main)
+    orbitank_set_warnings(orbitank_${module}_tests)
+    gtest_discover_tests(orbitank_${module}_tests
+      WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}"
+      PROPERTIES LABELS ${module}
+      DISCOVERY_TIMEOUT 60)
+  endif()
+endforeach()
+
+# The install tree is usable from another CMake project: install into a scratch prefix,
+# then configure and build examples/consumer against it.
+add_test(NAME install_and_consume
+  COMMAND ${CMAKE_COMMAND}
+    -DBUILD_DIR=${PROJECT_BINARY_DIR}
+    -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+    -DWORK_DIR=${PROJECT_BINARY_DIR}/consumer_check
+    -P ${PROJECT_SOURCE_DIR}/cmake/OrbitankConsumerCheck.cmake)
+set_tests_properties(install_and_consume PROPERTIES LABELS install TIMEOUT 600)
