@@ -1,0 +1,136 @@
+#pragma once
+// Cartesian impedance law on the floating base (Sec. 4.2/4.3 of the paper), outer loop of Fig. 2.
+// Output: the desired link torque tau_d for the torque controller (11).
+//
+// Two selectable laws (D5):
+//  kFloatingBase27 - the full floating-base law (27): reduced (zero-momentum) model with the shaped
+//    motor inertia, M_sigma (22), generalized Jacobian J_gen, Lambda_sigma (24), projector N (23):
+//      F_c = Lambda_sigma x_dd_d - D_c(q) e_d - A^T K_c(q) e_x                  (27)
+//    The paper's Psi (below (26)) is garbled; in the zero-momentum reduction the null-space
+//    coupling term -Lambda_c^T Lambda_b^-1 M_b^-1 M_c M_sigma^-1 N tau_n vanishes because
+//    J_gen M_sigma^-1 N = 0, and the Phi terms (operational-space Coriolis mu_sigma x_dot) are
+//    left in the loop (see kFixedBaseP4_36 and docs/controllers.md). With the tank enabled the
+//    stiffness is split as in (33)/(36); with it disabled K_c(q) is applied directly (the
+//    paper's "cannot ensure passivity" case).
+//  kFixedBaseP4_36 (default) - the tank law (36) under assumption P.4 (base treated as fixed,
+//    x_b const), fixed-base arm Jacobian J, M + (I+K_T)^-1 B, Lambda (30). The applied law,
+//    derived from the target closed loop (33) and the model (30) (D4, docs/controllers.md):
+//      F_c = Lambda x_dd_d - D_c e_d - A^T K_c_const e_x + gamma F_var,
+//      F_var = -A^T (K_c - K_c_const) e_x   (= w x_t of (35)),   gamma = tank valve
+//    which gives Lambda e_dd + (mu + D_c) e_d + A^T K_c_const e_x - gamma F_var = F_ext; with
+//    e_d^T mu e_d = 1/2 e_d^T Lambda_dot e_d this is (33) with D_c = D_var + Lambda_dot/2 (34).
+//
+// Both: tau_d = J^T F_c + N tau_n (13a), tau_n by (14). e_x, A: orientation_error.hpp;
+// e_d = V - V_d, V = J_full v the TCP twist from the full measured state (base twist from
+// navigation). Singularity robustness: Lambda^-1 = J M^-1 J^T is eigen-decomposed and its
+// eigenvalues clamped to >= lambda_inv_floor (bounded Lambda, P, Q, N); the wrench is clamped to
+// max_force / max_moment. Model terms (M, J, Lambda, P/Q, K_c, D_c, N) are updated by
+// UpdateModel (every 3rd tick by default, D6) and held in between; the pose and twist every tick.
+#include <cstdint>
+
+#include <Eigen/Cholesky>
+
+#include "orbitank/common/eigen_types.hpp"
+#include "orbitank/control/energy_tank.hpp"
+#include "orbitank/control/impedance_gains.hpp"
+#include "orbitank/control/nullspace.hpp"
+#include "orbitank/control/orientation_error.hpp"
+#include "orbitank/model/data.hpp"
+#include "orbitank/model/model.hpp"
+
+namespace orbitank {
+
+enum class CartesianLaw { kFloatingBase27, kFixedBaseP4_36 };
+
+/// Desired TCP motion, world axes: pose X_WD, twist [v; omega], acceleration [a; alpha].
+struct CartesianReference {
+  Isometry3 X_WD = Isometry3::Identity();
+  Vector6 V_D = Vector6::Zero();
+  Vector6 A_D = Vector6::Zero();
+};
+
+struct CartesianImpedanceParams {
+  CartesianLaw law = CartesianLaw::kFixedBaseP4_36;
+  ImpedanceGainParams gains;
+  NullspaceParams nullspace;
+  EnergyTankParams tank;
+  double lambda_inv_floor = 1e-3;  ///< eigenvalue floor of J M^-1 J^T [1/kg]: apparent mass <= 1000
+  double max_force = 200.0;        ///< |F_c translational| limit [N]
+  double max_moment = 60.0;        ///< |F_c rotational| limit [Nm]
+  bool acceleration_feedforward = true;  ///< Lambda x_dd_d term
+};
+
+/// Everything the law computed in the last tick (for the cascade's diagnostics).
+struct CartesianImpedanceState {
+  Isometry3 X_WT = Isometry3::Identity();   ///< TCP pose estimate (base from navigation, q_hat)
+  Vector6 V_T = Vector6::Zero();            ///< TCP twist estimate, world
+  PoseError error;                          ///< e_x and its rate map
+  Vector6 e_dot = Vector6::Zero();          ///< twist error V - V_D
+  Vector6 F_c = Vector6::Zero();            ///< applied wrench (after clamping)
+  Vector6 F_var = Vector6::Zero();          ///< variable-stiffness wrench before the valve
+  Matrix6 Lambda = Matrix6::Identity();     ///< (singularity-robust) task inertia in use
+  double lambda_inv_min = 0.0;              ///< smallest eigenvalue of J M^-1 J^T before the clamp
+  double kc_minus_kconst_min_eig = 0.0;     ///< min eig(K_c - K_c_const) (bound check)
+  double p_diss = 0.0, p_out = 0.0;         ///< tank flows of this tick [W]
+  double V1_kinetic = 0.0, V1_potential = 0.0;  ///< 1/2 e_d^T Lambda e_d, 1/2 e_x^T K_c_const e_x
+  double power_applied = 0.0;               ///< e_d^T F_c [W]
+  bool singular = false;                    ///< the clamp of Lambda^-1 was active
+  bool wrench_clamped = false;
+  bool model_ok = true;                     ///< the last model update was finite / SPD
+};
+
+class CartesianImpedanceController {
+ public:
+  /// model: the controller's own nominal model (by reference, must outlive this); frame: TCP
+  /// frame index; shaped_motor_inertia: (I+K_T)^-1 B (size n). Throws ConfigError.
+  CartesianImpedanceController(const Model& model, int frame, ConstRefVectorX shaped_motor_inertia,
+                               const CartesianImpedanceParams& params);
+
+  /// Kinematics every tick: FK, full TCP Jacobian, pose and twist at (q, v) (full floating-base
+  /// coordinates, model.nq / model.nv). Allocation-free.
+  void UpdateKinematics(ConstRefVectorX q, ConstRefVectorX v);
+  /// Model terms at the model rate (after UpdateKinematics): M, J, Lambda, P/Q, K_c, D_c, N.
+  /// Returns false if a model value is not finite (the previous terms are kept). Allocation-free.
+  bool UpdateModel();
+  /// Activation at the current state: model update, gains fixed at q0 (D3), tank and null-space
+  /// reset. Returns false if the model is not usable.
+  bool Activate();
+  /// The law -> tau_d (size n), tank integration over dt. dq: joint rates (q_hat_dot) for (14).
+  /// Returns ControlStatus bits. Allocation-free.
+  std::uint32_t Compute(const CartesianReference& ref, ConstRefVectorX q_joints, ConstRefVectorX dq,
+                        double dt, RefVectorX tau_d);
+
+  const CartesianImpedanceState& state() const { return state_; }
+  const ImpedanceGainScheduler& gains() const { return gains_; }
+  const EnergyTank& tank() const { return tank_; }
+  NullspaceTask& nullspace() { return nullspace_; }
+  const Matrix6X& task_jacobian() const { return J_; }       ///< J_gen (27) or J (36), 6 x n
+  const MatrixX& task_inertia() const { return M_; }         ///< M_sigma (22) or M + B_theta
+  const MatrixX& task_inertia_inverse() const { return M_inv_; }
+  const MatrixX& nullspace_projector() const { return N_; }  ///< N (23)
+  const Data& data() const { return data_; }
+  const CartesianImpedanceParams& params() const { return params_; }
+  int frame() const { return frame_; }
+
+ private:
+  const Model& model_;
+  int frame_;
+  int n_;
+  CartesianImpedanceParams params_;
+  Data data_;
+  VectorX b_theta_;
+  ImpedanceGainScheduler gains_;
+  EnergyTank tank_;
+  NullspaceTask nullspace_;
+  CartesianImpedanceState state_;
+  // Model-rate terms (held between updates).
+  Matrix6X J_full_, J_, JMinv_;
+  MatrixX M_, M_inv_, N_;
+  Eigen::LLT<MatrixX> llt_;
+  Matrix6 Lambda_, Lambda_sqrt_;
+  // Scratch.
+  VectorX q_, v_, tau_n_, tmp_n_;
+  Matrix6X scratch_;
+};
+
+}  // namespace orbitank

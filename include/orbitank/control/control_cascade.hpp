@@ -1,0 +1,162 @@
+#pragma once
+// The complete control structure of Fig. 2 as one Controller:
+//
+//   sensors (theta, theta_dot, tau, tau_dot, base pose/twist from navigation)
+//     -> q_hat = theta - K^-1 tau, q_hat_dot = theta_dot - K^-1 tau_dot              (D6)
+//     -> [position mode]  joint reference (or Cartesian target -> inverse kinematics at the model
+//                         rate) -> joint position controller (integrator, anti-windup) -> tau_d
+//        [impedance mode] Cartesian impedance (27) or (36) + null space (13a)/(14)/(23)
+//                         + energy tank (32)-(35) -> tau_d
+//     -> torque controller (11) + friction observer -> u, (- K_D theta_dot in position mode)
+//     -> torque and torque-rate saturation -> Command::u
+//
+// Rates (D6): Update runs at the control rate (4 kHz); model terms (M, J, Jdot v, Lambda, P/Q,
+// K_c, D_c, N) and the IK step every model_update_period-th tick (3: 4/3 kHz, held in between;
+// 1: every tick). Mode switches blend tau_d and the K_D term with a C^1 ramp over
+// mode_blend_time, and the position integrator is preloaded (bumpless), so u does not jump.
+//
+// Safety: a non-finite measurement (or model value) -> "hold with damping": u = -hold_damping *
+// theta_dot (non-finite entries read as 0), saturated, status kControlBadInput; internal states
+// are frozen and re-initialized from the first valid measurement afterwards. Output is always
+// finite and within |u| <= max_motor_torque, |du/dt| <= max_torque_rate (the robot's drive
+// limits unless overridden). All parameters are validated in the constructor (ConfigError).
+// Update allocates nothing, also on model-update ticks.
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "orbitank/common/eigen_types.hpp"
+#include "orbitank/control/cartesian_impedance_controller.hpp"
+#include "orbitank/control/controller.hpp"
+#include "orbitank/control/friction_observer.hpp"
+#include "orbitank/control/inverse_kinematics.hpp"
+#include "orbitank/control/joint_position_controller.hpp"
+#include "orbitank/control/joint_torque_controller.hpp"
+#include "orbitank/robot/robot.hpp"
+
+namespace orbitank {
+
+enum class ControlMode { kPosition, kImpedance };
+
+/// Which link-angle estimate feeds kinematics and the outer loops.
+enum class LinkEstimate {
+  kDeflectionCorrected,  ///< q_hat = theta - K^-1 tau (D6, default)
+  kMotor                 ///< q_bar = theta (the DLR motor-position form, g = 0)
+};
+
+struct CascadeParams {
+  JointTorqueControllerParams torque;        ///< Table 1 via D2
+  FrictionObserverParams friction;           ///< section 1.4
+  JointPositionControllerParams position;    ///< Table 1 K_D via D2, designed K_P/K_I/D_P
+  InverseKinematicsParams ik;
+  CartesianImpedanceParams impedance;        ///< Table 2 via D3, tank defaults D4, law (36)
+  int model_update_period = 3;               ///< D6: 3 = 4/3 kHz at 4 kHz, 1 = every tick
+  ControlMode initial_mode = ControlMode::kImpedance;
+  LinkEstimate link_estimate = LinkEstimate::kDeflectionCorrected;
+  double mode_blend_time = 0.05;             ///< [s], >= 0
+  double hold_damping = 20.0;                ///< safe reaction gain [Nm s/rad], >= 0
+  VectorX max_motor_torque;                  ///< |u| limits; empty: robot drives
+  VectorX max_torque_rate;                   ///< |du/dt| limits [Nm/s]; empty: robot drives
+  VectorX max_link_torque;                   ///< |tau_d| limits; empty: model effort limits
+  std::string tcp_frame;                     ///< empty: model.tcp_frame
+};
+
+/// Everything a log needs, refreshed by every Update.
+struct CascadeDiagnostics {
+  double t = 0.0;
+  ControlMode mode = ControlMode::kImpedance;
+  double mode_blend = 1.0;          ///< 0..1 progress of the last mode switch
+  bool model_updated = false;       ///< model terms were recomputed this tick
+  std::uint32_t status = 0;         ///< ControlStatus bits
+  // Pose (as the controller estimates it).
+  Isometry3 X_WT = Isometry3::Identity();   ///< TCP pose estimate
+  Isometry3 X_WD = Isometry3::Identity();   ///< desired TCP pose
+  Vector6 e_x = Vector6::Zero();            ///< [p - p_d; 2 eps]
+  Vector6 e_dot = Vector6::Zero();          ///< twist error
+  double position_error = 0.0;              ///< |p - p_d| [m]
+  double orientation_error = 0.0;           ///< rotation angle of the error [rad]
+  // Joint level.
+  VectorX q_hat, dq_hat;                    ///< link estimate and rate
+  VectorX q_ref;                            ///< position-mode joint reference (from IK or user)
+  VectorX tau_d, u, tau_f_hat;
+  // Impedance.
+  Vector6 F_c = Vector6::Zero();
+  Matrix6 K_c = Matrix6::Zero(), D_c = Matrix6::Zero(), K_c_const = Matrix6::Zero();
+  Vector6 K_c_eig = Vector6::Zero(), D_c_eig = Vector6::Zero();   ///< ascending eigenvalues
+  Vector6 K_w = Vector6::Zero();            ///< natural frequencies [rad/s]
+  double lambda_inv_min = 0.0;              ///< min eig(J M^-1 J^T) (singularity measure)
+  // Tank.
+  double tank_energy = 0.0;                 ///< T [J]
+  double tank_state = 0.0;                  ///< x_t
+  double tank_inflow = 0.0;                 ///< sigma delta P_diss [W] (dissipation in)
+  double tank_outflow = 0.0;                ///< P_out [W] (power out to the variable stiffness)
+  double tank_energy_in = 0.0, tank_energy_out = 0.0;  ///< integrals [J]
+  double gamma = 1.0, sigma = 1.0;          ///< valves
+  // Passivity check (39).
+  double V1_kinetic = 0.0, V1_potential = 0.0, V1 = 0.0;  ///< V1 = kinetic + potential + T
+  double power_applied = 0.0;               ///< e_dot^T F_c
+};
+
+class ControlCascade : public Controller {
+ public:
+  /// Copies the robot as its own nominal model. Throws ConfigError for any invalid parameter
+  /// (wrong sizes, negative gains, non-SPD matrices, bad rates) or an unknown TCP frame.
+  ControlCascade(const Robot& robot, const CascadeParams& params = CascadeParams());
+  ~ControlCascade() override;
+
+  void Activate(const Measurement& m) override;
+  std::uint32_t Update(const Measurement& m, double dt, Command* cmd) override;
+  const char* name() const override { return "control_cascade"; }
+
+  /// Switches mode without a torque jump (blend + bumpless integrator). Real-time safe.
+  void SetMode(ControlMode mode);
+  ControlMode mode() const { return mode_; }
+  /// Desired TCP motion. Impedance mode: x_d of the law; position mode: target of the IK.
+  void SetCartesianReference(const CartesianReference& ref);
+  /// Joint reference for position mode (dq, tau_ff may be empty = 0). Throws ConfigError on
+  /// wrong sizes (not real-time: call with the right sizes).
+  void SetJointReference(ConstRefVectorX q, ConstRefVectorX dq = VectorX(),
+                         ConstRefVectorX tau_ff = VectorX());
+  /// Null-space posture q_n of (14).
+  void SetNullspacePosture(ConstRefVectorX q_n);
+
+  const CascadeDiagnostics& diagnostics() const { return diag_; }
+  const CascadeParams& params() const { return params_; }
+  const Robot& robot() const { return robot_; }
+  /// The components (read access for tests and logs).
+  const JointTorqueController& torque_controller() const { return torque_; }
+  const FrictionObserver& friction_observer() const { return friction_; }
+  const JointPositionController& position_controller() const { return position_; }
+  const CartesianImpedanceController& impedance_controller() const { return *impedance_; }
+  const InverseKinematics& inverse_kinematics() const { return *ik_; }
+
+ private:
+  bool MeasurementFinite(const Measurement& m) const;
+  void SafeHold(const Measurement& m, double dt, Command* cmd);
+  void ComputeLinkEstimate(const Measurement& m);
+  void Saturate(double dt, RefVectorX u);
+
+  Robot robot_;
+  CascadeParams params_;
+  int n_ = 0;
+  VectorX K_inv_, b_theta_;
+  JointTorqueController torque_;
+  FrictionObserver friction_;
+  JointPositionController position_;
+  std::unique_ptr<InverseKinematics> ik_;
+  std::unique_ptr<CartesianImpedanceController> impedance_;
+  CascadeDiagnostics diag_;
+
+  ControlMode mode_ = ControlMode::kImpedance, prev_mode_ = ControlMode::kImpedance;
+  double blend_ = 1.0;
+  bool active_ = false, need_reactivate_ = false, cartesian_target_ = false;
+  long tick_ = 0;
+  CartesianReference cart_ref_;
+  VectorX q_d_, dq_d_, tau_ff_;
+  // Scratch / state.
+  VectorX q_full_, v_full_, q_hat_, dq_hat_, tau_d_pos_, tau_d_imp_, tau_d_, u_, u_c_, u_prev_,
+      kd_term_, zero_n_, u_max_, du_max_, tau_d_max_;
+  Eigen::Array<bool, Eigen::Dynamic, 1> saturated_;
+};
+
+}  // namespace orbitank

@@ -1,0 +1,62 @@
+#pragma once
+// Friction observer in the style of Le Tien, Albu-Schaeffer, De Luca, Hirzinger (IROS 2008),
+// model-and-control.md section 3.2. It runs a nominal motor model inside the controller
+//
+//   B theta_n_dd + tau = u_c          (u_c = command without the friction estimate, tau measured)
+//
+// and feeds the mismatch back:
+//   P-type:  tau_f_hat = -L B (theta_dot - theta_n_dot)              => tau_f_hat = L/(s+L) tau_f
+//   PI-type: tau_f_hat = -B [L_v (theta_dot - theta_n_dot) + L_p (theta - theta_n)]
+//            => tau_f_hat = (L_v s + L_p)/(s^2 + L_v s + L_p) tau_f
+// (from B(theta_dd - theta_n_dd) = tau_f_hat - tau_f). Defaults (section 1.4): PI-type,
+// omega_o = 2 pi 25 rad/s, zeta_o = 1: L_v = 2 zeta_o omega_o, L_p = omega_o^2 (P-type uses
+// L = omega_o). The estimate is saturated to |tau_f_hat| <= max_estimate (default 1.2 tau_s,
+// anti-stiction over-compensation guard). Disabled: tau_f_hat = 0.
+//
+// Per tick: Estimate() (uses the state of the nominal model), then Propagate(u_c) with the
+// command actually applied minus the estimate (so torque saturation does not read as friction).
+#include "orbitank/common/eigen_types.hpp"
+
+namespace orbitank {
+
+struct FrictionObserverParams {
+  enum class Kind { kPType, kPIType };
+  bool enabled = true;
+  Kind kind = Kind::kPIType;
+  double omega_o = 2.0 * 3.14159265358979323846 * 25.0;  ///< observer bandwidth [rad/s]
+  double zeta_o = 1.0;                                   ///< observer damping ratio (PI-type)
+  /// |tau_f_hat| limit per joint [Nm]; empty: 1.2 * stiction of the robot's drives.
+  VectorX max_estimate;
+  /// Nominal motor inertia B_hat per joint; empty: the robot's B.
+  VectorX motor_inertia;
+};
+
+class FrictionObserver {
+ public:
+  /// B: nominal motor inertia (used when params.motor_inertia is empty); max_default: the
+  /// saturation used when params.max_estimate is empty. Throws ConfigError on bad values.
+  FrictionObserver(ConstRefVectorX B, ConstRefVectorX max_default,
+                   const FrictionObserverParams& params);
+
+  /// theta_n = theta, theta_n_dot = theta_dot, estimate 0.
+  void Reset(ConstRefVectorX theta, ConstRefVectorX dtheta);
+  /// Computes tau_f_hat from the nominal state and the measurement. Allocation-free.
+  const VectorX& Estimate(ConstRefVectorX theta, ConstRefVectorX dtheta);
+  /// Advances the nominal motor B theta_n_dd = u_c - tau over dt (exact for a held u_c, tau).
+  void Propagate(ConstRefVectorX u_c, ConstRefVectorX tau, double dt);
+
+  const VectorX& estimate() const { return tau_f_hat_; }
+  const VectorX& nominal_position() const { return theta_n_; }
+  const VectorX& nominal_velocity() const { return dtheta_n_; }
+  double L_v() const { return L_v_; }
+  double L_p() const { return L_p_; }
+  bool enabled() const { return params_.enabled; }
+
+ private:
+  FrictionObserverParams params_;
+  VectorX B_, max_;
+  double L_v_ = 0.0, L_p_ = 0.0;
+  VectorX theta_n_, dtheta_n_, tau_f_hat_;
+};
+
+}  // namespace orbitank

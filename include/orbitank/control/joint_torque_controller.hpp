@@ -1,0 +1,65 @@
+#pragma once
+// Joint torque controller, eq. (11) of the paper (inner loop of Fig. 2):
+//
+//   u = K_T (tau_d - tau) - K_S tau_dot + tau_d + tau_f_hat                      (11)
+//
+// K_T: dimensionless diagonal ("K_T K^-1" column of Table 1, D2); K_S: diagonal in seconds
+// ("K_S K^-1" column). tau_f_hat is the friction estimate of the observer (friction_observer.hpp),
+// 0 when the observer is off. Inserted into the motor dynamics B theta_dd + tau + tau_f = u (1)
+// it shapes the motor inertia:  B_theta theta_dd + tau + D_s tau_dot = tau_d with
+// B_theta = (I + K_T)^-1 B and D_s = (I + K_T)^-1 K_S, which is why (13)/(22) carry (I+K_T)^-1 B.
+// With the link blocked (q = const) the loop is (B/K) tau_dd + (K_S + K_D/K) tau_dot
+// + (1 + K_T) tau = (1 + K_T) tau_d: omega_c = sqrt((1+k_T) K / B),
+// zeta = (k_S K + k_D) / (2 sqrt((1+k_T) K B))  (model-and-control.md section 3.4; k_D is the
+// motor-velocity gain the position mode adds, joint_position_controller.hpp).
+//
+// tau_dot: the measured (filtered) Measurement::dtau by default, or, with
+// dtau_filter_cutoff_hz > 0, a first-order filtered difference of tau computed here.
+#include "orbitank/common/eigen_types.hpp"
+
+namespace orbitank {
+
+struct JointTorqueControllerParams {
+  /// Table 1 column "K_T K^-1" (dimensionless, > -1).
+  VectorX k_T = (VectorX(7) << 1.590, 4.966, 4.461, 2.495, 2.709, 1.940, 1.521).finished();
+  /// Table 1 column "K_S K^-1" [s], >= 0. Joint 4 is the printed 0.0016764 (zeta ~0.06, D2);
+  /// kTable1JointFourKsCorrected is the likely intended value.
+  VectorX k_S = (VectorX(7) << 0.0068798, 0.0182072, 0.0083539, 0.0016764, 0.0221534, 0.0060800,
+                 0.0053030).finished();
+  /// 0: use Measurement::dtau; > 0: differentiate tau here with this first-order cutoff [Hz].
+  double dtau_filter_cutoff_hz = 0.0;
+};
+
+/// The probably intended joint-4 K_S of Table 1 (a dropped digit, D2): gives zeta ~0.6.
+inline constexpr double kTable1JointFourKsCorrected = 0.016764;
+
+class JointTorqueController {
+ public:
+  /// Throws ConfigError on wrong sizes, k_T <= -1, k_S < 0 or non-finite values.
+  JointTorqueController(int n, const JointTorqueControllerParams& params);
+
+  /// Resets the tau derivative filter to the measured tau (no output jump).
+  void Reset(ConstRefVectorX tau);
+  /// The tau_dot the loop uses this tick (filtered difference or the measured dtau).
+  void UpdateTorqueRate(ConstRefVectorX tau, ConstRefVectorX dtau_measured, double dt);
+  const VectorX& torque_rate() const { return dtau_; }
+
+  /// (11): u = K_T (tau_d - tau) - K_S tau_dot + tau_d + tau_f_hat. Allocation-free.
+  void Compute(ConstRefVectorX tau_d, ConstRefVectorX tau, ConstRefVectorX tau_f_hat,
+               RefVectorX u) const;
+
+  /// Closed-loop natural frequency and damping ratio with the link blocked (section 3.4),
+  /// for stiffness K, motor inertia B and an extra motor-velocity gain k_D of joint j.
+  double BlockedLinkFrequency(int j, double K, double B) const;
+  double BlockedLinkDamping(int j, double K, double B, double k_D) const;
+
+  const JointTorqueControllerParams& params() const { return params_; }
+
+ private:
+  JointTorqueControllerParams params_;
+  VectorX dtau_;
+  VectorX tau_prev_;
+  bool have_prev_ = false;
+};
+
+}  // namespace orbitank
