@@ -12,7 +12,8 @@ add_custom_command(
           "-DFILES=${ORBITANK_MODEL_FILES}" -DROOT=${PROJECT_SOURCE_DIR}
           -P "${PROJECT_SOURCE_DIR}/cmake/OrbitankEmbed.cmake"
   DEPENDS ${ORBITANK_MODEL_FILES} "${PROJECT_SOURCE_DIR}/cmake/OrbitankEmbed.cmake"
-  COMMENT "Embedding built-in models and scenarios")
+  COMMENT "Embedding built-in models and scenarios"
+  VERBATIM)
 
 add_library(orbitank ${ORBITANK_SOURCES} "${ORBITANK_EMBED_DIR}/embedded_files.cpp")
 add_library(orbitank::orbitank ALIAS orbitank)
