@@ -135,6 +135,9 @@ class ControlCascade : public Controller {
   void SafeHold(const Measurement& m, double dt, Command* cmd);
   void ComputeLinkEstimate(const Measurement& m);
   void Saturate(double dt, RefVectorX u);
+  void FillDiagnostics(const Measurement& m, double w_pos, bool model_tick);
+  void EnterPosition();
+  void EnterImpedance();
 
   Robot robot_;
   CascadeParams params_;
@@ -150,12 +153,13 @@ class ControlCascade : public Controller {
   ControlMode mode_ = ControlMode::kImpedance, prev_mode_ = ControlMode::kImpedance;
   double blend_ = 1.0;
   bool active_ = false, need_reactivate_ = false, cartesian_target_ = false;
+  bool cart_ref_set_ = false, joint_ref_set_ = false, first_tick_ = true, posture_set_ = false;
   long tick_ = 0;
   CartesianReference cart_ref_;
   VectorX q_d_, dq_d_, tau_ff_;
   // Scratch / state.
   VectorX q_full_, v_full_, q_hat_, dq_hat_, tau_d_pos_, tau_d_imp_, tau_d_, u_, u_c_, u_prev_,
-      kd_term_, zero_n_, u_max_, du_max_, tau_d_max_;
+      kd_term_, zero_n_, u_max_, du_max_, tau_d_max_, posture_;
   Eigen::Array<bool, Eigen::Dynamic, 1> saturated_;
 };
 

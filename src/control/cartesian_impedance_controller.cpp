@@ -1,0 +1,186 @@
+#include "orbitank/control/cartesian_impedance_controller.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <Eigen/Eigenvalues>
+
+#include "orbitank/common/error.hpp"
+#include "orbitank/control/controller.hpp"
+#include "orbitank/dynamics/algorithms.hpp"
+
+namespace orbitank {
+
+CartesianImpedanceController::CartesianImpedanceController(const Model& model, int frame,
+                                                           ConstRefVectorX shaped_motor_inertia,
+                                                           const CartesianImpedanceParams& params)
+    : model_(model),
+      frame_(frame),
+      n_(model.njoints),
+      params_(params),
+      data_(model),
+      b_theta_(shaped_motor_inertia),
+      gains_(params.gains),
+      tank_(params.tank),
+      nullspace_(model.njoints, params.nullspace) {
+  ORBITANK_THROW_UNLESS(frame >= 0 && frame < static_cast<int>(model.frames.size()),
+                        "Cartesian impedance: TCP frame index ", frame, " out of range (model '",
+                        model.name, "' has ", model.frames.size(), " frames)");
+  ORBITANK_THROW_UNLESS(shaped_motor_inertia.size() == n_, "Cartesian impedance: shaped motor inertia has size ",
+                        shaped_motor_inertia.size(), ", expected ", n_);
+  ORBITANK_THROW_UNLESS(std::isfinite(params.lambda_inv_floor) && params.lambda_inv_floor > 0.0,
+                        "Cartesian impedance: lambda_inv_floor must be > 0");
+  ORBITANK_THROW_UNLESS(std::isfinite(params.max_force) && params.max_force > 0.0,
+                        "Cartesian impedance: max_force must be > 0");
+  ORBITANK_THROW_UNLESS(std::isfinite(params.max_moment) && params.max_moment > 0.0,
+                        "Cartesian impedance: max_moment must be > 0");
+  J_full_.setZero(6, model.nv);
+  J_.setZero(6, n_);
+  JMinv_.setZero(6, n_);
+  M_ = MatrixX::Identity(n_, n_);
+  M_inv_ = MatrixX::Identity(n_, n_);
+  N_ = MatrixX::Identity(n_, n_);
+  llt_ = Eigen::LLT<MatrixX>(n_);
+  Lambda_.setIdentity();
+  Lambda_sqrt_.setIdentity();
+  q_ = model.Neutral();
+  v_.setZero(model.nv);
+  tau_n_.setZero(n_);
+  tmp_n_.setZero(n_);
+  scratch_.setZero(6, n_);
+}
+
+void CartesianImpedanceController::UpdateKinematics(ConstRefVectorX q, ConstRefVectorX v) {
+  q_ = q;
+  v_ = v;
+  ForwardKinematics(model_, data_, q_);
+  FrameJacobian(model_, data_, frame_, ReferenceFrame::kWorld, J_full_);
+  state_.X_WT = data_.X_WF[frame_];
+  state_.V_T.noalias() = J_full_ * v_;  // TCP twist from the full measured state
+}
+
+bool CartesianImpedanceController::UpdateModel() {
+  const int off = model_.joint_v_offset();
+  Crba(model_, data_, q_);
+  const bool floating27 = model_.floating() && params_.law == CartesianLaw::kFloatingBase27;
+  if (floating27) {
+    // (22) M_sigma with the shaped motor inertia, generalized Jacobian (zero momentum).
+    ComputeReducedDynamics(model_, data_, frame_, b_theta_);
+    tmp_n_.setZero();
+    if (!data_.M_sigma.allFinite() || !data_.J_gen.allFinite()) {
+      state_.model_ok = false;
+      return false;
+    }
+    M_ = data_.M_sigma;
+    J_ = data_.J_gen;
+  } else {
+    // P.4 (29)/(30): base treated as fixed -> arm block of M plus (I+K_T)^-1 B (13).
+    M_ = data_.M.bottomRightCorner(n_, n_);
+    M_.diagonal() += b_theta_;
+    J_ = J_full_.rightCols(n_);
+    (void)off;
+  }
+  if (!M_.allFinite() || !J_.allFinite()) {
+    state_.model_ok = false;
+    return false;
+  }
+  llt_.compute(M_);
+  if (llt_.info() != Eigen::Success) {
+    state_.model_ok = false;
+    return false;
+  }
+  M_inv_.setIdentity();
+  llt_.solveInPlace(M_inv_);
+  // (24) Lambda = (J M^-1 J^T)^-1, singularity robust: eigenvalues of J M^-1 J^T >= floor.
+  JMinv_.noalias() = J_ * M_inv_;
+  Matrix6 Linv;
+  Linv.noalias() = JMinv_ * J_.transpose();
+  Linv = 0.5 * (Linv + Linv.transpose()).eval();
+  Eigen::SelfAdjointEigenSolver<Matrix6> es(Linv);
+  Vector6 mu = es.eigenvalues();
+  if (!mu.allFinite()) {
+    state_.model_ok = false;
+    return false;
+  }
+  state_.lambda_inv_min = mu.minCoeff();
+  state_.singular = mu.minCoeff() < params_.lambda_inv_floor;
+  mu = mu.cwiseMax(params_.lambda_inv_floor);
+  const Matrix6& V = es.eigenvectors();
+  Lambda_.noalias() = V * mu.cwiseInverse().asDiagonal() * V.transpose();
+  Lambda_sqrt_.noalias() = V * mu.cwiseSqrt().cwiseInverse().asDiagonal() * V.transpose();
+  state_.Lambda = Lambda_;
+  // (23) dynamically consistent null-space projector.
+  ComputeNullspaceProjector(J_, M_inv_, Lambda_, N_, scratch_);
+  // (7) gains at the model rate.
+  gains_.Update(Lambda_, Lambda_sqrt_);
+  const Matrix6 dK = gains_.gains().K_c - gains_.K_c_const();
+  Eigen::SelfAdjointEigenSolver<Matrix6> es_k(dK, Eigen::EigenvaluesOnly);
+  state_.kc_minus_kconst_min_eig = es_k.eigenvalues().minCoeff();
+  state_.model_ok = true;
+  return true;
+}
+
+bool CartesianImpedanceController::Activate() {
+  if (!UpdateModel()) return false;
+  if (!gains_.Activate(Lambda_)) return false;
+  UpdateModel();  // gains with the fixed R / K_c_const
+  tank_.Reset();
+  nullspace_.Reset(q_.tail(n_));
+  state_.F_c.setZero();
+  return true;
+}
+
+std::uint32_t CartesianImpedanceController::Compute(const CartesianReference& ref,
+                                                    ConstRefVectorX q_joints, ConstRefVectorX dq,
+                                                    double dt, RefVectorX tau_d) {
+  std::uint32_t status = kControlOk;
+  CartesianImpedanceState& s = state_;
+  s.error = ComputePoseError(s.X_WT, ref.X_WD);         // (5) e_x
+  s.e_dot = s.V_T - ref.V_D;                            // e_dot (twist error)
+  const ImpedanceGains& g = gains_.gains();
+  const Matrix6& K_const = gains_.K_c_const();
+  const Vector6& e = s.error.e;
+
+  // Forces of the law (36)/(27), twist-space wrenches.
+  const Vector6 F_spring = -PoseErrorWrench(s.error, K_const * e);        // -A^T K_c_const e_x
+  s.F_var = -PoseErrorWrench(s.error, (g.K_c - K_const) * e);             // w x_t of (35)
+  const Vector6 F_damp = -g.D_c * s.e_dot;                                // -D_c e_dot
+  Vector6 F_ff = Vector6::Zero();
+  if (params_.acceleration_feedforward) F_ff.noalias() = Lambda_ * ref.A_D;  // Lambda x_dd_d
+
+  const double p_var = s.e_dot.dot(s.F_var);
+  const double gamma = tank_.Gamma(p_var, dt);          // valve (1 without tank)
+  Vector6 F = F_ff + F_damp + F_spring + gamma * s.F_var;
+
+  // Bounded output: scale force and moment parts (direction preserving).
+  const double fn = F.head<3>().norm(), mn = F.tail<3>().norm();
+  const double sf = fn > params_.max_force ? params_.max_force / fn : 1.0;
+  const double sm = mn > params_.max_moment ? params_.max_moment / mn : 1.0;
+  s.wrench_clamped = sf < 1.0 || sm < 1.0;
+  if (s.wrench_clamped) status |= kControlSaturated;
+  Vector6 scale;
+  scale << sf, sf, sf, sm, sm, sm;
+  F = F.cwiseProduct(scale);
+  s.F_c = F;
+
+  // Tank bookkeeping with the applied terms.
+  s.p_out = s.e_dot.dot(scale.cwiseProduct(gamma * s.F_var));
+  s.p_diss = -s.e_dot.dot(scale.cwiseProduct(F_damp));
+  if (params_.tank.enabled) {
+    tank_.set_last_gamma(gamma);
+    tank_.Integrate(s.p_diss, s.p_out, dt);
+    if (gamma < 1.0) status |= kControlTankEmpty;
+  }
+  s.V1_kinetic = 0.5 * s.e_dot.dot(Lambda_ * s.e_dot);
+  s.V1_potential = 0.5 * e.dot(K_const * e);
+  s.power_applied = s.e_dot.dot(F);
+  if (s.singular) status |= kControlSingular;
+
+  // (13a) tau_d = J^T F_c + N tau_n, (14) tau_n.
+  nullspace_.Compute(q_joints, dq, tau_n_);
+  tau_d.noalias() = J_.transpose() * F;
+  tau_d.noalias() += N_ * tau_n_;
+  return status;
+}
+
+}  // namespace orbitank

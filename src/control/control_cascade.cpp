@@ -1,0 +1,411 @@
+#include "orbitank/control/control_cascade.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <Eigen/Eigenvalues>
+
+#include "orbitank/common/error.hpp"
+
+namespace orbitank {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+int ResolveFrame(const Robot& robot, const std::string& name) {
+  if (name.empty()) {
+    ORBITANK_THROW_UNLESS(robot.model.tcp_frame >= 0, "control cascade: robot '", robot.name,
+                          "' defines no TCP frame");
+    return robot.model.tcp_frame;
+  }
+  const int f = robot.model.FrameIndex(name);
+  ORBITANK_THROW_UNLESS(f >= 0, "control cascade: unknown TCP frame '", name, "' in robot '",
+                        robot.name, "'");
+  return f;
+}
+
+VectorX DriveVector(const Robot& r, double JointDrive::*field) {
+  VectorX v(static_cast<int>(r.drives.size()));
+  for (std::size_t j = 0; j < r.drives.size(); ++j) v[static_cast<int>(j)] = r.drives[j].*field;
+  return v;
+}
+
+VectorX Stiction(const Robot& r) {
+  VectorX v(static_cast<int>(r.drives.size()));
+  for (std::size_t j = 0; j < r.drives.size(); ++j) {
+    v[static_cast<int>(j)] = 1.2 * std::max(r.drives[j].friction.stiction, r.drives[j].friction.coulomb);
+  }
+  return v;
+}
+
+const Robot& CheckedRobot(const Robot& robot) {
+  ORBITANK_THROW_UNLESS(robot.model.njoints > 0, "control cascade: robot '", robot.name, "' has no joints");
+  ORBITANK_THROW_UNLESS(static_cast<int>(robot.drives.size()) == robot.model.njoints,
+                        "control cascade: robot '", robot.name, "' has ", robot.drives.size(),
+                        " drives for ", robot.model.njoints, " joints");
+  for (std::size_t j = 0; j < robot.drives.size(); ++j) {
+    ORBITANK_THROW_UNLESS(robot.drives[j].stiffness > 0.0 && std::isfinite(robot.drives[j].stiffness),
+                          "control cascade: drive ", j, " stiffness must be > 0");
+    ORBITANK_THROW_UNLESS(robot.drives[j].motor_inertia > 0.0 && std::isfinite(robot.drives[j].motor_inertia),
+                          "control cascade: drive ", j, " motor inertia must be > 0");
+  }
+  return robot;
+}
+
+VectorX Or(const VectorX& a, const VectorX& fallback, int n, const char* what) {
+  const VectorX& v = a.size() ? a : fallback;
+  ORBITANK_THROW_UNLESS(v.size() == n, "control cascade: ", what, " has size ", v.size(), ", expected ", n);
+  ORBITANK_THROW_UNLESS(v.allFinite() && (v.array() > 0.0).all(), "control cascade: ", what,
+                        " must be finite and > 0");
+  return v;
+}
+
+double SmoothStep(double x) {
+  x = std::max(0.0, std::min(1.0, x));
+  return 0.5 * (1.0 - std::cos(kPi * x));  // C^1 ramp
+}
+
+}  // namespace
+
+ControlCascade::ControlCascade(const Robot& robot, const CascadeParams& params)
+    : robot_(CheckedRobot(robot)),
+      params_(params),
+      n_(robot.model.njoints),
+      torque_(n_, params.torque),
+      friction_(DriveVector(robot_, &JointDrive::motor_inertia), Stiction(robot_), params.friction),
+      position_(n_, robot_.model.effort_limit.size() == n_ ? robot_.model.effort_limit : VectorX::Constant(n_, 100.0),
+                params.position) {
+  ORBITANK_THROW_UNLESS(params.model_update_period >= 1 && params.model_update_period <= 100,
+                        "control cascade: model_update_period = ", params.model_update_period,
+                        " must be in [1, 100] (3 = 4/3 kHz at 4 kHz, D6)");
+  ORBITANK_THROW_UNLESS(std::isfinite(params.mode_blend_time) && params.mode_blend_time >= 0.0,
+                        "control cascade: mode_blend_time must be >= 0");
+  ORBITANK_THROW_UNLESS(std::isfinite(params.hold_damping) && params.hold_damping >= 0.0,
+                        "control cascade: hold_damping must be >= 0");
+  const int frame = ResolveFrame(robot_, params.tcp_frame);
+  K_inv_ = DriveVector(robot_, &JointDrive::stiffness).cwiseInverse();
+  b_theta_ = DriveVector(robot_, &JointDrive::motor_inertia).cwiseQuotient(
+      (VectorX::Ones(n_) + params.torque.k_T));  // (I + K_T)^-1 B, (13)
+  u_max_ = Or(params.max_motor_torque, DriveVector(robot_, &JointDrive::max_motor_torque), n_, "max_motor_torque");
+  du_max_ = Or(params.max_torque_rate, DriveVector(robot_, &JointDrive::max_torque_rate), n_, "max_torque_rate");
+  VectorX effort = robot_.model.effort_limit.size() == n_ ? robot_.model.effort_limit
+                                                          : VectorX::Constant(n_, 1e9);
+  tau_d_max_ = Or(params.max_link_torque, effort, n_, "max_link_torque");
+  VectorX soft = DriveVector(robot_, &JointDrive::soft_velocity_limit);
+  ik_ = std::make_unique<InverseKinematics>(robot_.model, soft, params.ik);
+  impedance_ = std::make_unique<CartesianImpedanceController>(robot_.model, frame, b_theta_, params.impedance);
+  mode_ = prev_mode_ = params.initial_mode;
+
+  const Model& model = robot_.model;
+  q_full_ = model.Neutral();
+  v_full_.setZero(model.nv);
+  for (VectorX* v : {&q_hat_, &dq_hat_, &tau_d_pos_, &tau_d_imp_, &tau_d_, &u_, &u_c_, &u_prev_, &kd_term_,
+                     &zero_n_, &q_d_, &dq_d_, &tau_ff_, &posture_}) {
+    v->setZero(n_);
+  }
+  saturated_.setConstant(n_, false);
+  diag_.q_hat.setZero(n_);
+  diag_.dq_hat.setZero(n_);
+  diag_.q_ref.setZero(n_);
+  diag_.tau_d.setZero(n_);
+  diag_.u.setZero(n_);
+  diag_.tau_f_hat.setZero(n_);
+  diag_.mode = mode_;
+}
+
+ControlCascade::~ControlCascade() = default;
+
+bool ControlCascade::MeasurementFinite(const Measurement& m) const {
+  if (m.theta.size() != n_ || m.dtheta.size() != n_ || m.tau.size() != n_ || m.dtau.size() != n_) {
+    return false;
+  }
+  return m.theta.allFinite() && m.dtheta.allFinite() && m.tau.allFinite() && m.dtau.allFinite() &&
+         m.X_WB.matrix().allFinite() && m.V_B.allFinite();
+}
+
+void ControlCascade::ComputeLinkEstimate(const Measurement& m) {
+  if (params_.link_estimate == LinkEstimate::kDeflectionCorrected) {
+    q_hat_ = m.theta - K_inv_.cwiseProduct(m.tau);     // D6: q_hat = theta - K^-1 tau
+    dq_hat_ = m.dtheta - K_inv_.cwiseProduct(m.dtau);
+  } else {
+    q_hat_ = m.theta;
+    dq_hat_ = m.dtheta;
+  }
+  const Model& model = robot_.model;
+  if (model.floating()) {
+    q_full_.head<3>() = m.X_WB.translation();
+    q_full_.segment<4>(3) = Quaternion(m.X_WB.linear()).normalized().coeffs();  // x y z w
+    v_full_.head<6>() = m.V_B;
+  }
+  q_full_.segment(model.joint_q_offset(), n_) = q_hat_;
+  v_full_.segment(model.joint_v_offset(), n_) = dq_hat_;
+}
+
+void ControlCascade::Activate(const Measurement& m) {
+  active_ = true;
+  if (!MeasurementFinite(m)) {
+    need_reactivate_ = true;
+    return;
+  }
+  ComputeLinkEstimate(m);
+  impedance_->UpdateKinematics(q_full_, v_full_);
+  if (!impedance_->Activate()) {
+    need_reactivate_ = true;
+    return;
+  }
+  need_reactivate_ = false;
+  position_.Design(impedance_->task_inertia().diagonal());
+  position_.Reset();
+  if (!joint_ref_set_) {
+    q_d_ = q_hat_;
+    dq_d_.setZero();
+    tau_ff_.setZero();
+  }
+  if (!cart_ref_set_) {
+    cart_ref_.X_WD = impedance_->state().X_WT;
+    cart_ref_.V_D.setZero();
+    cart_ref_.A_D.setZero();
+  }
+  if (posture_set_) impedance_->nullspace().SetPosture(posture_);
+  ik_->Reset(q_hat_);
+  torque_.Reset(m.tau);
+  friction_.Reset(m.theta, m.dtheta);
+  blend_ = 1.0;
+  prev_mode_ = mode_;
+  tick_ = 0;
+  first_tick_ = true;
+  tau_d_ = m.tau;
+  if (mode_ == ControlMode::kPosition) EnterPosition();
+}
+
+void ControlCascade::EnterPosition() {
+  if (cartesian_target_) {
+    ik_->Reset(q_hat_);
+    q_d_ = q_hat_;
+    dq_d_.setZero();
+  } else if (!joint_ref_set_) {
+    q_d_ = q_hat_;
+    dq_d_.setZero();
+  }
+  // Bumpless: the integrator takes over the torque applied right now.
+  position_.Preload(tau_d_, q_d_, dq_d_, q_hat_, dq_hat_, tau_ff_);
+}
+
+void ControlCascade::EnterImpedance() {
+  // Activation of the impedance law at the current configuration (D3: gains fixed at q0).
+  impedance_->Activate();
+  if (posture_set_) impedance_->nullspace().SetPosture(posture_);
+}
+
+void ControlCascade::SetMode(ControlMode mode) {
+  if (mode == mode_) return;
+  prev_mode_ = mode_;
+  mode_ = mode;
+  blend_ = params_.mode_blend_time > 0.0 ? 0.0 : 1.0;
+  if (!active_ || need_reactivate_) return;
+  if (mode == ControlMode::kPosition) {
+    EnterPosition();
+  } else {
+    EnterImpedance();
+  }
+}
+
+void ControlCascade::SetCartesianReference(const CartesianReference& ref) {
+  cart_ref_ = ref;
+  cart_ref_set_ = true;
+  if (!cartesian_target_ && mode_ == ControlMode::kPosition && active_) ik_->Reset(q_hat_);
+  cartesian_target_ = true;
+}
+
+void ControlCascade::SetJointReference(ConstRefVectorX q, ConstRefVectorX dq, ConstRefVectorX tau_ff) {
+  ORBITANK_THROW_UNLESS(q.size() == n_, "control cascade: joint reference q has size ", q.size(),
+                        ", expected ", n_);
+  ORBITANK_THROW_UNLESS(dq.size() == 0 || dq.size() == n_, "control cascade: joint reference dq has size ",
+                        dq.size(), ", expected ", n_, " or 0");
+  ORBITANK_THROW_UNLESS(tau_ff.size() == 0 || tau_ff.size() == n_,
+                        "control cascade: joint reference tau_ff has size ", tau_ff.size(), ", expected ",
+                        n_, " or 0");
+  q_d_ = q;
+  if (dq.size()) dq_d_ = dq; else dq_d_.setZero();
+  if (tau_ff.size()) tau_ff_ = tau_ff; else tau_ff_.setZero();
+  joint_ref_set_ = true;
+  cartesian_target_ = false;
+}
+
+void ControlCascade::SetNullspacePosture(ConstRefVectorX q_n) {
+  ORBITANK_THROW_UNLESS(q_n.size() == n_, "control cascade: null-space posture has size ", q_n.size(),
+                        ", expected ", n_);
+  posture_ = q_n;
+  posture_set_ = true;
+  impedance_->nullspace().SetPosture(posture_);
+}
+
+void ControlCascade::Saturate(double dt, RefVectorX u) {
+  for (int j = 0; j < n_; ++j) {
+    double lo = -u_max_[j], hi = u_max_[j];
+    if (!first_tick_ && std::isfinite(u_prev_[j])) {
+      lo = std::max(lo, u_prev_[j] - du_max_[j] * dt);
+      hi = std::min(hi, u_prev_[j] + du_max_[j] * dt);
+      if (lo > hi) lo = hi = std::max(-u_max_[j], std::min(u_max_[j], u_prev_[j]));
+    }
+    const double x = std::isfinite(u[j]) ? u[j] : 0.0;
+    const double c = std::max(lo, std::min(hi, x));
+    saturated_[j] = c != x;
+    u[j] = c;
+  }
+}
+
+void ControlCascade::SafeHold(const Measurement& m, double dt, Command* cmd) {
+  // Hold with damping: u = -d theta_dot (non-finite or missing entries read as 0).
+  for (int j = 0; j < n_; ++j) {
+    const double w = (m.dtheta.size() == n_ && std::isfinite(m.dtheta[j])) ? m.dtheta[j] : 0.0;
+    u_[j] = -params_.hold_damping * w;
+  }
+  Saturate(dt, u_);
+  if (cmd->u.size() != n_) cmd->u.setZero(n_);  // only on misuse
+  cmd->u = u_;
+  u_prev_ = u_;
+  first_tick_ = false;
+  need_reactivate_ = true;
+  diag_.t = m.t;
+  diag_.u = u_;
+  diag_.status = kControlBadInput | (saturated_.any() ? kControlSaturated : 0u);
+  diag_.model_updated = false;
+}
+
+std::uint32_t ControlCascade::Update(const Measurement& m, double dt, Command* cmd) {
+  if (!(std::isfinite(dt) && dt > 0.0)) dt = 2.5e-4;
+  if (!active_) Activate(m);
+  if (!MeasurementFinite(m)) {
+    SafeHold(m, dt, cmd);
+    return diag_.status;
+  }
+  if (need_reactivate_) {
+    const ControlMode keep = mode_;
+    Activate(m);
+    mode_ = prev_mode_ = keep;
+    if (need_reactivate_) {
+      SafeHold(m, dt, cmd);
+      return diag_.status;
+    }
+    first_tick_ = false;  // keep the rate limit across the recovery
+  }
+  std::uint32_t status = kControlOk;
+  ComputeLinkEstimate(m);
+  impedance_->UpdateKinematics(q_full_, v_full_);
+  const bool model_tick = (tick_ % params_.model_update_period) == 0;
+  ++tick_;
+  if (model_tick) {
+    if (!impedance_->UpdateModel()) {
+      SafeHold(m, dt, cmd);
+      return diag_.status;
+    }
+    if (mode_ == ControlMode::kPosition && cartesian_target_) {
+      ik_->Step(m.X_WB, cart_ref_.X_WD, cart_ref_.V_D, dt * params_.model_update_period);
+      q_d_ = ik_->q_ref();
+      dq_d_ = ik_->dq_ref();
+    }
+  }
+  torque_.UpdateTorqueRate(m.tau, m.dtau, dt);
+
+  // Mode blend.
+  if (blend_ < 1.0) {
+    blend_ = params_.mode_blend_time > 0.0 ? std::min(1.0, blend_ + dt / params_.mode_blend_time) : 1.0;
+  }
+  const double s = SmoothStep(blend_);
+  const bool blending = blend_ < 1.0 || s < 1.0;
+  const double w_pos = (mode_ == ControlMode::kPosition) ? s : (blending ? 1.0 - s : 0.0);
+  const bool need_pos = w_pos > 0.0;
+  const bool need_imp = w_pos < 1.0;
+
+  if (need_pos) {
+    position_.Compute(q_d_, dq_d_, tau_ff_, q_hat_, dq_hat_, dt, saturated_, tau_d_pos_);
+  } else {
+    tau_d_pos_.setZero();
+  }
+  if (need_imp) {
+    status |= impedance_->Compute(cart_ref_, q_hat_, dq_hat_, dt, tau_d_imp_);
+  } else {
+    tau_d_imp_.setZero();
+  }
+  tau_d_ = w_pos * tau_d_pos_ + (1.0 - w_pos) * tau_d_imp_;
+  tau_d_ = tau_d_.cwiseMax(-tau_d_max_).cwiseMin(tau_d_max_);
+  if (!tau_d_.allFinite()) {
+    SafeHold(m, dt, cmd);
+    return diag_.status;
+  }
+
+  // Joint level: (11) + friction observer, and -K_D theta_dot in position mode (D2).
+  const VectorX& tau_f_hat = friction_.Estimate(m.theta, m.dtheta);
+  torque_.Compute(tau_d_, m.tau, tau_f_hat, u_);
+  position_.MotorDamping(m.dtheta, kd_term_);
+  u_ += w_pos * kd_term_;
+  if (!u_.allFinite()) {
+    SafeHold(m, dt, cmd);
+    return diag_.status;
+  }
+  Saturate(dt, u_);
+  if (saturated_.any()) status |= kControlSaturated;
+  u_c_ = u_ - tau_f_hat;  // what the nominal motor model sees (applied command minus estimate)
+  friction_.Propagate(u_c_, m.tau, dt);
+
+  if (cmd->u.size() != n_) cmd->u.setZero(n_);  // only on misuse
+  cmd->u = u_;
+  u_prev_ = u_;
+  first_tick_ = false;
+  diag_.status = status;
+  FillDiagnostics(m, w_pos, model_tick);
+  return status;
+}
+
+void ControlCascade::FillDiagnostics(const Measurement& m, double w_pos, bool model_tick) {
+  CascadeDiagnostics& d = diag_;
+  const CartesianImpedanceState& s = impedance_->state();
+  const CartesianImpedanceController& imp = *impedance_;
+  d.t = m.t;
+  d.mode = mode_;
+  d.mode_blend = SmoothStep(blend_);
+  d.model_updated = model_tick;
+  d.X_WT = s.X_WT;
+  d.X_WD = cart_ref_.X_WD;
+  const PoseError err = ComputePoseError(s.X_WT, cart_ref_.X_WD);
+  d.e_x = err.e;
+  d.e_dot = s.V_T - cart_ref_.V_D;
+  d.position_error = err.e.head<3>().norm();
+  d.orientation_error = err.angle;
+  d.q_hat = q_hat_;
+  d.dq_hat = dq_hat_;
+  d.q_ref = q_d_;
+  d.tau_d = tau_d_;
+  d.u = u_;
+  d.tau_f_hat = friction_.estimate();
+  d.F_c = w_pos < 1.0 ? s.F_c : Vector6::Zero();
+  if (model_tick) {
+    const ImpedanceGains& g = imp.gains().gains();
+    d.K_c = g.K_c;
+    d.D_c = g.D_c;
+    d.K_c_const = imp.gains().K_c_const();
+    d.K_w = g.K_w;
+    Eigen::SelfAdjointEigenSolver<Matrix6> ek(g.K_c, Eigen::EigenvaluesOnly);
+    Eigen::SelfAdjointEigenSolver<Matrix6> ed(g.D_c, Eigen::EigenvaluesOnly);
+    d.K_c_eig = ek.eigenvalues();
+    d.D_c_eig = ed.eigenvalues();
+    d.lambda_inv_min = s.lambda_inv_min;
+  }
+  const EnergyTank& tank = imp.tank();
+  d.tank_energy = tank.energy();
+  d.tank_state = tank.state();
+  d.tank_inflow = tank.last_inflow();
+  d.tank_outflow = tank.last_outflow();
+  d.tank_energy_in = tank.energy_in();
+  d.tank_energy_out = tank.energy_out();
+  d.gamma = tank.last_gamma();
+  d.sigma = tank.last_sigma();
+  d.V1_kinetic = s.V1_kinetic;
+  d.V1_potential = s.V1_potential;
+  d.V1 = s.V1_kinetic + s.V1_potential + (tank.params().enabled ? tank.energy() : 0.0);
+  d.power_applied = s.power_applied;
+}
+
+}  // namespace orbitank

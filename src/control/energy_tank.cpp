@@ -1,0 +1,81 @@
+#include "orbitank/control/energy_tank.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "orbitank/common/error.hpp"
+
+namespace orbitank {
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+}
+
+EnergyTank::EnergyTank(const EnergyTankParams& p) : params_(p) {
+  const bool finite = std::isfinite(p.initial_energy) && std::isfinite(p.max_energy) &&
+                      std::isfinite(p.min_energy) && std::isfinite(p.band) && std::isfinite(p.delta);
+  ORBITANK_THROW_UNLESS(finite, "energy tank: parameters must be finite");
+  ORBITANK_THROW_UNLESS(p.min_energy > 0.0, "energy tank: epsilon (min_energy) = ", p.min_energy,
+                        " must be > 0");
+  ORBITANK_THROW_UNLESS(p.band > 0.0, "energy tank: band = ", p.band, " must be > 0");
+  ORBITANK_THROW_UNLESS(p.initial_energy > p.min_energy, "energy tank: T(0) = ", p.initial_energy,
+                        " must exceed epsilon = ", p.min_energy);
+  ORBITANK_THROW_UNLESS(p.max_energy >= p.initial_energy, "energy tank: T_max = ", p.max_energy,
+                        " must be >= T(0) = ", p.initial_energy);
+  ORBITANK_THROW_UNLESS(p.max_energy - p.band > p.min_energy + p.band,
+                        "energy tank: T_max - band must exceed epsilon + band");
+  ORBITANK_THROW_UNLESS(p.delta > 0.0 && p.delta <= 1.0, "energy tank: delta = ", p.delta,
+                        " must be in (0, 1]");
+  Reset();
+}
+
+void EnergyTank::Reset() {
+  T_ = params_.initial_energy;
+  p_in_ = p_out_ = E_in_ = E_out_ = 0.0;
+  gamma_ = 1.0;
+  sigma_ = 1.0;
+}
+
+double EnergyTank::state() const { return std::sqrt(2.0 * std::max(T_, 0.0)); }  // (32)
+
+double EnergyTank::Sigma() const {
+  const double lo = params_.max_energy - params_.band;
+  if (T_ <= lo) return 1.0;
+  if (T_ >= params_.max_energy) return 0.0;
+  return 0.5 * (1.0 + std::cos(kPi * (T_ - lo) / params_.band));
+}
+
+double EnergyTank::Gamma(double p_var, double dt) const {
+  if (!params_.enabled) return 1.0;
+  const double eps = params_.min_energy;
+  double g;
+  if (T_ <= eps) {
+    g = 0.0;  // (35): w = 0 below epsilon
+  } else if (T_ >= eps + params_.band) {
+    g = 1.0;
+  } else {
+    g = 0.5 * (1.0 - std::cos(kPi * (T_ - eps) / params_.band));
+  }
+  // Discrete guard: one tick must not take T below epsilon.
+  if (p_var > 0.0 && dt > 0.0) {
+    const double avail = std::max(T_ - eps, 0.0);
+    g = std::min(g, avail / (p_var * dt));
+  }
+  return std::max(0.0, std::min(1.0, g));
+}
+
+void EnergyTank::Integrate(double p_diss, double p_out, double dt) {
+  sigma_ = Sigma();
+  p_in_ = params_.enabled ? sigma_ * params_.delta * std::max(p_diss, 0.0) : 0.0;
+  p_out_ = params_.enabled ? p_out : 0.0;
+  if (!std::isfinite(p_in_) || !std::isfinite(p_out_)) {
+    p_in_ = p_out_ = 0.0;
+    return;
+  }
+  T_ += dt * (p_in_ - p_out_);  // (33) second row, written for T = x_t^2/2
+  T_ = std::max(T_, 0.0);
+  E_in_ += dt * p_in_;
+  E_out_ += dt * p_out_;
+}
+
+}  // namespace orbitank

@@ -1,0 +1,41 @@
+#include "orbitank/control/nullspace.hpp"
+
+#include <cmath>
+
+#include "orbitank/common/error.hpp"
+
+namespace orbitank {
+
+void ComputeNullspaceProjector(const Eigen::Ref<const Matrix6X>& J, const Eigen::Ref<const MatrixX>& M_inv,
+                               const Matrix6& Lambda, Eigen::Ref<MatrixX> N, Matrix6X& scratch) {
+  // (23) N = I - J^T Lambda_sigma J M_sigma^-1
+  scratch.noalias() = J * M_inv;                 // J M^-1 (6 x n)
+  N.setIdentity();
+  Matrix6X& JMinv = scratch;
+  // N -= J^T (Lambda (J M^-1)); evaluate Lambda * JMinv column block by block without temporaries.
+  for (int c = 0; c < JMinv.cols(); ++c) {
+    const Vector6 col = Lambda * JMinv.col(c);
+    N.col(c).noalias() -= J.transpose() * col;
+  }
+}
+
+NullspaceTask::NullspaceTask(int n, const NullspaceParams& params) : params_(params) {
+  ORBITANK_THROW_UNLESS(std::isfinite(params.stiffness) && params.stiffness >= 0.0,
+                        "null space: stiffness K_n = ", params.stiffness, " must be >= 0");
+  ORBITANK_THROW_UNLESS(std::isfinite(params.damping) && params.damping >= 0.0,
+                        "null space: damping D_n = ", params.damping, " must be >= 0");
+  ORBITANK_THROW_UNLESS(params.q_n.size() == 0 || params.q_n.size() == n, "null space: q_n has size ",
+                        params.q_n.size(), ", expected ", n);
+  fixed_posture_ = params.q_n.size() == n;
+  q_n_ = fixed_posture_ ? params.q_n : VectorX::Zero(n);
+}
+
+void NullspaceTask::Reset(ConstRefVectorX q_now) {
+  if (!fixed_posture_) q_n_ = q_now;
+}
+
+void NullspaceTask::Compute(ConstRefVectorX q, ConstRefVectorX dq, RefVectorX tau_n) const {
+  tau_n = params_.stiffness * (q_n_ - q) - params_.damping * dq;  // (14)
+}
+
+}  // namespace orbitank
