@@ -48,6 +48,12 @@ struct Robot {
   VectorX Stiffness() const;
   VectorX MotorInertia() const;
   VectorX JointDamping() const;
+  VectorX GearRatio() const;
+  VectorX MaxMotorTorque() const;
+  VectorX SoftVelocityLimit() const;
+  /// The full configuration (size model.nq) at q_home: base at the origin with identity attitude
+  /// (floating base), joints at q_home.
+  VectorX HomeConfiguration() const;
 };
 
 }  // namespace orbitank
