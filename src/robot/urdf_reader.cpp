@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <map>
 #include <mutex>
@@ -36,6 +37,39 @@ std::string Where(const std::string& file, int line) { return Concat(file, ":", 
 
 const char* Attr(const TiXmlElement* e, const char* name) { return e->Attribute(name); }
 
+// Checks that attribute `attr` of `e` (if present) holds `count` finite numbers.
+void CheckNumbers(const TiXmlElement* e, const char* attr, int count, const std::string& file,
+                  const std::string& owner) {
+  const char* text = e->Attribute(attr);
+  if (text == nullptr) return;
+  const char* p = text;
+  int n = 0;
+  for (;;) {
+    while (*p == ' ' || *p == '\t' || *p == '\n' || *p == '\r') ++p;
+    if (*p == '\0') break;
+    char* end = nullptr;
+    const double x = std::strtod(p, &end);
+    ORBITANK_THROW_UNLESS(end != p && std::isfinite(x) &&
+                              (*end == '\0' || *end == ' ' || *end == '\t' || *end == '\n' ||
+                               *end == '\r'),
+                          Where(file, e->Row()), ": ", owner, ": <", e->ValueStr(), "> attribute '",
+                          attr, "' = '", text, "' is not ", count == 1 ? "a finite number" :
+                          Concat(count, " finite numbers"));
+    ++n;
+    p = end;
+  }
+  ORBITANK_THROW_UNLESS(n == count, Where(file, e->Row()), ": ", owner, ": <", e->ValueStr(),
+                        "> attribute '", attr, "' = '", text, "' must hold ", count,
+                        count == 1 ? " number" : " numbers");
+}
+
+void CheckOrigin(const TiXmlElement* parent, const std::string& file, const std::string& owner) {
+  if (const TiXmlElement* o = parent->FirstChildElement("origin")) {
+    CheckNumbers(o, "xyz", 3, file, owner);
+    CheckNumbers(o, "rpy", 3, file, owner);
+  }
+}
+
 // Checks one <inertial> element for the children and attributes urdfdom needs.
 void CheckInertialElement(const TiXmlElement* inertial, const std::string& file,
                           const std::string& link) {
@@ -44,12 +78,16 @@ void CheckInertialElement(const TiXmlElement* inertial, const std::string& file,
                         "': <inertial> has no <mass> element");
   ORBITANK_THROW_UNLESS(Attr(mass, "value") != nullptr, Where(file, mass->Row()), ": link '", link,
                         "': <mass> has no 'value' attribute");
+  const std::string owner = Concat("link '", link, "'");
+  CheckNumbers(mass, "value", 1, file, owner);
+  CheckOrigin(inertial, file, owner);
   const TiXmlElement* inertia = inertial->FirstChildElement("inertia");
   ORBITANK_THROW_UNLESS(inertia != nullptr, Where(file, inertial->Row()), ": link '", link,
                         "': <inertial> has no <inertia> element (missing inertia)");
   for (const char* a : {"ixx", "ixy", "ixz", "iyy", "iyz", "izz"}) {
     ORBITANK_THROW_UNLESS(Attr(inertia, a) != nullptr, Where(file, inertia->Row()), ": link '",
                           link, "': <inertia> has no '", a, "' attribute");
+    CheckNumbers(inertia, a, 1, file, owner);
   }
 }
 
@@ -121,6 +159,16 @@ std::vector<XmlJoint> CheckStructure(const std::string& xml, const std::string& 
                           j.name, "': child link '", j.child, "' is not defined");
     ORBITANK_THROW_UNLESS(j.parent != j.child, Where(file, j.line), ": joint '", j.name,
                           "' connects link '", j.parent, "' to itself (not a tree)");
+    const std::string owner = Concat("joint '", j.name, "'");
+    CheckOrigin(e, file, owner);
+    if (const TiXmlElement* axis = e->FirstChildElement("axis")) {
+      CheckNumbers(axis, "xyz", 3, file, owner);
+    }
+    if (const TiXmlElement* limit = e->FirstChildElement("limit")) {
+      for (const char* a : {"lower", "upper", "effort", "velocity"}) {
+        CheckNumbers(limit, a, 1, file, owner);
+      }
+    }
     if (j.type != "fixed") {
       ORBITANK_THROW_UNLESS(j.type == "continuous" || e->FirstChildElement("limit") != nullptr,
                             Where(file, j.line), ": joint '", j.name, "' (", j.type,

@@ -17,6 +17,7 @@
 #include <string_view>
 
 #include "orbitank/common/eigen_types.hpp"
+#include "orbitank/common/error.hpp"
 #include "orbitank/robot/robot.hpp"
 
 namespace orbitank {
