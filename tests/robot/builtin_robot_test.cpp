@@ -5,6 +5,8 @@
 #include <cmath>
 #include <random>
 
+#include "orbitank/dynamics/algorithms.hpp"
+#include "orbitank/model/data.hpp"
 #include "orbitank/robot/robot_loader.hpp"
 #include "robot_test_util.hpp"
 
@@ -154,6 +156,33 @@ TEST(BuiltinRobot, ForwardKinematicsMatchesDh) {
     const Isometry3 urdf = X_base_link0.inverse() * X_base_tcp;
     EXPECT_NEAR((urdf.translation() - dh.translation()).norm(), 0.0, 1e-12) << "trial " << trial;
     EXPECT_NEAR((urdf.linear() - dh.linear()).norm(), 0.0, 1e-12) << "trial " << trial;
+  }
+}
+
+// The dynamics module's ForwardKinematics on the loaded model agrees with the chain product above
+// (floating base at a random pose: X_WF = X_WB X_BF) for every frame.
+TEST(BuiltinRobot, DynamicsForwardKinematicsAgrees) {
+  const Robot robot = LoadBuiltinRobot();
+  const Model& m = robot.model;
+  Data data(m);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int trial = 0; trial < 10; ++trial) {
+    VectorX q = m.Neutral();
+    const Vector3 p(u(rng), u(rng), u(rng));
+    const Quaternion quat = Quaternion(u(rng), u(rng), u(rng), u(rng)).normalized();
+    q.head<3>() = p;
+    q.segment<4>(3) = quat.coeffs();  // x y z w
+    for (int j = 0; j < 7; ++j) q[7 + j] = u(rng) * m.q_upper[j];
+    ForwardKinematics(m, data, q);
+    Isometry3 X_WB = Isometry3::Identity();
+    X_WB.linear() = quat.toRotationMatrix();
+    X_WB.translation() = p;
+    const VectorX qj = q.tail(7);
+    for (int f = 0; f < static_cast<int>(m.frames.size()); ++f) {
+      const Isometry3 expected = X_WB * testing_util::FramePoseInBase(m, qj, f);
+      EXPECT_TRUE(data.X_WF[f].isApprox(expected, 1e-12)) << m.frames[f].name;
+    }
   }
 }
 
