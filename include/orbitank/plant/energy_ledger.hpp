@@ -29,17 +29,18 @@ struct EnergyLedger {
   double contact_dissipation = 0.0;   ///< contact damping and friction (>= 0)
 
   /// Sum of the stored energies.
-  double Total() const {
-    return kinetic_links + kinetic_motors + kinetic_target + spring_potential + gravity_potential +
-           contact_potential + friction_potential;
-  }
+  double Total() const;
   /// Energy supplied minus energy dissipated since Reset.
-  double NetInput() const {
-    return actuator_work + base_control_work + external_work - friction_dissipation -
-           damping_dissipation - contact_dissipation;
-  }
+  double NetInput() const;
   /// Balance error: (Total() - initial_energy) - NetInput(); ~0 up to integration error.
-  double Residual() const { return (Total() - initial_energy) - NetInput(); }
+  double Residual() const;
+
+  /// Indices of the integrated flows (the order of AddFlows' argument).
+  enum Flow { kActuator, kBaseControl, kExternal, kFriction, kDamping, kContact, kNumFlows };
+  /// Adds the integrated flows of one step, in the order of Flow.
+  void AddFlows(const double* flows);
+  /// Zeroes the cumulative flows and sets initial_energy = Total().
+  void Restart();
 };
 
 }  // namespace orbitank

@@ -111,6 +111,7 @@ class Plant {
  private:
   struct Impl;
   void UpdateOutputs();  // kinematics, torques, ledger stored energies at the current state
+  void FillIdealMeasurement();  // ground-truth sensor readings at the current state
 
   Robot robot_;
   PlantOptions options_;

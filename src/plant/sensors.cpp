@@ -1,0 +1,107 @@
+#include "sensors.hpp"
+
+#include <cmath>
+
+#include "orbitank/common/error.hpp"
+
+namespace orbitank::plant {
+namespace {
+
+void CheckChannel(const SensorChannel& c, const char* name) {
+  ORBITANK_THROW_UNLESS(std::isfinite(c.noise_stddev) && c.noise_stddev >= 0.0, "plant: sensors.",
+                        name, ".noise_stddev must be finite and >= 0, got ", c.noise_stddev);
+  ORBITANK_THROW_UNLESS(std::isfinite(c.quantum) && c.quantum >= 0.0, "plant: sensors.", name,
+                        ".quantum must be finite and >= 0, got ", c.quantum);
+}
+
+void CopyInto(const Measurement& from, Measurement* to) {
+  to->t = from.t;
+  to->theta = from.theta;  // same sizes: no allocation
+  to->dtheta = from.dtheta;
+  to->tau = from.tau;
+  to->dtau = from.dtau;
+  to->X_WB = from.X_WB;
+  to->V_B = from.V_B;
+  to->has_wrench = from.has_wrench;
+  to->F_sensor = from.F_sensor;
+}
+
+}  // namespace
+
+SensorModel::SensorModel(const SensorOptions& options, int n, bool has_wrench)
+    : options_(options), has_wrench_(has_wrench) {
+  CheckChannel(options.theta, "theta");
+  CheckChannel(options.dtheta, "dtheta");
+  CheckChannel(options.tau, "tau");
+  CheckChannel(options.dtau, "dtau");
+  CheckChannel(options.base_position, "base_position");
+  CheckChannel(options.base_attitude, "base_attitude");
+  CheckChannel(options.base_linear_velocity, "base_linear_velocity");
+  CheckChannel(options.base_angular_velocity, "base_angular_velocity");
+  CheckChannel(options.ft_force, "ft_force");
+  CheckChannel(options.ft_torque, "ft_torque");
+  ORBITANK_THROW_UNLESS(options.delay_ticks >= 0 && options.delay_ticks <= 100000,
+                        "plant: sensors.delay_ticks must be in [0, 100000], got ",
+                        options.delay_ticks);
+  line_.resize(options.delay_ticks + 1);
+  for (Measurement& m : line_) m.Resize(n);
+  rng_.seed(options.seed);
+}
+
+double SensorModel::Channel(const SensorChannel& c, double x) {
+  if (c.noise_stddev > 0.0) x += c.noise_stddev * normal_(rng_);
+  if (c.quantum > 0.0) x = c.quantum * std::round(x / c.quantum);
+  return x;
+}
+
+void SensorModel::Corrupt(const Measurement& ideal, Measurement* m) {
+  CopyInto(ideal, m);
+  const int n = static_cast<int>(ideal.theta.size());
+  for (int j = 0; j < n; ++j) {
+    m->theta[j] = Channel(options_.theta, ideal.theta[j]);
+    m->dtheta[j] = Channel(options_.dtheta, ideal.dtheta[j]);
+    m->tau[j] = Channel(options_.tau, ideal.tau[j]);
+    m->dtau[j] = Channel(options_.dtau, ideal.dtau[j]);
+  }
+  for (int k = 0; k < 3; ++k) {
+    m->X_WB.translation()[k] = Channel(options_.base_position, ideal.X_WB.translation()[k]);
+    m->V_B[k] = Channel(options_.base_linear_velocity, ideal.V_B[k]);
+    m->V_B[3 + k] = Channel(options_.base_angular_velocity, ideal.V_B[3 + k]);
+  }
+  if (options_.base_attitude.noise_stddev > 0.0) {
+    Vector3 dphi;
+    for (int k = 0; k < 3; ++k) dphi[k] = options_.base_attitude.noise_stddev * normal_(rng_);
+    const double angle = dphi.norm();
+    if (angle > 0.0) {
+      const Matrix3 R = ideal.X_WB.linear() * Eigen::AngleAxisd(angle, dphi / angle).toRotationMatrix();
+      m->X_WB.linear() = R;
+    }
+  }
+  m->has_wrench = has_wrench_;
+  if (has_wrench_) {
+    for (int k = 0; k < 3; ++k) {
+      m->F_sensor[k] = Channel(options_.ft_force, ideal.F_sensor[k]);
+      m->F_sensor[3 + k] = Channel(options_.ft_torque, ideal.F_sensor[3 + k]);
+    }
+  } else {
+    m->F_sensor.setZero();
+  }
+}
+
+void SensorModel::Reset(const Measurement& ideal) {
+  rng_.seed(options_.seed);
+  normal_.reset();
+  for (Measurement& m : line_) Corrupt(ideal, &m);
+  head_ = 0;
+}
+
+void SensorModel::Sample(const Measurement& ideal, Measurement* out) {
+  const int size = static_cast<int>(line_.size());
+  head_ = (head_ + 1) % size;
+  Corrupt(ideal, &line_[head_]);
+  // The oldest sample in the ring is the one taken delay_ticks samples ago.
+  const int read = (head_ + 1) % size;
+  CopyInto(line_[read], out);
+}
+
+}  // namespace orbitank::plant
