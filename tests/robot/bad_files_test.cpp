@@ -134,6 +134,33 @@ TEST(RobotFiles, GoodFilesLoad) {
               0.0, 1e-15);
 }
 
+TEST(RobotFiles, FixedBaseFromYaml) {
+  std::string yaml = Replace(kYaml, "  type: floating\n  mass: 100.0\n  com: [0, 0, 0]\n  inertia: [10, 12, 14]\n",
+                             "  type: fixed\n  gravity: [0, 0, -9.81]\n"
+                             "  world_pose: {xyz: [1, 2, 3], rpy: [0, 0, 0.5]}\n");
+  const Robot r = LoadRobotFromStrings(kUrdf, yaml, kUrdfName, kYamlName);
+  const Model& m = r.model;
+  EXPECT_EQ(m.base_type, BaseType::kFixed);
+  EXPECT_EQ(m.nq, 2);
+  EXPECT_EQ(m.nv, 2);
+  EXPECT_EQ(m.idx_q[1], 0);
+  EXPECT_EQ(m.idx_v[2], 1);
+  EXPECT_NEAR((m.gravity - Vector3(0, 0, -9.81)).norm(), 0.0, 1e-15);
+  EXPECT_NEAR((m.X_W_base.translation() - Vector3(1, 2, 3)).norm(), 0.0, 1e-15);
+  EXPECT_NEAR(m.inertia[0].mass, 2.0, 1e-15);  // only the URDF root link
+  EXPECT_EQ(r.HomeConfiguration().size(), 2);
+}
+
+TEST(RobotFiles, PerJointFrictionKinds) {
+  std::string yaml = Replace(kYaml, "kind: stribeck", "kind: [lugre, stribeck]\n    lugre_sigma0: [2.0e5, 1.0e5]");
+  const Robot r = LoadRobotFromStrings(kUrdf, yaml, kUrdfName, kYamlName);
+  EXPECT_EQ(r.drives[0].friction.kind, FrictionParams::Kind::kLuGre);
+  EXPECT_EQ(r.drives[1].friction.kind, FrictionParams::Kind::kStribeck);
+  EXPECT_DOUBLE_EQ(r.drives[0].friction.lugre_sigma0, 2.0e5);
+  ExpectYamlError(Replace(kYaml, "kind: stribeck", "kind: [lugre]"),
+                  {"joints.friction.kind", "wrong vector size"});
+}
+
 // --- URDF ---------------------------------------------------------------------------------------
 
 TEST(RobotFiles, MissingInertiaElement) {

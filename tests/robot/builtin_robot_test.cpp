@@ -3,8 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <random>
+#include <sstream>
 
+#include "orbitank/common/embedded_files.hpp"
 #include "orbitank/dynamics/algorithms.hpp"
 #include "orbitank/model/data.hpp"
 #include "orbitank/robot/robot_loader.hpp"
@@ -131,6 +134,29 @@ TEST(BuiltinRobot, FixedBaseVariant) {
     EXPECT_TRUE(m.X_PJ[i].isApprox(floating.model.X_PJ[i], 1e-15));
   }
   EXPECT_NO_THROW(m.Validate());
+}
+
+// The example sidecar printed in docs/robot_files.md loads and equals the shipped one.
+TEST(BuiltinRobot, DocumentedExampleLoads) {
+  std::ifstream in(std::string(ORBITANK_SOURCE_DIR) + "/docs/robot_files.md");
+  ASSERT_TRUE(in.good());
+  std::stringstream doc;
+  doc << in.rdbuf();
+  const std::string text = doc.str();
+  const std::size_t begin = text.find("```yaml\n");
+  ASSERT_NE(begin, std::string::npos);
+  const std::size_t end = text.find("```", begin + 8);
+  const std::string yaml = text.substr(begin + 8, end - begin - 8);
+  const Robot doc_robot = LoadRobotFromStrings(*EmbeddedFile("models/caesar_like.urdf"), yaml,
+                                               "caesar_like.urdf", "docs/robot_files.md");
+  const Robot robot = LoadBuiltinRobot();
+  EXPECT_TRUE(doc_robot.Stiffness() == robot.Stiffness());
+  EXPECT_TRUE(doc_robot.MotorInertia() == robot.MotorInertia());
+  EXPECT_TRUE(doc_robot.q_home == robot.q_home);
+  for (int j = 0; j < 7; ++j) {
+    EXPECT_DOUBLE_EQ(doc_robot.drives[j].friction.stiction, robot.drives[j].friction.stiction);
+  }
+  EXPECT_NEAR(doc_robot.model.inertia[0].mass, robot.model.inertia[0].mass, 0.0);
 }
 
 // Standard DH with a_i = 0 (D1): T_i = Rz(theta_i) Tz(d_i) Rx(alpha_i), from iiwa_link_0 to the
