@@ -1,0 +1,55 @@
+#pragma once
+// A CSV time-series writer with named columns, for simulation logs. Columns are declared before
+// Open(); afterwards Set() + WriteRow() neither allocate nor throw. Every row is written whole
+// (one fwrite of a complete line), so a run stopped at any point (Ctrl-C, divergence) leaves a
+// valid, truncated CSV; Close() (also called by the destructor) flushes it.
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "orbitank/common/eigen_types.hpp"
+
+namespace orbitank {
+
+class CsvRecorder {
+ public:
+  CsvRecorder() = default;
+  ~CsvRecorder();
+  CsvRecorder(const CsvRecorder&) = delete;
+  CsvRecorder& operator=(const CsvRecorder&) = delete;
+
+  /// Declares one column; returns its index. Only before Open().
+  int AddColumn(const std::string& name);
+  /// Declares count columns "<name>_<first_index + i>" (or the given suffixes); returns the first.
+  int AddColumns(const std::string& name, int count, int first_index = 1);
+  int AddColumns(const std::string& name, const std::vector<std::string>& suffixes);
+
+  /// Creates the file and writes the header; throws ConfigError if it cannot be created.
+  void Open(const std::string& path);
+  bool is_open() const { return file_ != nullptr; }
+
+  void Set(int column, double value) { values_[static_cast<std::size_t>(column)] = value; }
+  template <class Derived>
+  void Set(int first_column, const Eigen::MatrixBase<Derived>& v) {
+    for (Eigen::Index i = 0; i < v.size(); ++i)
+      values_[static_cast<std::size_t>(first_column + i)] = v(i);
+  }
+  /// Writes the current values as one row (values stay as they are). Allocation-free.
+  void WriteRow();
+  /// Flushes and closes (idempotent).
+  void Close();
+
+  long rows() const { return rows_; }
+  const std::vector<std::string>& columns() const { return names_; }
+  const std::string& path() const { return path_; }
+
+ private:
+  std::vector<std::string> names_;
+  std::vector<double> values_;
+  std::vector<char> line_;
+  std::FILE* file_ = nullptr;
+  std::string path_;
+  long rows_ = 0;
+};
+
+}  // namespace orbitank

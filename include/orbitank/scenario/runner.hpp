@@ -1,0 +1,66 @@
+#pragma once
+// Runs one scenario: builds the robot (nominal for the controller, perturbed for the plant), the
+// plant and the control cascade, then loops  Sense -> controller Update -> Step  at the control
+// rate, feeding the trajectory and accumulating the metrics (metrics.hpp). Writes into out_dir:
+//   timeseries.csv   the log (decimated to output.log_rate_hz)
+//   summary.json     metrics, threshold checks, status
+//   scenario.yaml    the fully resolved scenario (rerun it to repeat the run exactly)
+// The loop stops cleanly on divergence (plant failure, non-finite or runaway state) or when
+// *interrupt becomes true; the CSV then holds every tick up to that point, and the status says so.
+#include <atomic>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "orbitank/robot/robot.hpp"
+#include "orbitank/scenario/metrics.hpp"
+#include "orbitank/scenario/scenario.hpp"
+
+namespace orbitank {
+
+enum class RunStatus { kCompleted, kInterrupted, kDiverged };
+const char* ToString(RunStatus status);
+
+struct RunProgress {
+  double t = 0.0;         ///< simulated time [s]
+  double duration = 0.0;  ///< scenario duration [s]
+  double wall = 0.0;      ///< wall time so far [s]
+};
+
+struct RunOptions {
+  std::string out_dir;                       ///< where to write (created); empty = write nothing
+  const std::atomic<bool>* interrupt = nullptr;  ///< set to true to stop (e.g. from SIGINT)
+  std::function<void(const RunProgress&)> progress;  ///< called about every 0.25 s simulated
+};
+
+struct RunResult {
+  Scenario scenario;            ///< as run (fully resolved)
+  RunStatus status = RunStatus::kCompleted;
+  std::string message;          ///< why it stopped early ("" if completed)
+  Metrics metrics;
+  std::vector<Check> checks;
+  double wall_time = 0.0;       ///< [s]
+  double trajectory_stretch = 1.0;  ///< planned / requested duration (limits)
+  double trajectory_end = 0.0;  ///< [s]
+  std::string out_dir, csv_path, summary_path, scenario_path;
+  long csv_rows = 0;
+  int njoints = 0;                  ///< joints of the robot (CSV columns _1.._n)
+  std::vector<std::string> plots;   ///< PNG files written for this run (paths), see report.hpp
+
+  bool all_checks_pass() const;
+  /// Completed and every threshold met.
+  bool passed() const { return status == RunStatus::kCompleted && all_checks_pass(); }
+};
+
+/// Robot of the scenario's model section (nominal, unperturbed), with the fixed-base variant
+/// applied. Throws ConfigError naming the scenario file and key on any problem.
+Robot BuildRobot(const Scenario& scenario);
+
+/// Runs the scenario. Throws ConfigError for a configuration that cannot be run (sizes that do
+/// not match the robot, unknown frames, rejected gains); never throws once the loop started.
+RunResult RunScenario(const Scenario& scenario, const RunOptions& options = RunOptions());
+
+/// The summary of a run as JSON text (written by hand, no JSON library).
+std::string SummaryJson(const RunResult& result);
+
+}  // namespace orbitank

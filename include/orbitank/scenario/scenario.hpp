@@ -1,0 +1,515 @@
+#pragma once
+// A scenario: everything one simulated experiment needs (model, plant, controller, sensors,
+// environment, trajectory, duration, seed, perturbations, pass/fail thresholds), as plain
+// default-valued structs. Each struct lists its fields once in Visit(), which drives the YAML
+// reader, the YAML writer (fully resolved scenario) and the schema listing (`orbitank schema`,
+// docs/scenarios.md), so defaults, units and docs live in one place (Drake's Serialize idea).
+//
+// Units are SI throughout (m, rad, s, N, Nm, J, Hz). Cartesian 6-vectors are [linear; angular].
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "orbitank/common/eigen_types.hpp"
+#include "orbitank/control/control_cascade.hpp"
+#include "orbitank/model/model.hpp"
+#include "orbitank/plant/plant_options.hpp"
+
+namespace orbitank {
+
+// --- enums (spelled in YAML by the names of EnumNames<>) -------------------------------------
+
+// BaseType (model.hpp), ControlMode and LinkEstimate (control_cascade.hpp), CartesianLaw
+// (cartesian_impedance_controller.hpp), ImpedanceGainMode (impedance_gains.hpp) are reused.
+enum class TrajectoryKind { kHold, kStep, kPointToPoint, kWaypoints };
+/// Time scaling s(tau) of point-to-point segments: quintic (C2, rest-to-rest) or septic
+/// (C3: jerk continuous, zero at both ends). Either one is stretched to respect the limits.
+enum class TimeScaling { kQuintic, kSeptic };
+enum class OffsetFrame { kWorld, kTcp };
+enum class ContactKind { kWall, kFloatingTarget };
+// FrictionModel and WrenchProfile are the plant's (plant/plant_options.hpp).
+
+template <typename E>
+struct EnumNames;  // specialised below: static constexpr std::array<std::pair<const char*, E>, N> kNames
+
+template <>
+struct EnumNames<BaseType> {
+  static constexpr std::array<std::pair<const char*, BaseType>, 2> kNames{
+      {{"floating", BaseType::kFloating}, {"fixed", BaseType::kFixed}}};
+};
+template <>
+struct EnumNames<ControlMode> {
+  static constexpr std::array<std::pair<const char*, ControlMode>, 2> kNames{
+      {{"impedance", ControlMode::kImpedance}, {"position", ControlMode::kPosition}}};
+};
+template <>
+struct EnumNames<CartesianLaw> {
+  static constexpr std::array<std::pair<const char*, CartesianLaw>, 2> kNames{
+      {{"p4", CartesianLaw::kFixedBaseP4_36}, {"full", CartesianLaw::kFloatingBase27}}};
+};
+template <>
+struct EnumNames<ImpedanceGainMode> {
+  static constexpr std::array<std::pair<const char*, ImpedanceGainMode>, 3> kNames{
+      {{"nominal", ImpedanceGainMode::kNominal},
+       {"constant", ImpedanceGainMode::kConstant},
+       {"literal", ImpedanceGainMode::kLiteral}}};
+};
+template <>
+struct EnumNames<LinkEstimate> {
+  static constexpr std::array<std::pair<const char*, LinkEstimate>, 2> kNames{
+      {{"deflection_corrected", LinkEstimate::kDeflectionCorrected}, {"motor", LinkEstimate::kMotor}}};
+};
+template <>
+struct EnumNames<FrictionObserverParams::Kind> {
+  static constexpr std::array<std::pair<const char*, FrictionObserverParams::Kind>, 2> kNames{
+      {{"p", FrictionObserverParams::Kind::kPType}, {"pi", FrictionObserverParams::Kind::kPIType}}};
+};
+template <>
+struct EnumNames<TrajectoryKind> {
+  static constexpr std::array<std::pair<const char*, TrajectoryKind>, 4> kNames{
+      {{"hold", TrajectoryKind::kHold},
+       {"step", TrajectoryKind::kStep},
+       {"point_to_point", TrajectoryKind::kPointToPoint},
+       {"waypoints", TrajectoryKind::kWaypoints}}};
+};
+template <>
+struct EnumNames<TimeScaling> {
+  static constexpr std::array<std::pair<const char*, TimeScaling>, 2> kNames{
+      {{"quintic", TimeScaling::kQuintic}, {"septic", TimeScaling::kSeptic}}};
+};
+template <>
+struct EnumNames<OffsetFrame> {
+  static constexpr std::array<std::pair<const char*, OffsetFrame>, 2> kNames{
+      {{"world", OffsetFrame::kWorld}, {"tcp", OffsetFrame::kTcp}}};
+};
+template <>
+struct EnumNames<ContactKind> {
+  static constexpr std::array<std::pair<const char*, ContactKind>, 2> kNames{
+      {{"wall", ContactKind::kWall}, {"floating_target", ContactKind::kFloatingTarget}}};
+};
+template <>
+struct EnumNames<FrictionModel> {
+  static constexpr std::array<std::pair<const char*, FrictionModel>, 4> kNames{
+      {{"from_robot", FrictionModel::kFromRobot},
+       {"stick_slip", FrictionModel::kStickSlip},
+       {"lugre", FrictionModel::kLuGre},
+       {"smooth", FrictionModel::kSmooth}}};
+};
+template <>
+struct EnumNames<WrenchProfile> {
+  static constexpr std::array<std::pair<const char*, WrenchProfile>, 3> kNames{
+      {{"step", WrenchProfile::kStep}, {"pulse", WrenchProfile::kPulse}, {"ramp", WrenchProfile::kRamp}}};
+};
+
+/// Name of an enum value as written in YAML.
+template <typename E>
+const char* EnumName(E value) {
+  for (const auto& [name, v] : EnumNames<E>::kNames) {
+    if (v == value) return name;
+  }
+  return "?";
+}
+
+// --- sections ------------------------------------------------------------------------------------
+
+struct ModelConfig {
+  std::string builtin = "caesar_like";  ///< built-in robot; ignored when urdf is set
+  std::string urdf;                     ///< URDF path (relative to the scenario file)
+  std::string yaml;                     ///< YAML sidecar path, required with urdf
+  BaseType base = BaseType::kFloating;
+  std::vector<double> q_init;           ///< initial joint angles [rad]; empty = robot home pose
+
+  template <class A>
+  void Visit(A& a) {
+    a("builtin", builtin, "", "built-in robot name (orbitank list); used when urdf is empty");
+    a("urdf", urdf, "path", "URDF file, relative to the scenario file; needs yaml too");
+    a("yaml", yaml, "path", "YAML sidecar of the URDF (drives, base, TCP)");
+    a("base", base, "", "floating (servicer in orbit) or fixed (ground test, gravity)");
+    a("q_init", q_init, "rad", "initial joint angles (n values); empty = the robot's home pose");
+  }
+};
+
+struct PlantConfig {
+  double rate_hz = 8000.0;       ///< RK4 integration rate, integer multiple of controller.rate_hz
+  bool friction = true;          ///< motor friction on
+  FrictionModel friction_model = FrictionModel::kFromRobot;
+  bool joint_damping = true;     ///< physical joint damping D_j of the robot file
+  bool torque_saturation = true; ///< |u| <= max motor torque of the robot file
+  bool torque_rate_limit = true; ///< |du/dt| <= max torque rate of the robot file
+  bool base_attitude_control = false;  ///< ideal attitude control of the satellite (P.4)
+  double base_attitude_kp = 2000.0;    ///< attitude controller stiffness [Nm/rad]
+  double base_attitude_kd = 4000.0;    ///< attitude controller damping [Nm s/rad]
+  double base_attitude_max_torque = 0.5;  ///< per axis [Nm]
+  double max_speed = 1e3;        ///< divergence: any speed above [rad/s, m/s]
+  double max_deflection = 1.0;   ///< divergence: any joint deflection above [rad]
+
+  template <class A>
+  void Visit(A& a) {
+    a("rate_hz", rate_hz, "Hz", "plant RK4 rate (integer multiple of controller.rate_hz)");
+    a("friction", friction, "", "simulate motor friction (parameters of the robot file)");
+    a("friction_model", friction_model, "", "from_robot, stick_slip, lugre or smooth");
+    a("joint_damping", joint_damping, "", "physical joint damping D_j of the robot file");
+    a("torque_saturation", torque_saturation, "", "clip |u| at the drive's max motor torque");
+    a("torque_rate_limit", torque_rate_limit, "", "clip du/dt at the drive's max torque rate");
+    a("base_attitude_control", base_attitude_control, "",
+      "the satellite actively holds its attitude (P.4 'compensated by satellite')");
+    a("base_attitude_kp", base_attitude_kp, "Nm/rad", "attitude control stiffness");
+    a("base_attitude_kd", base_attitude_kd, "Nm s/rad", "attitude control damping");
+    a("base_attitude_max_torque", base_attitude_max_torque, "Nm", "attitude torque limit per axis");
+    a("max_speed", max_speed, "rad/s, m/s", "divergence detection: speed limit");
+    a("max_deflection", max_deflection, "rad", "divergence detection: joint deflection limit");
+  }
+};
+
+struct TankConfig {
+  bool enabled = true;           ///< energy tank (32)-(35); off = K_c(q) applied directly
+  double initial_energy = 2.0;   ///< T(0) [J]
+  double max_energy = 10.0;      ///< T_max [J], filling stops above
+  double epsilon = 0.1;          ///< lower bound epsilon of (35) [J]
+  double band = 0.1;             ///< smoothing band of the on/off switches [J]
+  double delta = 1.0;            ///< share delta of the dissipated power fed back (33), (0, 1]
+
+  template <class A>
+  void Visit(A& a) {
+    a("enabled", enabled, "", "energy tank (32)-(35); false = K_c(q) applied without tank");
+    a("initial_energy", initial_energy, "J", "T(0)");
+    a("max_energy", max_energy, "J", "T_max: no filling above");
+    a("epsilon", epsilon, "J", "epsilon of (35): no extraction below");
+    a("band", band, "J", "width of the smooth switches near epsilon and T_max");
+    a("delta", delta, "", "delta of (33): fraction of dissipated energy stored, 0 < delta <= 1");
+  }
+};
+
+struct ControllerConfig {
+  ControlMode mode = ControlMode::kImpedance;
+  CartesianLaw law = CartesianLaw::kFixedBaseP4_36;
+  ImpedanceGainMode stiffness_mode = ImpedanceGainMode::kNominal;
+  double rate_hz = 4000.0;       ///< torque loop, observer, impedance law
+  int model_divider = 3;         ///< model terms every n-th tick (4/3 kHz), 1 = all at 4 kHz
+  Vector6 stiffness = (Vector6() << 800, 800, 800, 200, 200, 200).finished();  ///< Table 2
+  Vector6 damping_ratio = Vector6::Constant(0.7);                                 ///< Table 2
+  double k_const_scale = 0.5;    ///< K_c_const = scale * K_c(q0) (D3)
+  double lambda_inv_floor = 1e-3;
+  double max_force = 200.0;
+  double max_moment = 60.0;
+  bool acceleration_feedforward = true;
+  // Table 1, per joint.
+  std::vector<double> k_t = {1.590, 4.966, 4.461, 2.495, 2.709, 1.940, 1.521};
+  std::vector<double> k_s = {0.0068798, 0.0182072, 0.0083539, 0.0016764,
+                             0.0221534, 0.0060800, 0.0053030};
+  std::vector<double> k_d = {-2.0, -4.0, -4.5, -2.0, -2.0, 0.0, 0.0};
+  double dtau_filter_hz = 0.0;
+  // Position mode.
+  double position_bandwidth_hz = 2.0;
+  double position_damping_ratio = 1.0;
+  double integrator_corner = 2.0;
+  std::vector<double> k_p, k_i, d_p;
+  double ik_damping = 0.05;
+  double ik_gain = 20.0;
+  double ik_posture_gain = 1.0;
+  // Null space (14).
+  double nullspace_stiffness = 10.0;
+  double nullspace_damping = 4.0;
+  // Friction observer.
+  bool friction_observer = true;
+  FrictionObserverParams::Kind observer_kind = FrictionObserverParams::Kind::kPIType;
+  double observer_frequency_hz = 25.0;
+  double observer_damping_ratio = 1.0;
+  LinkEstimate link_estimate = LinkEstimate::kDeflectionCorrected;
+  double mode_blend_time = 0.05;
+  double hold_damping = 20.0;
+  TankConfig tank;
+
+  template <class A>
+  void Visit(A& a) {
+    a("mode", mode, "", "impedance (safe interaction) or position (high accuracy)");
+    a("law", law, "", "p4 = simplified tank law (36) under P.4, full = floating-base law (27)");
+    a("stiffness_mode", stiffness_mode, "", "nominal, constant or literal reading of Table 2 (D3)");
+    a("rate_hz", rate_hz, "Hz", "control rate (torque loop, observer, impedance law)");
+    a("model_divider", model_divider, "", "model terms every n-th tick (3: 4/3 kHz as in Sec. 5)");
+    a("stiffness", stiffness, "N/m, Nm/rad", "Table 2 K_w read as desired stiffness [x y z r p y]");
+    a("damping_ratio", damping_ratio, "", "Table 2 D_xi");
+    a("k_const_scale", k_const_scale, "", "K_c_const = scale x K_c(q0), (35)-(36)");
+    a("lambda_inv_floor", lambda_inv_floor, "1/kg", "singularity floor of eig(J M^-1 J^T)");
+    a("max_force", max_force, "N", "limit of the Cartesian force F_c");
+    a("max_moment", max_moment, "Nm", "limit of the Cartesian moment F_c");
+    a("acceleration_feedforward", acceleration_feedforward, "", "Lambda x_dd_d term");
+    a("k_t", k_t, "", "Table 1 K_T K^-1 per joint (dimensionless)");
+    a("k_s", k_s, "s", "Table 1 K_S K^-1 per joint");
+    a("k_d", k_d, "Nm s/rad", "Table 1 K_D per joint (position mode only)");
+    a("dtau_filter_hz", dtau_filter_hz, "Hz", "0: measured torque rate; > 0: differentiate tau");
+    a("position_bandwidth_hz", position_bandwidth_hz, "Hz", "joint position loop bandwidth");
+    a("position_damping_ratio", position_damping_ratio, "", "joint position loop damping ratio");
+    a("integrator_corner", integrator_corner, "1/s", "K_I / K_P of the position loop");
+    a("k_p", k_p, "Nm/rad", "explicit position gains (n values); empty = designed");
+    a("k_i", k_i, "Nm/(rad s)", "explicit integral gains; empty = designed");
+    a("d_p", d_p, "Nm s/rad", "explicit position-loop damping; empty = designed");
+    a("ik_damping", ik_damping, "", "damped least squares factor of the position-mode IK");
+    a("ik_gain", ik_gain, "1/s", "IK task gain");
+    a("ik_posture_gain", ik_posture_gain, "1/s", "IK null-space posture gain");
+    a("nullspace_stiffness", nullspace_stiffness, "Nm/rad", "K_n of (14)");
+    a("nullspace_damping", nullspace_damping, "Nm s/rad", "D_n of (14)");
+    a("friction_observer", friction_observer, "", "observer-based friction compensation");
+    a("observer_kind", observer_kind, "", "p or pi observer");
+    a("observer_frequency_hz", observer_frequency_hz, "Hz", "friction observer bandwidth");
+    a("observer_damping_ratio", observer_damping_ratio, "", "PI observer damping ratio");
+    a("link_estimate", link_estimate, "", "deflection_corrected (theta - K^-1 tau) or motor (theta)");
+    a("mode_blend_time", mode_blend_time, "s", "blend time of a mode switch");
+    a("hold_damping", hold_damping, "Nm s/rad", "safe-hold damping on bad measurements");
+    a("tank", tank, "", "energy tank");
+  }
+};
+
+struct SensorConfig {
+  double theta_noise = 0.0;          ///< motor encoder noise std [rad]
+  double dtheta_noise = 0.0;         ///< motor rate noise std [rad/s]
+  double tau_noise = 0.0;            ///< torque sensor noise std [Nm]
+  double dtau_noise = 0.0;           ///< torque rate noise std [Nm/s]
+  double base_position_noise = 0.0;  ///< navigation noise std [m]
+  double base_attitude_noise = 0.0;  ///< navigation noise std [rad]
+  double base_velocity_noise = 0.0;  ///< navigation twist noise std [m/s, rad/s]
+  double encoder_resolution = 0.0;   ///< quantization step of theta [rad], 0 = none
+  double torque_resolution = 0.0;    ///< quantization step of tau [Nm], 0 = none
+  int delay_ticks = 0;               ///< measurement delay [control ticks]
+  bool ft_sensor = true;             ///< report the wrist F/T sensor if the robot has one
+
+  template <class A>
+  void Visit(A& a) {
+    a("theta_noise", theta_noise, "rad", "motor encoder noise (std)");
+    a("dtheta_noise", dtheta_noise, "rad/s", "motor rate noise (std)");
+    a("tau_noise", tau_noise, "Nm", "joint torque sensor noise (std)");
+    a("dtau_noise", dtau_noise, "Nm/s", "joint torque rate noise (std)");
+    a("base_position_noise", base_position_noise, "m", "navigation position noise (std)");
+    a("base_attitude_noise", base_attitude_noise, "rad", "navigation attitude noise (std)");
+    a("base_velocity_noise", base_velocity_noise, "m/s, rad/s", "navigation twist noise (std)");
+    a("encoder_resolution", encoder_resolution, "rad", "quantization of theta, 0 = none");
+    a("torque_resolution", torque_resolution, "Nm", "quantization of tau, 0 = none");
+    a("delay_ticks", delay_ticks, "ticks", "measurement delay in control ticks");
+    a("ft_sensor", ft_sensor, "", "report the wrist force/torque sensor if the robot has one");
+  }
+};
+
+/// A compliant contact at the TCP: a wall (half-space fixed in the world) or a free-floating
+/// target body (a sphere the TCP pushes; at most one).
+struct ContactConfig {
+  ContactKind kind = ContactKind::kWall;
+  Vector3 offset = Vector3(0.05, 0, 0);  ///< surface point relative to the initial TCP [m], world
+  Vector3 normal = Vector3(-1, 0, 0);    ///< outward surface normal (points towards the robot)
+  double stiffness = 2000.0;             ///< [N/m]
+  double damping = 50.0;                 ///< [N s/m]
+  double friction = 0.0;                 ///< Coulomb coefficient mu [-]
+  double target_mass = 50.0;             ///< floating target mass [kg]
+  double target_inertia = 5.0;           ///< floating target inertia (diagonal) [kg m^2]
+  double target_radius = 0.3;            ///< floating target contact sphere radius [m]
+
+  template <class A>
+  void Visit(A& a) {
+    a("kind", kind, "", "wall (fixed half-space) or floating_target (free sphere)");
+    a("offset", offset, "m", "surface point relative to the initial TCP position, world axes");
+    a("normal", normal, "", "outward surface normal, world axes (normalized on load)");
+    a("stiffness", stiffness, "N/m", "contact stiffness");
+    a("damping", damping, "N s/m", "contact damping");
+    a("friction", friction, "", "Coulomb friction coefficient");
+    a("target_mass", target_mass, "kg", "mass of the floating target");
+    a("target_inertia", target_inertia, "kg m^2", "inertia of the floating target (diagonal)");
+    a("target_radius", target_radius, "m", "radius of the floating target's contact sphere");
+  }
+};
+
+/// A scripted wrench at the TCP (or another frame).
+struct WrenchConfig {
+  WrenchProfile profile = WrenchProfile::kPulse;
+  double start = 0.0;
+  double duration = 0.0;             ///< pulse length / ramp rise time [s]
+  Vector6 wrench = Vector6::Zero();  ///< [force; torque], world axes
+  std::string frame;                 ///< robot frame; empty = the TCP
+
+  template <class A>
+  void Visit(A& a) {
+    a("profile", profile, "", "step (from start on), pulse (for duration) or ramp (rise over duration)");
+    a("start", start, "s", "on at");
+    a("duration", duration, "s", "pulse length or ramp rise time");
+    a("wrench", wrench, "N, Nm", "[fx fy fz tx ty tz], world axes, torque about the frame origin");
+    a("frame", frame, "", "robot frame it acts on; empty = the TCP");
+  }
+};
+
+struct WaypointConfig {
+  Vector3 position = Vector3::Zero();  ///< offset from the start pose [m]
+  Vector3 rotation = Vector3::Zero();  ///< rotation vector from the start orientation [rad]
+  double duration = 2.0;               ///< travel time to this waypoint [s] (minimum)
+  double hold = 0.0;                   ///< rest time at this waypoint [s]
+
+  template <class A>
+  void Visit(A& a) {
+    a("position", position, "m", "offset from the start TCP position (frame: trajectory.frame)");
+    a("rotation", rotation, "rad", "rotation vector from the start TCP orientation");
+    a("duration", duration, "s", "travel time (stretched if a limit requires)");
+    a("hold", hold, "s", "rest at the waypoint");
+  }
+};
+
+struct TrajectoryConfig {
+  TrajectoryKind kind = TrajectoryKind::kPointToPoint;
+  OffsetFrame frame = OffsetFrame::kWorld;
+  double start = 0.5;                 ///< start time [s]
+  Vector3 position = Vector3(0.0, 0.0, 0.2);  ///< target offset [m]
+  Vector3 rotation = Vector3::Zero();  ///< target rotation vector [rad]
+  double duration = 4.0;               ///< point-to-point duration [s] (minimum)
+  TimeScaling scaling = TimeScaling::kQuintic;
+  std::vector<WaypointConfig> waypoints;
+  double max_linear_velocity = 0.1;    ///< software Cartesian limit [m/s]
+  double max_angular_velocity = 0.35;  ///< [rad/s]
+  double max_linear_acceleration = 0.5;   ///< [m/s^2]
+  double max_linear_jerk = 5.0;           ///< [m/s^3]
+  double joint_velocity_scale = 1.0;   ///< fraction of the robot's software joint limit used
+
+  template <class A>
+  void Visit(A& a) {
+    a("kind", kind, "", "hold, step, point_to_point or waypoints");
+    a("frame", frame, "", "offsets in world axes or in the start TCP axes");
+    a("start", start, "s", "start time of the motion / step");
+    a("position", position, "m", "target position offset (step, point_to_point)");
+    a("rotation", rotation, "rad", "target rotation vector (step, point_to_point)");
+    a("duration", duration, "s", "point-to-point duration (stretched if a limit requires)");
+    a("scaling", scaling, "", "time scaling: quintic or septic (jerk-continuous); slerp in orientation");
+    a("waypoints", waypoints, "", "list of waypoints (kind waypoints)");
+    a("max_linear_velocity", max_linear_velocity, "m/s", "software Cartesian velocity limit");
+    a("max_angular_velocity", max_angular_velocity, "rad/s", "software angular velocity limit");
+    a("max_linear_acceleration", max_linear_acceleration, "m/s^2", "Cartesian acceleration limit");
+    a("max_linear_jerk", max_linear_jerk, "m/s^3", "Cartesian jerk limit");
+    a("joint_velocity_scale", joint_velocity_scale, "",
+      "fraction of the software joint velocity limits (robot file) the plan may use");
+  }
+};
+
+/// Robustness: the plant's parameters differ from the controller's nominal model.
+struct PerturbationConfig {
+  double link_mass_scale = 1.0;       ///< every link mass and inertia x scale (plant only)
+  double stiffness_scale = 1.0;       ///< joint stiffness K x scale
+  double motor_inertia_scale = 1.0;   ///< B x scale
+  double friction_scale = 1.0;        ///< all friction parameters x scale
+  double random_range = 0.0;          ///< additionally per joint/link uniform in [1-r, 1+r] (seeded)
+
+  template <class A>
+  void Visit(A& a) {
+    a("link_mass_scale", link_mass_scale, "", "plant link masses and inertias x scale");
+    a("stiffness_scale", stiffness_scale, "", "plant joint stiffness x scale");
+    a("motor_inertia_scale", motor_inertia_scale, "", "plant motor inertia x scale");
+    a("friction_scale", friction_scale, "", "plant friction x scale");
+    a("random_range", random_range, "",
+      "extra per-joint/per-link factor, uniform in [1-r, 1+r], drawn from the seed");
+  }
+};
+
+/// Pass/fail limits; an absent (null) entry is not checked.
+struct ThresholdConfig {
+  std::optional<double> max_position_error;      ///< [m]
+  std::optional<double> rms_position_error;      ///< [m]
+  std::optional<double> max_orientation_error;   ///< [rad]
+  std::optional<double> max_overshoot;           ///< fraction
+  std::optional<double> min_overshoot;           ///< fraction
+  std::optional<double> max_settling_time;       ///< [s]
+  std::optional<double> min_tank_energy;         ///< [J]
+  std::optional<double> min_passivity_margin;    ///< [J] (negative tolerance)
+  std::optional<double> max_motor_torque;        ///< [Nm]
+  std::optional<double> max_torque_jump;         ///< [Nm per control tick]
+  std::optional<double> max_base_attitude_drift; ///< [rad]
+  std::optional<double> min_base_attitude_drift; ///< [rad] (to show that the base moves)
+  std::optional<double> max_contact_force;       ///< [N]
+  std::optional<double> min_contact_force;       ///< [N] (to show that contact happened)
+
+  template <class A>
+  void Visit(A& a) {
+    a("max_position_error", max_position_error, "m", "max |p - p_d|");
+    a("rms_position_error", rms_position_error, "m", "RMS |p - p_d|");
+    a("max_orientation_error", max_orientation_error, "rad", "max angle of R_d^T R");
+    a("max_overshoot", max_overshoot, "", "step overshoot (fraction of the step), upper limit");
+    a("min_overshoot", min_overshoot, "", "step overshoot, lower limit");
+    a("max_settling_time", max_settling_time, "s", "2 % settling time of the step");
+    a("min_tank_energy", min_tank_energy, "J", "lower limit of min_t T(t)");
+    a("min_passivity_margin", min_passivity_margin, "J",
+      "lower limit of min_t [int e_dot^T F_ext dt - (V1(t) - V1(0))]");
+    a("max_motor_torque", max_motor_torque, "Nm", "max |u_i|");
+    a("max_torque_jump", max_torque_jump, "Nm", "max |u_i(k) - u_i(k-1)| per control tick");
+    a("max_base_attitude_drift", max_base_attitude_drift, "rad", "max base rotation angle");
+    a("min_base_attitude_drift", min_base_attitude_drift, "rad", "base must rotate at least");
+    a("max_contact_force", max_contact_force, "N", "max |F_ext| force");
+    a("min_contact_force", min_contact_force, "N", "the contact force must reach at least");
+  }
+};
+
+struct MetricsConfig {
+  double error_from = 0.0;       ///< tracking errors counted from this time [s]
+  double settling_band = 0.02;   ///< settling band, fraction of the step
+
+  template <class A>
+  void Visit(A& a) {
+    a("error_from", error_from, "s", "tracking error metrics start at this time");
+    a("settling_band", settling_band, "", "settling band as a fraction of the step size");
+  }
+};
+
+struct OutputConfig {
+  double log_rate_hz = 1000.0;   ///< CSV rate (decimated from the control rate)
+  bool plots = true;             ///< gnuplot PNGs
+
+  template <class A>
+  void Visit(A& a) {
+    a("log_rate_hz", log_rate_hz, "Hz", "CSV sample rate (divides the control rate)");
+    a("plots", plots, "", "write PNG plots with gnuplot (skipped with a warning if missing)");
+  }
+};
+
+/// One simulated experiment.
+struct Scenario {
+  std::string name = "unnamed";
+  std::string description;
+  std::string figure;            ///< which figure of the paper it reproduces, if any
+  double duration = 5.0;         ///< simulated time [s]
+  std::uint64_t seed = 1;        ///< noise and perturbation seed
+  ModelConfig model;
+  PlantConfig plant;
+  ControllerConfig controller;
+  SensorConfig sensors;
+  std::vector<ContactConfig> contacts;
+  std::vector<WrenchConfig> wrenches;
+  TrajectoryConfig trajectory;
+  PerturbationConfig perturbation;
+  MetricsConfig metrics;
+  ThresholdConfig thresholds;
+  OutputConfig output;
+
+  // Not part of the YAML: where it came from (for messages and relative paths).
+  std::string source;            ///< file path or "builtin:NAME"
+  std::string base_dir;          ///< directory of relative paths ("" = current)
+  std::string variant;           ///< name of the variant ("" if none)
+
+  template <class A>
+  void Visit(A& a) {
+    a("name", name, "", "scenario name (output folder)");
+    a("description", description, "", "one line shown in the report");
+    a("figure", figure, "", "the paper's figure it reproduces");
+    a("duration", duration, "s", "simulated time");
+    a("seed", seed, "", "seed of noise and random perturbations");
+    a("model", model, "", "robot model");
+    a("plant", plant, "", "simulator options");
+    a("controller", controller, "", "control cascade");
+    a("sensors", sensors, "", "sensor noise, quantization and delay (default ideal)");
+    a("contacts", contacts, "", "compliant contacts at the TCP");
+    a("wrenches", wrenches, "", "external wrenches at the TCP");
+    a("trajectory", trajectory, "", "desired TCP motion");
+    a("perturbation", perturbation, "", "plant parameter errors (controller keeps nominal)");
+    a("metrics", metrics, "", "metric options");
+    a("thresholds", thresholds, "", "pass/fail limits (null = not checked)");
+    a("output", output, "", "log and plot options");
+  }
+
+  /// Name including the variant, e.g. "point_to_point/position".
+  std::string full_name() const { return variant.empty() ? name : name + "/" + variant; }
+};
+
+}  // namespace orbitank

@@ -1,0 +1,54 @@
+#pragma once
+// Reading and writing scenarios as YAML (yaml-cpp).
+//
+// A scenario file is a map with the keys of Scenario::Visit (scenario.hpp) plus two optional ones:
+//   extends: NAME_OR_PATH   start from a built-in scenario (or another file) and override it
+//   variants:               map NAME -> overrides; the file then stands for one run per variant
+//                           (e.g. impedance vs position mode, tank vs no tank)
+// Every key is optional (defaults in scenario.hpp). Overrides "key.path=value" (CLI --set) are
+// applied last, to every variant. Unknown keys, wrong types, impossible values and missing files
+// throw ConfigError "<file>[:line:col]: <key.path>: <problem>".
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "orbitank/scenario/scenario.hpp"
+
+namespace orbitank {
+
+/// Loads a scenario file; returns one Scenario per variant (or one if it has none).
+/// `overrides` are "key.path=yaml_value" strings applied last.
+std::vector<Scenario> LoadScenarioFile(const std::string& path,
+                                       const std::vector<std::string>& overrides = {});
+
+/// Same from text; `name` is used in messages, `base_dir` resolves relative paths.
+std::vector<Scenario> LoadScenarioString(std::string_view yaml, const std::string& name,
+                                         const std::string& base_dir = "",
+                                         const std::vector<std::string>& overrides = {});
+
+/// A built-in scenario by name (embedded scenarios/NAME.yaml).
+std::vector<Scenario> LoadBuiltinScenario(const std::string& name,
+                                          const std::vector<std::string>& overrides = {});
+
+/// A path to a file, or else the name of a built-in scenario.
+std::vector<Scenario> LoadScenario(const std::string& path_or_name,
+                                   const std::vector<std::string>& overrides = {});
+
+/// Names of the built-in scenarios, in the order of the default run (Sec. 5 first).
+std::vector<std::string> BuiltinScenarioNames();
+
+/// Names of the built-in robot models (usable as model.builtin).
+std::vector<std::string> BuiltinModelNames();
+
+/// Checks value ranges and file existence; throws ConfigError naming the key.
+/// (The loaders call it; call it again after editing a Scenario in code.)
+void ValidateScenario(const Scenario& scenario);
+
+/// The fully resolved scenario as YAML (every key, units as comments); loading it gives back the
+/// same scenario (the variant becomes part of the name-less values, `variant:` is not written).
+std::string ScenarioToYaml(const Scenario& scenario);
+
+/// Every key with type, default, unit and description, as a Markdown table.
+std::string ScenarioSchemaMarkdown();
+
+}  // namespace orbitank

@@ -1,0 +1,130 @@
+#include "orbitank/scenario/metrics.hpp"
+
+#include <algorithm>
+
+namespace orbitank {
+
+double RotationAngle(const Quaternion& a, const Quaternion& b) {
+  const double d = std::min(1.0, std::abs(a.normalized().dot(b.normalized())));
+  return 2.0 * std::acos(d);
+}
+
+MetricsAccumulator::MetricsAccumulator(const MetricsConfig& cfg, const StepInfo& step)
+    : cfg_(cfg), step_(step) {}
+
+void MetricsAccumulator::Add(const MetricSample& s) {
+  if (first_) {
+    first_ = false;
+    t_prev_ = s.t;
+    port_prev_ = s.port_power;
+    storage0_ = s.storage;
+    storage_prev_ = s.storage;
+    q_base0_ = s.q_base;
+    p_base0_ = s.p_base;
+    if (s.u != nullptr) u_prev_ = *s.u;  // setup-time allocation (first sample only)
+  }
+  // Tracking errors.
+  const double ep = (s.p - s.p_des).norm();
+  const double er = RotationAngle(s.q_des, s.q);
+  if (s.t >= cfg_.error_from - 1e-12) {
+    m_.max_position_error = std::max(m_.max_position_error, ep);
+    m_.max_orientation_error = std::max(m_.max_orientation_error, er);
+    sum_pos2_ += ep * ep;
+    sum_rot2_ += er * er;
+    ++n_err_;
+  }
+  m_.final_position_error = ep;
+
+  // Step response along the step direction: y = (p - p_from) . d / |d|^2 (0 -> 1).
+  if (step_.active && s.t >= step_.t_step) {
+    const Vector3 d = step_.p_to - step_.p_from;
+    const double d2 = d.squaredNorm();
+    if (d2 > 0.0) {
+      const double y = (s.p - step_.p_from).dot(d) / d2;
+      seen_step_ = true;
+      step_peak_ = std::max(step_peak_, y);
+      if (std::isnan(t10_) && y >= 0.1) t10_ = s.t;
+      if (std::isnan(t90_) && y >= 0.9) t90_ = s.t;
+      if (std::abs(y - 1.0) > cfg_.settling_band) last_outside_ = s.t;
+    }
+  }
+
+  // Tank and passivity margin: int_0^t e_dot^T F_ext dt - (V1(t) - V1(0)) (trapezoidal rule).
+  if (s.has_tank) {
+    m_.min_tank_energy = std::isnan(m_.min_tank_energy) ? s.tank_energy
+                                                        : std::min(m_.min_tank_energy, s.tank_energy);
+    m_.final_tank_energy = s.tank_energy;
+  }
+  const double dt = s.t - t_prev_;
+  port_integral_ += 0.5 * dt * (s.port_power + port_prev_);
+  port_prev_ = s.port_power;
+  t_prev_ = s.t;
+  if (s.reference_jump) storage0_ += s.storage - storage_prev_;
+  storage_prev_ = s.storage;
+  margin_now_ = port_integral_ - (s.storage - storage0_);
+  m_.passivity_margin = std::min(m_.passivity_margin, margin_now_);
+
+  // Torques.
+  if (s.u != nullptr) {
+    m_.max_motor_torque = std::max(m_.max_motor_torque, s.u->cwiseAbs().maxCoeff());
+    if (u_prev_.size() == s.u->size()) {
+      m_.max_torque_jump = std::max(m_.max_torque_jump, (*s.u - u_prev_).cwiseAbs().maxCoeff());
+      u_prev_ = *s.u;
+    }
+  }
+  if (s.tau != nullptr) m_.max_link_torque = std::max(m_.max_link_torque, s.tau->cwiseAbs().maxCoeff());
+
+  // Base and environment.
+  m_.base_attitude_drift = std::max(m_.base_attitude_drift, RotationAngle(q_base0_, s.q_base));
+  m_.base_position_drift = std::max(m_.base_position_drift, (s.p_base - p_base0_).norm());
+  m_.max_contact_force = std::max(m_.max_contact_force, s.F_ext.head<3>().norm());
+
+  sum_compute_ += s.compute_time;
+  m_.compute_time_max = std::max(m_.compute_time_max, s.compute_time);
+  ++m_.ticks;
+  m_.simulated_time = s.t;
+}
+
+Metrics MetricsAccumulator::Result() const {
+  Metrics r = m_;
+  if (n_err_ > 0) {
+    r.rms_position_error = std::sqrt(sum_pos2_ / static_cast<double>(n_err_));
+    r.rms_orientation_error = std::sqrt(sum_rot2_ / static_cast<double>(n_err_));
+  }
+  if (m_.ticks > 0) r.compute_time_mean = sum_compute_ / static_cast<double>(m_.ticks);
+  if (seen_step_) {
+    r.overshoot = std::max(0.0, step_peak_ - 1.0);
+    // Settled if the response stayed in the band over the last part of the run.
+    r.settling_time = (last_outside_ < m_.simulated_time) ? std::max(0.0, last_outside_ - step_.t_step)
+                                                          : Metrics::kNaN;
+    if (!std::isnan(t10_) && !std::isnan(t90_)) r.rise_time = t90_ - t10_;
+  }
+  return r;
+}
+
+std::vector<Check> EvaluateThresholds(const ThresholdConfig& th, const Metrics& m) {
+  std::vector<Check> out;
+  auto upper = [&](const char* name, const std::optional<double>& lim, double v) {
+    if (lim) out.push_back({name, "<=", v, *lim, !std::isnan(v) && v <= *lim});
+  };
+  auto lower = [&](const char* name, const std::optional<double>& lim, double v) {
+    if (lim) out.push_back({name, ">=", v, *lim, !std::isnan(v) && v >= *lim});
+  };
+  upper("max_position_error", th.max_position_error, m.max_position_error);
+  upper("rms_position_error", th.rms_position_error, m.rms_position_error);
+  upper("max_orientation_error", th.max_orientation_error, m.max_orientation_error);
+  upper("overshoot", th.max_overshoot, m.overshoot);
+  lower("overshoot", th.min_overshoot, m.overshoot);
+  upper("settling_time", th.max_settling_time, m.settling_time);
+  lower("min_tank_energy", th.min_tank_energy, m.min_tank_energy);
+  lower("passivity_margin", th.min_passivity_margin, m.passivity_margin);
+  upper("max_motor_torque", th.max_motor_torque, m.max_motor_torque);
+  upper("max_torque_jump", th.max_torque_jump, m.max_torque_jump);
+  upper("base_attitude_drift", th.max_base_attitude_drift, m.base_attitude_drift);
+  lower("base_attitude_drift", th.min_base_attitude_drift, m.base_attitude_drift);
+  upper("max_contact_force", th.max_contact_force, m.max_contact_force);
+  lower("max_contact_force", th.min_contact_force, m.max_contact_force);
+  return out;
+}
+
+}  // namespace orbitank

@@ -1,0 +1,631 @@
+#include "orbitank/scenario/runner.hpp"
+
+#include <Eigen/Cholesky>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <sstream>
+
+#include "orbitank/common/error.hpp"
+#include "orbitank/control/control_cascade.hpp"
+#include "orbitank/dynamics/algorithms.hpp"
+#include "orbitank/log/csv_recorder.hpp"
+#include "orbitank/plant/plant.hpp"
+#include "orbitank/robot/robot_loader.hpp"
+#include "orbitank/scenario/scenario_yaml.hpp"
+#include "orbitank/scenario/trajectory.hpp"
+
+namespace orbitank {
+
+namespace fs = std::filesystem;
+
+const char* ToString(RunStatus status) {
+  switch (status) {
+    case RunStatus::kCompleted: return "completed";
+    case RunStatus::kInterrupted: return "interrupted";
+    case RunStatus::kDiverged: return "diverged";
+  }
+  return "?";
+}
+
+bool RunResult::all_checks_pass() const {
+  for (const auto& c : checks)
+    if (!c.pass) return false;
+  return true;
+}
+
+namespace {
+
+std::string Key(const Scenario& s, const std::string& key) { return s.source + ": " + key; }
+
+std::string ResolvePath(const Scenario& s, const std::string& file) {
+  fs::path p(file);
+  if (p.is_relative() && !s.base_dir.empty()) p = fs::path(s.base_dir) / p;
+  return p.string();
+}
+
+VectorX PerJoint(const Scenario& s, const std::string& key, const std::vector<double>& v, int n) {
+  ORBITANK_THROW_UNLESS(static_cast<int>(v.size()) == n, Key(s, key), ": ", v.size(),
+                        " values given, the robot has ", n, " joints");
+  return Eigen::Map<const VectorX>(v.data(), n);
+}
+
+/// Optional per-joint list: empty stays empty.
+VectorX PerJointOptional(const Scenario& s, const std::string& key, const std::vector<double>& v,
+                         int n) {
+  if (v.empty()) return VectorX();
+  return PerJoint(s, key, v, n);
+}
+
+/// Random per-link / per-joint factors in [1-r, 1+r] applied to the plant's copy of the robot.
+void ApplyRandomPerturbation(const Scenario& s, Robot* robot) {
+  const double r = s.perturbation.random_range;
+  if (r <= 0.0) return;
+  std::mt19937_64 rng(s.seed);
+  std::uniform_real_distribution<double> f(1.0 - r, 1.0 + r);
+  for (int i = 1; i < robot->model.nbodies; ++i) {
+    const double k = f(rng);
+    robot->model.inertia[static_cast<std::size_t>(i)].mass *= k;
+    robot->model.inertia[static_cast<std::size_t>(i)].inertia_com *= k;
+  }
+  for (auto& d : robot->drives) {
+    d.stiffness *= f(rng);
+    d.motor_inertia *= f(rng);
+    const double k = f(rng);
+    d.friction.coulomb *= k;
+    d.friction.stiction *= k;
+    d.friction.viscous *= k;
+  }
+}
+
+PlantOptions MakePlantOptions(const Scenario& s, const Robot& robot, const Isometry3& X_tcp0) {
+  PlantOptions o;
+  const auto& pc = s.plant;
+  o.control_rate = s.controller.rate_hz;
+  o.substeps = static_cast<int>(std::lround(pc.rate_hz / s.controller.rate_hz));
+  o.friction = pc.friction;
+  o.friction_model = pc.friction_model;
+  o.joint_damping = pc.joint_damping;
+  o.torque_saturation = pc.torque_saturation;
+  o.torque_rate_limit = pc.torque_rate_limit;
+  o.base_attitude_control.enabled = pc.base_attitude_control;
+  o.base_attitude_control.kp = pc.base_attitude_kp;
+  o.base_attitude_control.kd = pc.base_attitude_kd;
+  o.base_attitude_control.max_torque = Vector3::Constant(pc.base_attitude_max_torque);
+  o.max_speed = pc.max_speed;
+  o.max_deflection = pc.max_deflection;
+
+  const std::string tcp = robot.model.frames[static_cast<std::size_t>(robot.model.tcp_frame)].name;
+  for (const auto& c : s.contacts) {
+    const Vector3 n = c.normal.normalized();
+    const Vector3 surface = X_tcp0.translation() + c.offset;
+    if (c.kind == ContactKind::kWall) {
+      WallContact w;
+      w.frame = tcp;
+      w.point_W = surface;
+      w.normal_W = n;
+      w.stiffness = c.stiffness;
+      w.damping = c.damping;
+      w.friction = c.friction;
+      o.walls.push_back(w);
+    } else {
+      TargetBody& t = o.target;
+      t.enabled = true;
+      t.frame = tcp;
+      t.mass = c.target_mass;
+      t.inertia = Matrix3::Identity() * c.target_inertia;
+      t.position_W = surface - n * c.target_radius;
+      t.radius = c.target_radius;
+      t.stiffness = c.stiffness;
+      t.damping = c.damping;
+      t.friction = c.friction;
+    }
+  }
+  for (const auto& w : s.wrenches) {
+    ExternalWrenchScript e;
+    e.frame = w.frame.empty() ? tcp : w.frame;
+    e.kind = w.profile;
+    e.start = w.start;
+    e.duration = w.duration;
+    e.wrench = w.wrench;
+    o.wrenches.push_back(e);
+  }
+  const auto& n = s.sensors;
+  o.sensors.seed = s.seed;
+  o.sensors.delay_ticks = n.delay_ticks;
+  o.sensors.theta = {n.theta_noise, n.encoder_resolution};
+  o.sensors.dtheta = {n.dtheta_noise, 0.0};
+  o.sensors.tau = {n.tau_noise, n.torque_resolution};
+  o.sensors.dtau = {n.dtau_noise, 0.0};
+  o.sensors.base_position = {n.base_position_noise, 0.0};
+  o.sensors.base_attitude = {n.base_attitude_noise, 0.0};
+  o.sensors.base_linear_velocity = {n.base_velocity_noise, 0.0};
+  o.sensors.base_angular_velocity = {n.base_velocity_noise, 0.0};
+  o.sensors.wrist_ft = n.ft_sensor;
+  o.perturbation.link_mass_scale = s.perturbation.link_mass_scale;
+  o.perturbation.stiffness_scale = s.perturbation.stiffness_scale;
+  o.perturbation.motor_inertia_scale = s.perturbation.motor_inertia_scale;
+  o.perturbation.friction_scale = s.perturbation.friction_scale;
+  return o;
+}
+
+CascadeParams MakeCascadeParams(const Scenario& s, int n) {
+  const auto& c = s.controller;
+  CascadeParams p;
+  p.torque.k_T = PerJoint(s, "controller.k_t", c.k_t, n);
+  p.torque.k_S = PerJoint(s, "controller.k_s", c.k_s, n);
+  p.torque.dtau_filter_cutoff_hz = c.dtau_filter_hz;
+  p.friction.enabled = c.friction_observer;
+  p.friction.kind = c.observer_kind;
+  p.friction.omega_o = 2.0 * M_PI * c.observer_frequency_hz;
+  p.friction.zeta_o = c.observer_damping_ratio;
+  p.position.k_D = PerJoint(s, "controller.k_d", c.k_d, n);
+  p.position.omega_p = 2.0 * M_PI * c.position_bandwidth_hz;
+  p.position.zeta_p = c.position_damping_ratio;
+  p.position.omega_i = c.integrator_corner;
+  p.position.K_P = PerJointOptional(s, "controller.k_p", c.k_p, n);
+  p.position.K_I = PerJointOptional(s, "controller.k_i", c.k_i, n);
+  p.position.D_P = PerJointOptional(s, "controller.d_p", c.d_p, n);
+  p.ik.damping = c.ik_damping;
+  p.ik.task_gain = c.ik_gain;
+  p.ik.posture_gain = c.ik_posture_gain;
+  auto& imp = p.impedance;
+  imp.law = c.law;
+  imp.gains.mode = c.stiffness_mode;
+  imp.gains.stiffness = c.stiffness;
+  imp.gains.damping_ratio = c.damping_ratio;
+  imp.gains.k_const_scale = c.k_const_scale;
+  imp.nullspace.stiffness = c.nullspace_stiffness;
+  imp.nullspace.damping = c.nullspace_damping;
+  imp.tank.enabled = c.tank.enabled;
+  imp.tank.initial_energy = c.tank.initial_energy;
+  imp.tank.max_energy = c.tank.max_energy;
+  imp.tank.min_energy = c.tank.epsilon;
+  imp.tank.band = c.tank.band;
+  imp.tank.delta = c.tank.delta;
+  imp.lambda_inv_floor = c.lambda_inv_floor;
+  imp.max_force = c.max_force;
+  imp.max_moment = c.max_moment;
+  imp.acceleration_feedforward = c.acceleration_feedforward;
+  p.model_update_period = c.model_divider;
+  p.initial_mode = c.mode;
+  p.link_estimate = c.link_estimate;
+  p.mode_blend_time = c.mode_blend_time;
+  p.hold_damping = c.hold_damping;
+  return p;
+}
+
+/// Largest |qdot_i| / limit_i along the trajectory, by damped differential IK on the nominal
+/// model with the base held at its start pose (planning-time check, not the controller).
+double JointSpeedRatio(const Robot& robot, const VectorX& q_full0, const VectorX& limit,
+                       const Trajectory& traj) {
+  const Model& model = robot.model;
+  Data data(model);
+  const int n = model.njoints, off = model.joint_v_offset(), qoff = model.joint_q_offset();
+  VectorX q = q_full0;
+  Matrix6X J(6, model.nv);
+  PoseReference ref;
+  double worst = 0.0;
+  auto solve = [&](const Vector6& x) {
+    const Matrix6X Ja = J.middleCols(off, n);
+    Matrix6 A = Ja * Ja.transpose();
+    A.diagonal().array() += 1e-6;
+    return VectorX(Ja.transpose() * A.ldlt().solve(x));
+  };
+  for (const auto& seg : traj.segments()) {
+    if (seg.duration <= 0.0) continue;
+    constexpr int kSamples = 80;
+    for (int k = 0; k <= kSamples; ++k) {
+      traj.Evaluate(seg.t0 + seg.duration * k / kSamples, &ref);
+      for (int it = 0; it < 3; ++it) {  // Newton steps onto the path
+        ForwardKinematics(model, data, q);
+        FrameJacobian(model, data, model.tcp_frame, ReferenceFrame::kWorld, J);
+        const Isometry3& X = data.X_WF[static_cast<std::size_t>(model.tcp_frame)];
+        Vector6 e;
+        e.head<3>() = ref.p - X.translation();
+        const Eigen::AngleAxisd aa(ref.q * Quaternion(X.rotation()).conjugate());
+        e.tail<3>() = aa.axis() * aa.angle();
+        if (e.norm() < 1e-9) break;
+        q.segment(qoff, n) += solve(e);
+      }
+      ForwardKinematics(model, data, q);
+      FrameJacobian(model, data, model.tcp_frame, ReferenceFrame::kWorld, J);
+      const VectorX dq = solve(ref.v);
+      for (int i = 0; i < n; ++i) worst = std::max(worst, std::abs(dq[i]) / limit[i]);
+    }
+  }
+  return worst;
+}
+
+Vector3 RotationVector(const Quaternion& q) {
+  Eigen::AngleAxisd aa(q.normalized());
+  double a = aa.angle();
+  Vector3 axis = aa.axis();
+  if (a > M_PI) {
+    a -= 2.0 * M_PI;
+  }
+  return axis * a;
+}
+
+std::string Json(double v) {
+  if (!std::isfinite(v)) return "null";
+  char buf[40];
+  std::snprintf(buf, sizeof(buf), "%.9g", v);
+  return buf;
+}
+
+std::string JsonString(const std::string& s) {
+  std::string o = "\"";
+  for (char c : s) {
+    switch (c) {
+      case '"': o += "\\\""; break;
+      case '\\': o += "\\\\"; break;
+      case '\n': o += "\\n"; break;
+      case '\t': o += "\\t"; break;
+      default:
+        if (static_cast<unsigned char>(c) < 0x20) {
+          char b[8];
+          std::snprintf(b, sizeof(b), "\\u%04x", c);
+          o += b;
+        } else {
+          o += c;
+        }
+    }
+  }
+  return o + "\"";
+}
+
+void WriteText(const std::string& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  ORBITANK_THROW_UNLESS(static_cast<bool>(out), path, ": cannot write");
+  out << text;
+}
+
+}  // namespace
+
+Robot BuildRobot(const Scenario& s) {
+  Robot robot;
+  const auto& m = s.model;
+  if (!m.urdf.empty()) {
+    robot = LoadRobot(ResolvePath(s, m.urdf), ResolvePath(s, m.yaml));
+    if (m.base == BaseType::kFixed) robot = ToFixedBase(std::move(robot), StandardGravity());
+  } else {
+    ORBITANK_THROW_UNLESS(m.builtin == "caesar_like", Key(s, "model.builtin"), ": unknown model '",
+                          m.builtin, "'");
+    robot = LoadBuiltinRobot(m.base);
+  }
+  ORBITANK_THROW_UNLESS(robot.model.tcp_frame >= 0, Key(s, "model"), ": the robot has no TCP frame");
+  if (!m.q_init.empty()) {
+    ORBITANK_THROW_UNLESS(static_cast<int>(m.q_init.size()) == robot.model.njoints,
+                          Key(s, "model.q_init"), ": ", m.q_init.size(), " values given, the robot has ",
+                          robot.model.njoints, " joints");
+    for (int i = 0; i < robot.model.njoints; ++i) {
+      const double qi = m.q_init[static_cast<std::size_t>(i)];
+      ORBITANK_THROW_UNLESS(qi >= robot.model.q_lower[i] && qi <= robot.model.q_upper[i],
+                            Key(s, "model.q_init"), ": joint ", i + 1, " = ", qi,
+                            " rad is outside its limits [", robot.model.q_lower[i], ", ",
+                            robot.model.q_upper[i], "]");
+    }
+    robot.q_home = Eigen::Map<const VectorX>(m.q_init.data(), robot.model.njoints);
+  }
+  return robot;
+}
+
+RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
+  using Clock = std::chrono::steady_clock;
+  const auto wall0 = Clock::now();
+  RunResult result;
+  result.scenario = scenario;
+  const Scenario& s = result.scenario;
+
+  // --- setup (may throw ConfigError) -----------------------------------------------------------
+  const Robot robot = BuildRobot(s);
+  const Model& model = robot.model;
+  const int n = model.njoints;
+  const int tcp = model.tcp_frame;
+  result.njoints = n;
+
+  // Start pose of the TCP on the nominal model at rest.
+  VectorX q_full0 = model.Neutral();
+  q_full0.segment(model.joint_q_offset(), n) = robot.q_home;
+  Data data0(model);
+  ForwardKinematics(model, data0, q_full0);
+  const Isometry3 X_tcp0 = data0.X_WF[static_cast<std::size_t>(tcp)];
+
+  Robot plant_robot = robot;
+  ApplyRandomPerturbation(s, &plant_robot);
+  Plant plant(plant_robot, MakePlantOptions(s, robot, X_tcp0));
+  plant.Reset(plant.RestState(robot.q_home));
+
+  ControlCascade cascade(robot, MakeCascadeParams(s, n));
+
+  const VectorX limit = robot.SoftVelocityLimit() * s.trajectory.joint_velocity_scale;
+  const Trajectory traj = Trajectory::Build(
+      s.trajectory, X_tcp0,
+      [&](const Trajectory& t) { return JointSpeedRatio(robot, q_full0, limit, t); });
+  result.trajectory_stretch = traj.stretch();
+  result.trajectory_end = traj.end_time();
+
+  StepInfo step;
+  if (traj.is_step()) {
+    step.active = true;
+    step.t_step = traj.segments().front().t0;
+    step.p_from = traj.segments().front().p0;
+    step.p_to = traj.segments().front().p1;
+  }
+  MetricsAccumulator metrics(s.metrics, step);
+
+  // --- outputs -------------------------------------------------------------------------------
+  CsvRecorder csv;
+  const std::vector<std::string> xyz = {"x", "y", "z"}, xyzw = {"x", "y", "z", "w"},
+                                 w6 = {"fx", "fy", "fz", "tx", "ty", "tz"},
+                                 e6 = {"x", "y", "z", "rx", "ry", "rz"};
+  const int c_t = csv.AddColumn("t");
+  const int c_pd = csv.AddColumns("p_des", xyz), c_qd = csv.AddColumns("quat_des", xyzw);
+  const int c_pdr = csv.AddColumns("p_des_rel", xyz), c_pr = csv.AddColumns("p_rel", xyz);
+  const int c_p = csv.AddColumns("p", xyz), c_q = csv.AddColumns("quat", xyzw);
+  const int c_ep = csv.AddColumns("e_p", xyz), c_er = csv.AddColumns("e_rot", xyz);
+  const int c_epn = csv.AddColumn("e_p_norm"), c_ern = csv.AddColumn("e_rot_angle");
+  const int c_ce = csv.AddColumns("ctrl_e", e6), c_ced = csv.AddColumns("ctrl_edot", e6);
+  const int c_qj = csv.AddColumns("q", n), c_dq = csv.AddColumns("dq", n);
+  const int c_th = csv.AddColumns("theta", n), c_dth = csv.AddColumns("dtheta", n);
+  const int c_tau = csv.AddColumns("tau", n), c_u = csv.AddColumns("u", n);
+  const int c_taud = csv.AddColumns("tau_d", n), c_tfh = csv.AddColumns("tau_f_hat", n);
+  const int c_tf = csv.AddColumns("tau_f", n);
+  const int c_T = csv.AddColumn("tank_T"), c_Tin = csv.AddColumn("tank_inflow"),
+            c_Tout = csv.AddColumn("tank_outflow"), c_gam = csv.AddColumn("tank_gamma"),
+            c_sig = csv.AddColumn("tank_sigma"), c_Ein = csv.AddColumn("tank_E_in"),
+            c_Eout = csv.AddColumn("tank_E_out");
+  const int c_F = csv.AddColumns("F_ext", w6), c_Fc = csv.AddColumns("F_c", w6);
+  const int c_bp = csv.AddColumns("base_p", xyz), c_bq = csv.AddColumns("base_quat", xyzw);
+  const int c_br = csv.AddColumns("base_rot", xyz), c_bra = csv.AddColumn("base_rot_angle");
+  const int c_V1k = csv.AddColumn("V1_kinetic"), c_V1p = csv.AddColumn("V1_potential"),
+            c_V = csv.AddColumn("storage"), c_W = csv.AddColumn("port_work"),
+            c_pm = csv.AddColumn("passivity_margin");
+  const int c_Kmin = csv.AddColumn("Kc_eig_min"), c_Kmax = csv.AddColumn("Kc_eig_max"),
+            c_KmK = csv.AddColumn("Kc_minus_Kconst_min_eig");
+  const int c_Etot = csv.AddColumn("E_plant"), c_Eact = csv.AddColumn("E_actuator_work"),
+            c_Efr = csv.AddColumn("E_friction"), c_Eext = csv.AddColumn("E_external_work"),
+            c_Eres = csv.AddColumn("E_balance_residual");
+  const int c_st = csv.AddColumn("control_status"), c_ct = csv.AddColumn("compute_us");
+
+  if (!options.out_dir.empty()) {
+    std::error_code ec;
+    fs::create_directories(options.out_dir, ec);
+    ORBITANK_THROW_UNLESS(!ec, options.out_dir, ": cannot create the output folder: ", ec.message());
+    result.out_dir = options.out_dir;
+    result.csv_path = (fs::path(options.out_dir) / "timeseries.csv").string();
+    result.summary_path = (fs::path(options.out_dir) / "summary.json").string();
+    result.scenario_path = (fs::path(options.out_dir) / "scenario.yaml").string();
+    WriteText(result.scenario_path, ScenarioToYaml(s));
+    csv.Open(result.csv_path);
+  }
+
+  // --- loop (no exceptions from here on) ----------------------------------------------------------
+  const double dt = plant.control_dt();
+  const long ticks = std::lround(s.duration / dt);
+  const long log_every = std::max(1L, std::lround(s.controller.rate_hz / s.output.log_rate_hz));
+  const long progress_every = std::max(1L, std::lround(0.25 / dt));
+  const bool impedance = s.controller.mode == ControlMode::kImpedance;
+  const bool tank = s.controller.tank.enabled;
+
+  Measurement meas;
+  meas.Resize(n);
+  Command cmd;
+  cmd.Resize(n);
+  plant.Sense(&meas);
+  cascade.Activate(meas);
+  PoseReference ref;
+  CartesianReference cref;
+  MetricSample sample;
+  const Quaternion q_base0(plant.data().X_WB[0].rotation());
+  double t_prev = -1.0;
+
+  result.status = RunStatus::kCompleted;
+  for (long k = 0; k <= ticks; ++k) {
+    const double t = plant.time();
+    traj.Evaluate(t, &ref);
+    cref.X_WD.linear() = ref.q.toRotationMatrix();
+    cref.X_WD.translation() = ref.p;
+    cref.V_D = ref.v;
+    cref.A_D = ref.a;
+    cascade.SetCartesianReference(cref);
+
+    plant.Sense(&meas);
+    const auto c0 = Clock::now();
+    const std::uint32_t cstat = cascade.Update(meas, dt, &cmd);
+    const double compute = std::chrono::duration<double>(Clock::now() - c0).count();
+    const CascadeDiagnostics& d = cascade.diagnostics();
+
+    // Ground truth at time t.
+    const Data& pd = plant.data();
+    const Isometry3& X = pd.X_WF[static_cast<std::size_t>(tcp)];
+    const Isometry3& X_B = pd.X_WB[0];
+    const Vector6 F_ext = plant.ExternalWrenchOnTcp();
+    sample.t = t;
+    sample.p_des = ref.p;
+    sample.q_des = ref.q;
+    sample.p = X.translation();
+    sample.q = Quaternion(X.rotation());
+    sample.u = &cmd.u;
+    sample.tau = &plant.joint_torque();
+    sample.has_tank = impedance && tank;
+    sample.tank_energy = d.tank_energy;
+    double storage = 0.0, port = 0.0;
+    if (impedance) {
+      // (38) with the tank; (31) with the actual K_c(q) without it.
+      storage = tank ? d.V1 : d.V1_kinetic + 0.5 * d.e_x.dot(d.K_c * d.e_x);
+      port = d.e_dot.dot(F_ext);
+    }
+    sample.storage = storage;
+    sample.port_power = port;
+    sample.F_ext = F_ext;
+    sample.q_base = Quaternion(X_B.rotation());
+    sample.p_base = X_B.translation();
+    sample.compute_time = compute;
+    sample.reference_jump = false;
+    for (const auto& seg : traj.segments())
+      if (seg.duration <= 0.0 && t_prev < seg.t0 && seg.t0 <= t) sample.reference_jump = true;
+    t_prev = t;
+    metrics.Add(sample);
+
+    const double ep = (sample.p - sample.p_des).norm();
+    if (!std::isfinite(ep) || ep > 2.0 || !cmd.u.allFinite()) {
+      result.status = RunStatus::kDiverged;
+      result.message = "TCP error " + std::to_string(ep) + " m at t = " + std::to_string(t) +
+                       " s (runaway or non-finite)";
+    }
+
+    if (csv.is_open() && (k % log_every == 0 || result.status != RunStatus::kCompleted)) {
+      const auto& st = plant.state();
+      csv.Set(c_t, t);
+      csv.Set(c_pd, ref.p);
+      csv.Set(c_qd, ref.q.coeffs());
+      csv.Set(c_p, sample.p);
+      csv.Set(c_pdr, ref.p - X_tcp0.translation());
+      csv.Set(c_pr, sample.p - X_tcp0.translation());
+      csv.Set(c_q, sample.q.coeffs());
+      csv.Set(c_ep, sample.p - sample.p_des);
+      csv.Set(c_er, RotationVector(sample.q * ref.q.conjugate()));
+      csv.Set(c_epn, ep);
+      csv.Set(c_ern, RotationAngle(ref.q, sample.q));
+      csv.Set(c_ce, d.e_x);
+      csv.Set(c_ced, d.e_dot);
+      csv.Set(c_qj, st.q.segment(model.joint_q_offset(), n));
+      csv.Set(c_dq, st.v.segment(model.joint_v_offset(), n));
+      csv.Set(c_th, st.theta);
+      csv.Set(c_dth, st.dtheta);
+      csv.Set(c_tau, plant.joint_torque());
+      csv.Set(c_u, cmd.u);
+      if (d.tau_d.size() == n) csv.Set(c_taud, d.tau_d);
+      if (d.tau_f_hat.size() == n) csv.Set(c_tfh, d.tau_f_hat);
+      csv.Set(c_tf, plant.friction_torque());
+      csv.Set(c_T, d.tank_energy);
+      csv.Set(c_Tin, d.tank_inflow);
+      csv.Set(c_Tout, d.tank_outflow);
+      csv.Set(c_gam, d.gamma);
+      csv.Set(c_sig, d.sigma);
+      csv.Set(c_Ein, d.tank_energy_in);
+      csv.Set(c_Eout, d.tank_energy_out);
+      csv.Set(c_F, F_ext);
+      csv.Set(c_Fc, d.F_c);
+      csv.Set(c_bp, X_B.translation());
+      csv.Set(c_bq, sample.q_base.coeffs());
+      const Vector3 br = RotationVector(sample.q_base * q_base0.conjugate());
+      csv.Set(c_br, br);
+      csv.Set(c_bra, br.norm());
+      csv.Set(c_V1k, d.V1_kinetic);
+      csv.Set(c_V1p, d.V1_potential);
+      csv.Set(c_V, storage);
+      csv.Set(c_W, metrics.port_work());
+      csv.Set(c_pm, impedance ? metrics.current_margin() : 0.0);
+      csv.Set(c_Kmin, d.K_c_eig[0]);
+      csv.Set(c_Kmax, d.K_c_eig[5]);
+      csv.Set(c_KmK, cascade.impedance_controller().state().kc_minus_kconst_min_eig);
+      const EnergyLedger& E = plant.energy();
+      csv.Set(c_Etot, E.Total());
+      csv.Set(c_Eact, E.actuator_work);
+      csv.Set(c_Efr, E.friction_dissipation);
+      csv.Set(c_Eext, E.external_work);
+      csv.Set(c_Eres, E.Residual());
+      csv.Set(c_st, static_cast<double>(cstat));
+      csv.Set(c_ct, compute * 1e6);
+      csv.WriteRow();
+    }
+    if (result.status != RunStatus::kCompleted) break;
+    if (options.progress && k % progress_every == 0)
+      options.progress({t, s.duration, std::chrono::duration<double>(Clock::now() - wall0).count()});
+    if (options.interrupt != nullptr && options.interrupt->load(std::memory_order_relaxed)) {
+      result.status = RunStatus::kInterrupted;
+      result.message = "interrupted at t = " + std::to_string(t) + " s";
+      break;
+    }
+    if (k == ticks) break;  // the last sample is logged, no step beyond the duration
+    const PlantStatus ps = plant.Step(cmd);
+    if (ps != PlantStatus::kOk) {
+      result.status = RunStatus::kDiverged;
+      result.message = std::string("plant: ") + ToString(ps) + ": " + std::string(plant.last_error()) +
+                       " (t = " + std::to_string(plant.time()) + " s)";
+      break;
+    }
+  }
+  csv.Close();
+  result.csv_rows = csv.rows();
+  result.metrics = metrics.Result();
+  if (!impedance) {
+    result.metrics.passivity_margin = Metrics::kNaN;
+    result.metrics.min_tank_energy = Metrics::kNaN;
+    result.metrics.final_tank_energy = Metrics::kNaN;
+  }
+  result.checks = EvaluateThresholds(s.thresholds, result.metrics);
+  result.wall_time = std::chrono::duration<double>(Clock::now() - wall0).count();
+  if (!result.summary_path.empty()) {
+    try {
+      WriteText(result.summary_path, SummaryJson(result));
+    } catch (const ConfigError& e) {
+      if (result.message.empty()) result.message = e.what();
+    }
+  }
+  return result;
+}
+
+std::string SummaryJson(const RunResult& r) {
+  const Metrics& m = r.metrics;
+  std::ostringstream o;
+  o << "{\n";
+  o << "  \"scenario\": " << JsonString(r.scenario.name) << ",\n";
+  o << "  \"variant\": " << JsonString(r.scenario.variant) << ",\n";
+  o << "  \"description\": " << JsonString(r.scenario.description) << ",\n";
+  o << "  \"figure\": " << JsonString(r.scenario.figure) << ",\n";
+  o << "  \"status\": " << JsonString(ToString(r.status)) << ",\n";
+  o << "  \"truncated\": " << (r.status == RunStatus::kCompleted ? "false" : "true") << ",\n";
+  o << "  \"message\": " << JsonString(r.message) << ",\n";
+  o << "  \"passed\": " << (r.passed() ? "true" : "false") << ",\n";
+  o << "  \"duration\": " << Json(r.scenario.duration) << ",\n";
+  o << "  \"wall_time\": " << Json(r.wall_time) << ",\n";
+  o << "  \"trajectory_stretch\": " << Json(r.trajectory_stretch) << ",\n";
+  o << "  \"csv_rows\": " << r.csv_rows << ",\n";
+  o << "  \"metrics\": {\n";
+  const std::pair<const char*, double> rows[] = {
+      {"simulated_time", m.simulated_time},
+      {"max_position_error", m.max_position_error},
+      {"rms_position_error", m.rms_position_error},
+      {"final_position_error", m.final_position_error},
+      {"max_orientation_error", m.max_orientation_error},
+      {"rms_orientation_error", m.rms_orientation_error},
+      {"overshoot", m.overshoot},
+      {"settling_time", m.settling_time},
+      {"rise_time", m.rise_time},
+      {"min_tank_energy", m.min_tank_energy},
+      {"final_tank_energy", m.final_tank_energy},
+      {"passivity_margin", m.passivity_margin},
+      {"max_motor_torque", m.max_motor_torque},
+      {"max_link_torque", m.max_link_torque},
+      {"max_torque_jump", m.max_torque_jump},
+      {"base_attitude_drift", m.base_attitude_drift},
+      {"base_position_drift", m.base_position_drift},
+      {"max_contact_force", m.max_contact_force},
+      {"compute_time_mean", m.compute_time_mean},
+      {"compute_time_max", m.compute_time_max},
+  };
+  for (std::size_t i = 0; i < std::size(rows); ++i)
+    o << "    " << JsonString(rows[i].first) << ": " << Json(rows[i].second)
+      << (i + 1 < std::size(rows) ? ",\n" : "\n");
+  o << "  },\n  \"checks\": [";
+  for (std::size_t i = 0; i < r.checks.size(); ++i) {
+    const auto& c = r.checks[i];
+    o << (i ? ",\n" : "\n") << "    {\"metric\": " << JsonString(c.metric) << ", \"op\": "
+      << JsonString(c.op) << ", \"value\": " << Json(c.value) << ", \"limit\": " << Json(c.limit)
+      << ", \"pass\": " << (c.pass ? "true" : "false") << "}";
+  }
+  o << (r.checks.empty() ? "],\n" : "\n  ],\n");
+  o << "  \"files\": {\"csv\": " << JsonString(fs::path(r.csv_path).filename().string())
+    << ", \"scenario\": " << JsonString(fs::path(r.scenario_path).filename().string()) << "}\n";
+  o << "}\n";
+  return o.str();
+}
+
+}  // namespace orbitank
