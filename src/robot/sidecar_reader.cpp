@@ -29,8 +29,13 @@ class Reader {
   void CheckKeys(const YAML::Node& map, const std::string& path,
                  std::initializer_list<const char*> allowed) const {
     ExpectMap(map, path);
+    std::set<std::string> seen;
     for (const auto& kv : map) {
+      ORBITANK_THROW_UNLESS(kv.first.IsScalar(), At(kv.first), ": '", path,
+                            "' has a key that is not a plain name");
       const std::string key = kv.first.as<std::string>();
+      ORBITANK_THROW_UNLESS(seen.insert(key).second, At(kv.first), ": key '", key,
+                            "' appears twice in '", path, "'");
       bool ok = false;
       std::string list;
       for (const char* a : allowed) {

@@ -309,6 +309,11 @@ TEST(RobotFiles, UnknownKeys) {
                   {"unknown key 'offset'", "'tcp'"});
 }
 
+TEST(RobotFiles, DuplicateKeys) {
+  ExpectYamlError(Replace(kYaml, "  gear_ratio: 100", "  gear_ratio: 100\n  gear_ratio: 50"),
+                  {":11", "key 'gear_ratio' appears twice", "'joints'"});
+}
+
 TEST(RobotFiles, WrongVectorSizes) {
   ExpectYamlError(Replace(kYaml, "stiffness: [1.0e4, 5.0e3]", "stiffness: [1.0e4, 5.0e3, 1.0]"),
                   {"joints.stiffness", "3 entries", "2 joints", "wrong vector size"});
