@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "orbitank/dynamics/algorithms.hpp"
+#include "orbitank/robot/robot_loader.hpp"
 #include "testing/malloc_counter.hpp"
 #include "testing/random_model.hpp"
 
@@ -29,6 +30,8 @@ double RelErr(const MatrixX& a, const MatrixX& b) {
 
 std::vector<Model> TestModels() {
   std::vector<Model> models;
+  models.push_back(LoadBuiltinRobot(BaseType::kFloating).model);
+  models.push_back(LoadBuiltinRobot(BaseType::kFixed).model);
   models.push_back(MakeIiwaLikeModel(BaseType::kFloating));
   models.push_back(MakeIiwaLikeModel(BaseType::kFixed));
   for (std::uint32_t seed = 1; seed <= 6; ++seed) {
@@ -319,6 +322,7 @@ void Rk4Step(const Model& model, Data& data, VectorX& q, VectorX& v, double dt, 
 
 TEST(DynamicsConsistency, MomentumConservedWithoutTorqueAndGravity) {
   std::vector<Model> models;
+  models.push_back(LoadBuiltinRobot(BaseType::kFloating).model);
   models.push_back(MakeIiwaLikeModel(BaseType::kFloating));
   RandomModelOptions opt;
   opt.gravity = false;
@@ -350,7 +354,7 @@ TEST(DynamicsConsistency, MomentumConservedWithoutTorqueAndGravity) {
 }
 
 TEST(DynamicsConsistency, GeneralizedJacobianPredictsZeroMomentumTcpVelocity) {
-  const Model model = MakeIiwaLikeModel(BaseType::kFloating);
+  const Model model = LoadBuiltinRobot(BaseType::kFloating).model;
   Data data(model);
   std::mt19937 rng(23);
   const int n = model.njoints;
@@ -387,6 +391,7 @@ TEST(DynamicsConsistency, GeneralizedJacobianPredictsZeroMomentumTcpVelocity) {
 
 TEST(DynamicsConsistency, ReducedDynamicsIdentityAndDefinitions) {
   std::vector<Model> models;
+  models.push_back(LoadBuiltinRobot(BaseType::kFloating).model);
   models.push_back(MakeIiwaLikeModel(BaseType::kFloating));
   RandomModelOptions opt;
   opt.njoints = 9;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "orbitank/dynamics/algorithms.hpp"
+#include "orbitank/robot/robot_loader.hpp"
 #include "testing/mujoco_bridge.hpp"
 #include "testing/random_model.hpp"
 
@@ -56,6 +57,21 @@ void CompareWithMujoco(const Model& model, std::uint32_t seed, int trials) {
     const VectorX ddq_mj = mj.ForwardDynamics(tau);
     EXPECT_LT(RelErr(ddq, ddq_mj), kTol) << "forward dynamics, trial " << t;
   }
+}
+
+TEST(MujocoComparison, BuiltinRobotFloatingBase) {
+  const Robot robot = LoadBuiltinRobot(BaseType::kFloating);
+  ASSERT_EQ(robot.model.nv, 13);
+  CompareWithMujoco(robot.model, 91, 20);
+  Model with_gravity = robot.model;
+  with_gravity.gravity = StandardGravity();
+  CompareWithMujoco(with_gravity, 92, 10);
+}
+
+TEST(MujocoComparison, BuiltinRobotFixedBaseWithGravity) {
+  const Robot robot = LoadBuiltinRobot(BaseType::kFixed);
+  ASSERT_EQ(robot.model.nv, 7);
+  CompareWithMujoco(robot.model, 93, 20);
 }
 
 TEST(MujocoComparison, IiwaLikeFloatingBase) {
