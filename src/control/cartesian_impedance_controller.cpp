@@ -125,6 +125,7 @@ bool CartesianImpedanceController::Activate() {
   if (!gains_.Activate(Lambda_)) return false;
   UpdateModel();  // gains with the fixed R / K_c_const
   tank_.Reset();
+  have_prev_ = false;
   nullspace_.Reset(q_.tail(n_));
   state_.F_c.setZero();
   return true;
@@ -148,6 +149,22 @@ std::uint32_t CartesianImpedanceController::Compute(const CartesianReference& re
   Vector6 F_ff = Vector6::Zero();
   if (params_.acceleration_feedforward) F_ff.noalias() = Lambda_ * ref.A_D;  // Lambda x_dd_d
 
+  // Tank bookkeeping of the last tick: the work of the forces held over it, evaluated with the
+  // measured displacement (exact for a zero-order hold), incl. the sampled-spring leak of the
+  // K_c_const spring (section 5.4: "with the actually applied force").
+  if (have_prev_ && params_.tank.enabled) {
+    Vector6 dX;
+    dX.head<3>() = (s.X_WT.translation() - X_prev_.translation()) -
+                   (ref.X_WD.translation() - Xd_prev_.translation());
+    const Eigen::AngleAxisd aa(Matrix3(s.X_WT.linear() * X_prev_.linear().transpose()));
+    const Eigen::AngleAxisd ad(Matrix3(ref.X_WD.linear() * Xd_prev_.linear().transpose()));
+    dX.tail<3>() = aa.angle() * aa.axis() - ad.angle() * ad.axis();
+    const double U_now = 0.5 * e.dot(K_const * e);
+    s.p_diss = -F_damp_prev_.dot(dX) / dt;
+    s.p_out = ((F_var_prev_ + F_const_prev_).dot(dX) + (U_now - U_prev_)) / dt;
+    tank_.Integrate(s.p_diss, s.p_out, dt);
+  }
+
   const double p_var = s.e_dot.dot(s.F_var);
   const double gamma = tank_.Gamma(p_var, dt);          // valve (1 without tank)
   Vector6 F = F_ff + F_damp + F_spring + gamma * s.F_var;
@@ -162,15 +179,18 @@ std::uint32_t CartesianImpedanceController::Compute(const CartesianReference& re
   scale << sf, sf, sf, sm, sm, sm;
   F = F.cwiseProduct(scale);
   s.F_c = F;
-
-  // Tank bookkeeping with the applied terms.
-  s.p_out = s.e_dot.dot(scale.cwiseProduct(gamma * s.F_var));
-  s.p_diss = -s.e_dot.dot(scale.cwiseProduct(F_damp));
   if (params_.tank.enabled) {
     tank_.set_last_gamma(gamma);
-    tank_.Integrate(s.p_diss, s.p_out, dt);
     if (gamma < 1.0) status |= kControlTankEmpty;
   }
+  // Held until the next tick: the applied parts (the feed-forward Lambda x_dd_d is not counted).
+  F_damp_prev_ = scale.cwiseProduct(F_damp);
+  F_var_prev_ = scale.cwiseProduct(gamma * s.F_var);
+  F_const_prev_ = scale.cwiseProduct(F_spring);
+  U_prev_ = 0.5 * e.dot(K_const * e);
+  X_prev_ = s.X_WT;
+  Xd_prev_ = ref.X_WD;
+  have_prev_ = true;
   s.V1_kinetic = 0.5 * s.e_dot.dot(Lambda_ * s.e_dot);
   s.V1_potential = 0.5 * e.dot(K_const * e);
   s.power_applied = s.e_dot.dot(F);

@@ -71,7 +71,7 @@ struct CartesianImpedanceState {
   Matrix6 Lambda = Matrix6::Identity();     ///< (singularity-robust) task inertia in use
   double lambda_inv_min = 0.0;              ///< smallest eigenvalue of J M^-1 J^T before the clamp
   double kc_minus_kconst_min_eig = 0.0;     ///< min eig(K_c - K_c_const) (bound check)
-  double p_diss = 0.0, p_out = 0.0;         ///< tank flows of this tick [W]
+  double p_diss = 0.0, p_out = 0.0;         ///< tank flows booked this tick (last interval) [W]
   double V1_kinetic = 0.0, V1_potential = 0.0;  ///< 1/2 e_d^T Lambda e_d, 1/2 e_x^T K_c_const e_x
   double power_applied = 0.0;               ///< e_d^T F_c [W]
   bool singular = false;                    ///< the clamp of Lambda^-1 was active
@@ -128,6 +128,11 @@ class CartesianImpedanceController {
   MatrixX M_, M_inv_, N_;
   Eigen::LLT<MatrixX> llt_;
   Matrix6 Lambda_, Lambda_sqrt_;
+  // Tank bookkeeping: forces held over the last tick and the poses at its start.
+  bool have_prev_ = false;
+  Isometry3 X_prev_ = Isometry3::Identity(), Xd_prev_ = Isometry3::Identity();
+  Vector6 F_damp_prev_ = Vector6::Zero(), F_var_prev_ = Vector6::Zero(), F_const_prev_ = Vector6::Zero();
+  double U_prev_ = 0.0;
   // Scratch.
   VectorX q_, v_, tau_n_, tmp_n_;
   Matrix6X scratch_;

@@ -1,0 +1,116 @@
+// Friction observer (model-and-control.md section 3.2): the estimate follows a friction step
+// through its designed filter.
+#include "orbitank/control/friction_observer.hpp"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "orbitank/common/error.hpp"
+
+namespace orbitank {
+namespace {
+
+// Motor B theta_dd = u_c + tau_f_hat - tau - tau_f with a friction step at t0; observer at 4 kHz,
+// plant with fine exact sub-steps (u held). Returns the max deviation of tau_f_hat from the
+// analytic filter response y(t) (relative to the step height) after the step.
+double MaxDeviationFromFilter(FrictionObserverParams::Kind kind, double* final_value) {
+  const double B = 1.0, tf_step = 6.0, t0 = 0.01, T = 2.5e-4;
+  VectorX Bv = VectorX::Constant(1, B), maxv = VectorX::Constant(1, 100.0);
+  FrictionObserverParams p;
+  p.kind = kind;
+  FrictionObserver obs(Bv, maxv, p);
+  double theta = 0.0, dtheta = 0.0;
+  VectorX th(1), dth(1), tau(1), uc(1);
+  th.setZero();
+  dth.setZero();
+  obs.Reset(th, dth);
+  const double w = p.omega_o;
+  double max_dev = 0.0;
+  for (int k = 0; k < 800; ++k) {
+    const double t = k * T;
+    th[0] = theta;
+    dth[0] = dtheta;
+    tau[0] = 50.0 * std::sin(2.0 * t);          // some link torque (measured)
+    uc[0] = 20.0 * std::cos(3.0 * t) + tau[0];  // some control command
+    const double est = obs.Estimate(th, dth)[0];
+    if (t > t0) {
+      const double s = t - t0;
+      // Analytic response of the designed filter to a step arriving at t0. The sampled observer
+      // sees the step with up to one tick of delay, so compare with the response delayed by the
+      // fraction of a tick since t0 is not on the grid: t0 is chosen on the grid here.
+      double y;
+      if (kind == FrictionObserverParams::Kind::kPIType) {
+        y = 1.0 - std::exp(-w * s) * (1.0 - w * s);  // (2 w s + w^2)/(s + w)^2, zeta = 1
+      } else {
+        y = 1.0 - std::exp(-w * s);                  // L/(s + L)
+      }
+      max_dev = std::max(max_dev, std::abs(est / tf_step - y));
+    }
+    const double friction = t >= t0 - 1e-12 ? tf_step : 0.0;
+    const double u = uc[0] + est;
+    const int sub = 20;
+    const double h = T / sub;
+    for (int i = 0; i < sub; ++i) {
+      const double acc = (u - tau[0] - friction) / B;
+      theta += h * dtheta + 0.5 * h * h * acc;
+      dtheta += h * acc;
+    }
+    obs.Propagate(uc, tau, T);
+  }
+  *final_value = obs.estimate()[0];
+  return max_dev;
+}
+
+TEST(FrictionObserver, PiTypeFollowsFrictionStepWithDesignedFilter) {
+  double final_value = 0.0;
+  const double dev = MaxDeviationFromFilter(FrictionObserverParams::Kind::kPIType, &final_value);
+  // One 4 kHz sample of delay against omega_o = 157 rad/s: deviation <= omega_o T ~ 4 %.
+  EXPECT_LT(dev, 0.05);
+  EXPECT_NEAR(final_value, 6.0, 1e-3);
+}
+
+TEST(FrictionObserver, PTypeFollowsFrictionStepWithFirstOrderFilter) {
+  double final_value = 0.0;
+  const double dev = MaxDeviationFromFilter(FrictionObserverParams::Kind::kPType, &final_value);
+  EXPECT_LT(dev, 0.05);
+  EXPECT_NEAR(final_value, 6.0, 1e-3);
+}
+
+TEST(FrictionObserver, PiGainsFromBandwidth) {
+  VectorX B = VectorX::Ones(2), m = VectorX::Ones(2);
+  FrictionObserverParams p;
+  FrictionObserver obs(B, m, p);
+  EXPECT_NEAR(obs.L_v(), 2.0 * p.omega_o, 1e-12);
+  EXPECT_NEAR(obs.L_p(), p.omega_o * p.omega_o, 1e-9);
+}
+
+TEST(FrictionObserver, EstimateIsSaturatedAndZeroWhenDisabled) {
+  VectorX B = VectorX::Ones(1), m = VectorX::Constant(1, 2.0);
+  FrictionObserverParams p;
+  FrictionObserver obs(B, m, p);
+  VectorX th = VectorX::Zero(1), dth = VectorX::Zero(1);
+  obs.Reset(th, dth);
+  dth[0] = -10.0;  // huge mismatch
+  EXPECT_DOUBLE_EQ(obs.Estimate(th, dth)[0], 2.0);
+  p.enabled = false;
+  FrictionObserver off(B, m, p);
+  off.Reset(th, VectorX::Zero(1));
+  EXPECT_DOUBLE_EQ(off.Estimate(th, dth)[0], 0.0);
+}
+
+TEST(FrictionObserver, RejectsBadParameters) {
+  VectorX B = VectorX::Ones(2), m = VectorX::Ones(2);
+  FrictionObserverParams p;
+  p.omega_o = 0.0;
+  EXPECT_THROW(FrictionObserver(B, m, p), ConfigError);
+  p = FrictionObserverParams();
+  p.motor_inertia = VectorX::Constant(2, -1.0);
+  EXPECT_THROW(FrictionObserver(B, m, p), ConfigError);
+  p = FrictionObserverParams();
+  p.max_estimate = VectorX::Ones(3);
+  EXPECT_THROW(FrictionObserver(B, m, p), ConfigError);
+}
+
+}  // namespace
+}  // namespace orbitank
