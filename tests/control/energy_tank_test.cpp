@@ -70,7 +70,7 @@ struct RunResult {
 // held), the mass integrated finely in between. Tank bookkeeping as in
 // CartesianImpedanceController: the work of the held forces over the last tick (exact for a held
 // force), the sampled-spring leak included.
-RunResult RunMass(unsigned seed, bool with_tank, double T0 = 2.0) {
+RunResult RunMass(unsigned seed, bool with_tank, double T0 = 2.0, double delta = 1.0) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> U(-1.0, 1.0);
   const double m = 20.0, K0 = 800.0, D = 2 * 0.7 * std::sqrt(K0 * m), K_const = 0.5 * K0;
@@ -83,6 +83,7 @@ RunResult RunMass(unsigned seed, bool with_tank, double T0 = 2.0) {
   EnergyTankParams tp;
   tp.enabled = with_tank;
   tp.initial_energy = T0;
+  tp.delta = delta;
   EnergyTank tank(tp);
   double e = 0.0, ed = 0.0, work = 0.0;
   const double T = 2.5e-4;
@@ -144,10 +145,10 @@ TEST(EnergyTank, PassiveWithTankOverSeededRandomForceProfiles) {
 }
 
 TEST(EnergyTank, PassiveAndAboveEpsilonWhenTheTankRunsDry) {
-  // A small initial energy (0.15 J): the variable stiffness must switch off smoothly.
+  // A small initial energy (0.15 J) and delta = 0.02: the variable stiffness must switch off smoothly.
   int depleted = 0;
   for (unsigned seed = 1; seed <= 8; ++seed) {
-    const RunResult r = RunMass(seed, true, 0.15);
+    const RunResult r = RunMass(seed, true, 0.15, 0.02);
     EXPECT_GE(r.worst_margin_tank, -1e-6) << "seed " << seed;
     EXPECT_GE(r.min_T, EnergyTankParams().min_energy - 1e-6) << "seed " << seed;
     if (r.min_T < 0.11) ++depleted;
