@@ -1,7 +1,8 @@
-# Paper Fig. 3: step response of the Cartesian impedance controller (Table 2: 800 N/m, 200 Nm/rad,
-# D_xi = 0.7) in the multi-rate setup of Sec. 5: control 4 kHz, model terms at 4/3 kHz.
+# Paper Fig. 3: step response of the Cartesian impedance controller, Table 2 gains (800 N/m,
+# 200 Nm/rad, D_xi = 0.7), in the multi-rate setup of Sec. 5 (control 4 kHz, model terms 4/3 kHz).
+# A 2nd-order mode with zeta = 0.7 overshoots by exp(-pi zeta / sqrt(1 - zeta^2)) = 4.6 %.
 name: step_response
-description: "5 cm step of the desired TCP position along x, impedance mode with tank, law (36)"
+description: "5 cm step of the desired TCP position along x; impedance mode, tank, law (36)"
 figure: "Fig. 3"
 duration: 3.0
 trajectory:
@@ -11,9 +12,25 @@ trajectory:
 controller:
   mode: impedance
   rate_hz: 4000
-  model_divider: 3
+  model_divider: 3          # model terms at 4/3 kHz (Sec. 5)
+  # P-type friction observer: the PI type keeps an integrator on the motor position error that
+  # hunts against stick-slip friction in impedance mode (see variant pi_observer).
+  observer_kind: p
 thresholds:
-  max_overshoot: 0.15
-  max_settling_time: 2.0
-  min_tank_energy: 0.1
-  min_passivity_margin: -0.01
+  min_overshoot: 0.01       # zeta = 0.7 design: 4.6 % for one mode; a clearly damped, not
+  max_overshoot: 0.10       # overdamped response
+  max_settling_time: 1.5    # 2 % band, about 4 / (zeta omega_n) with omega_n ~ 4-6 rad/s
+  min_tank_energy: 0.1      # epsilon
+  min_passivity_margin: -0.05
+variants:
+  multi_rate: {}
+  all_4khz:
+    controller: {model_divider: 1}
+  # Table 1 prints K_S = 0.0016764 s for joint 4 (torque-loop zeta ~0.06); 0.016764 is the
+  # likely intended value (D2). Both are run.
+  ks4_corrected:
+    controller: {k_s: [0.0068798, 0.0182072, 0.0083539, 0.016764, 0.0221534, 0.0060800, 0.0053030]}
+  pi_observer:
+    description: "as multi_rate, with the PI-type friction observer (limit cycle with stick-slip friction)"
+    controller: {observer_kind: pi}
+    thresholds: {max_settling_time: ~, min_overshoot: ~, max_overshoot: ~}

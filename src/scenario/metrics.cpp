@@ -68,7 +68,10 @@ void MetricsAccumulator::Add(const MetricSample& s) {
   if (s.u != nullptr) {
     m_.max_motor_torque = std::max(m_.max_motor_torque, s.u->cwiseAbs().maxCoeff());
     if (u_prev_.size() == s.u->size()) {
-      m_.max_torque_jump = std::max(m_.max_torque_jump, (*s.u - u_prev_).cwiseAbs().maxCoeff());
+      // A jump of the reference itself (a step of x_d) legitimately steps u: not counted.
+      if (s.reference_jump) last_jump_ = s.t;
+      if (s.t - last_jump_ > cfg_.jump_exclusion)
+        m_.max_torque_jump = std::max(m_.max_torque_jump, (*s.u - u_prev_).cwiseAbs().maxCoeff());
       u_prev_ = *s.u;
     }
   }

@@ -767,6 +767,7 @@ void ValidateScenario(const Scenario& s) {
                      "must be in [0, 0.9), got ", pe.random_range);
 
   ORBITANK_CHECK_KEY(s.metrics.error_from >= 0.0, "metrics.error_from", "must be >= 0");
+  ORBITANK_CHECK_KEY(s.metrics.jump_exclusion >= 0.0, "metrics.jump_exclusion", "must be >= 0");
   ORBITANK_CHECK_KEY(s.metrics.settling_band > 0.0 && s.metrics.settling_band < 0.5,
                      "metrics.settling_band", "must be in (0, 0.5), got ", s.metrics.settling_band);
 }

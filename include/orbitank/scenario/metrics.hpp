@@ -56,7 +56,7 @@ struct Metrics {
   double passivity_margin = 0.0;        ///< min_t [int e_dot^T F_ext - (V1(t) - V1(0))] [J]
   double max_motor_torque = 0.0;        ///< max_i,t |u_i| [Nm]
   double max_link_torque = 0.0;         ///< max_i,t |tau_i| [Nm]
-  double max_torque_jump = 0.0;         ///< max_i,k |u_i(k) - u_i(k-1)| [Nm]
+  double max_torque_jump = 0.0;         ///< max_i,k |u_i(k) - u_i(k-1)| [Nm], not within metrics.jump_exclusion after a reference jump
   double base_attitude_drift = 0.0;     ///< max rotation angle of the base from t=0 [rad]
   double base_position_drift = 0.0;     ///< max base displacement [m]
   double max_contact_force = 0.0;       ///< max |F_ext force| [N]
@@ -93,6 +93,7 @@ class MetricsAccumulator {
   bool first_ = true;
   double t_prev_ = 0.0, port_prev_ = 0.0, port_integral_ = 0.0, storage0_ = 0.0;
   double storage_prev_ = 0.0, margin_now_ = 0.0;
+  double last_jump_ = -1e300;
   double sum_pos2_ = 0.0, sum_rot2_ = 0.0;
   long n_err_ = 0;
   double sum_compute_ = 0.0;

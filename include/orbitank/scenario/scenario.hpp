@@ -445,11 +445,14 @@ struct ThresholdConfig {
 struct MetricsConfig {
   double error_from = 0.0;       ///< tracking errors counted from this time [s]
   double settling_band = 0.02;   ///< settling band, fraction of the step
+  double jump_exclusion = 0.02;  ///< torque jumps right after a reference step are not counted [s]
 
   template <class A>
   void Visit(A& a) {
     a("error_from", error_from, "s", "tracking error metrics start at this time");
     a("settling_band", settling_band, "", "settling band as a fraction of the step size");
+    a("jump_exclusion", jump_exclusion, "s",
+      "max_torque_jump ignores this long after a step of the reference (the step itself moves u)");
   }
 };
 

@@ -1,0 +1,27 @@
+# Paper Figs. 4 and 5: a point-to-point trajectory (quintic in position, slerp in orientation,
+# within the software velocity limits) and its Cartesian translation errors. The paper reports
+# errors "in the order of magnitude of 1 cm" (impedance); the position mode with friction
+# compensation should be far more accurate (target 1 mm).
+name: point_to_point
+description: "0.27 m point-to-point move with a 11.5 deg yaw, 5 s; impedance vs position mode"
+figure: "Figs. 4, 5"
+duration: 7.0
+trajectory:
+  kind: point_to_point
+  start: 0.5
+  position: [-0.15, 0.20, -0.10]
+  rotation: [0.0, 0.0, 0.2]
+  duration: 5.0
+  scaling: quintic
+controller:
+  observer_kind: p
+thresholds:
+  min_tank_energy: 0.1
+  min_passivity_margin: -0.05
+variants:
+  impedance:
+    controller: {mode: impedance}
+    thresholds: {max_position_error: 0.01}     # paper: ~1 cm
+  position:
+    controller: {mode: position, observer_kind: pi}
+    thresholds: {max_position_error: 0.001}    # target: 1 mm

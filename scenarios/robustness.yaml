@@ -1,0 +1,32 @@
+# Robustness: the point-to-point task with the plant's parameters off by +-20 % (link masses and
+# inertias, joint stiffness, motor inertia, friction) and noisy sensors, while the controller
+# keeps the nominal model.
+name: robustness
+description: "point-to-point task, plant parameters +-20 % and sensor noise, nominal controller"
+extends: point_to_point
+figure: ""
+sensors:
+  theta_noise: 1.0e-5          # encoder [rad] (about 19 bit per turn)
+  dtheta_noise: 1.0e-3
+  tau_noise: 0.05              # torque sensor [Nm]
+  dtau_noise: 5.0
+  base_position_noise: 1.0e-4
+  base_attitude_noise: 1.0e-5
+thresholds:
+  max_position_error: 0.01
+  min_tank_energy: 0.1
+  min_passivity_margin: -0.05
+variants:
+  heavy_soft:
+    controller: {mode: impedance}
+    perturbation: {link_mass_scale: 1.2, stiffness_scale: 0.8, motor_inertia_scale: 1.2, friction_scale: 1.2}
+  light_stiff:
+    controller: {mode: impedance}
+    perturbation: {link_mass_scale: 0.8, stiffness_scale: 1.2, motor_inertia_scale: 0.8, friction_scale: 0.8}
+  random_20:
+    controller: {mode: impedance}
+    perturbation: {random_range: 0.2}
+  position_heavy_soft:
+    controller: {mode: position, observer_kind: pi}
+    perturbation: {link_mass_scale: 1.2, stiffness_scale: 0.8, motor_inertia_scale: 1.2, friction_scale: 1.2}
+    thresholds: {max_position_error: 0.002, min_tank_energy: ~, min_passivity_margin: ~}
