@@ -177,6 +177,9 @@ void ControlCascade::Activate(const Measurement& m) {
   first_tick_ = true;
   tau_d_ = m.tau;
   if (mode_ == ControlMode::kPosition) EnterPosition();
+  u_ = m.tau;
+  FillDiagnostics(m, mode_ == ControlMode::kPosition ? 1.0 : 0.0, true);
+  diag_.status = kControlOk;
 }
 
 void ControlCascade::EnterPosition() {

@@ -74,6 +74,8 @@ void EnergyTank::Integrate(double p_diss, double p_out, double dt) {
   }
   T_ += dt * (p_in_ - p_out_);  // (33) second row, written for T = x_t^2/2
   T_ = std::max(T_, 0.0);
+  // Upper bound (D4): energy returned above T_max is dropped (a passive loss, never a gain).
+  T_ = std::min(T_, params_.max_energy);
   E_in_ += dt * p_in_;
   E_out_ += dt * p_out_;
 }

@@ -12,6 +12,7 @@
 // Valves (smooth, C^1, no torque jumps):
 //   sigma(T) = 1 below T_max - band, 1/2 (1 + cos(pi (T - T_max + band)/band)) up to T_max, 0 above
 //   gamma(T) = 0 at/below epsilon, 1/2 (1 - cos(pi (T - epsilon)/band)) up to epsilon + band, 1 above
+// T is capped at T_max (energy returned above it is dropped: a loss, so still passive).
 // The applied variable force is gamma * F_var with F_var = -A^T (K_c - K_c_const) e_x, and
 // gamma is further limited so that one tick can not draw T below epsilon (discrete bookkeeping).
 // Passivity claim (39): V1 = 1/2 e_d^T Lambda e_d + 1/2 e_x^T K_c_const e_x + T,
@@ -41,7 +42,7 @@ class EnergyTank {
   double Gamma(double p_var, double dt) const;
   /// Filling valve sigma(T) in [0, 1].
   double Sigma() const;
-  /// T += dt (sigma delta p_diss - p_out) (explicit, with the applied power). Allocation-free.
+  /// T += dt (sigma delta p_diss - p_out), then clamped to [0, T_max]. Allocation-free.
   void Integrate(double p_diss, double p_out, double dt);
 
   double energy() const { return T_; }                 ///< T [J]
