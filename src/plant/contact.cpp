@@ -13,7 +13,8 @@ ContactForce EvaluateContact(const ContactLaw& law, double penetration, const Ve
   out.penetration = penetration;
   const double d_dot = -normal_W.dot(v_rel_W);
   const double spring = law.stiffness * penetration;
-  const double f_n = std::max(0.0, spring + law.damping * d_dot);
+  const double ramp = law.damping_depth > 0.0 ? std::min(1.0, penetration / law.damping_depth) : 1.0;
+  const double f_n = std::max(0.0, spring + law.damping * ramp * d_dot);
   const Vector3 v_t = v_rel_W + d_dot * normal_W;  // tangential part of v_rel
   Vector3 f_t = Vector3::Zero();
   if (law.friction > 0.0 && f_n > 0.0) {
@@ -27,7 +28,8 @@ ContactForce EvaluateContact(const ContactLaw& law, double penetration, const Ve
 }
 
 ContactForce WallContactForce(const WallContact& wall, const Vector3& p_W, const Vector3& v_W) {
-  const ContactLaw law{wall.stiffness, wall.damping, wall.friction, wall.slip_velocity};
+  const ContactLaw law{wall.stiffness, wall.damping, wall.friction, wall.slip_velocity,
+                       wall.damping_depth};
   const double penetration = -(p_W - wall.point_W).dot(wall.normal_W);
   return EvaluateContact(law, penetration, wall.normal_W, v_W);
 }

@@ -2,7 +2,9 @@
 // Compliant point contacts that produce the F_ext of eq. (2) (docs/plant.md, "Contact").
 // A contact point (origin of a robot frame) against an obstacle surface with outward unit normal n:
 //   penetration d >= 0, penetration rate d_dot = -n . v_rel (v_rel = robot point - obstacle point)
-//   normal force   F_n = max(0, k d + c d_dot)          (linear spring-damper, never pulls)
+//   normal force   F_n = max(0, k d + c s(d) d_dot)     (spring-damper, never pulls)
+//                  s(d) = min(1, d / d_c) ramps the damping in over the first d_c of penetration
+//                  (damping_depth), so that F_n is continuous at touch-down (d_c = 0: s = 1)
 //   friction       F_t = -mu F_n v_t / sqrt(|v_t|^2 + v_slip^2)  (regularized Coulomb)
 //   force on the robot F = F_n n + F_t, on the obstacle -F at the same point.
 // Energy: stored 1/2 k d^2; dissipated (F_n - k d) d_dot - F_t . v_t >= 0, so that
@@ -17,6 +19,7 @@ struct ContactLaw {
   double damping = 0.0;
   double friction = 0.0;
   double slip_velocity = 1e-3;
+  double damping_depth = 0.0;
 };
 
 struct ContactForce {

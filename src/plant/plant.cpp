@@ -143,6 +143,10 @@ struct Plant::Impl final : public plant::OdeSystem {
   bool contact_active = false;
   double flows[EnergyLedger::kNumFlows] = {};
 
+  // The RK step being taken (for reading the wrench scripts).
+  bool in_step = false;
+  double t0_step = 0.0, h_step = 0.0;
+
   // Last stage accelerations (for the ideal torque-rate sensor).
   VectorX last_ddq, last_ddth;
 
@@ -220,8 +224,12 @@ struct Plant::Impl final : public plant::OdeSystem {
       s.F.setZero();
     }
     const PlantOptions& opt = plant.options_;
+    // Inside an RK step the scripts are read strictly inside (t0, t0 + h): a step or pulse edge
+    // that falls on a substep boundary then belongs wholly to one side (exact impulse).
+    double t_eval = t;
+    if (in_step) t_eval = t0_step + std::clamp(t - t0_step, 1e-9 * h_step, (1.0 - 1e-9) * h_step);
     for (std::size_t i = 0; i < opt.wrenches.size(); ++i) {
-      const double scale = ProfileScale(opt.wrenches[i], t);
+      const double scale = ProfileScale(opt.wrenches[i], t_eval);
       if (scale == 0.0) continue;
       Site& s = sites[wrench_site[i]];
       const Vector6 F = scale * opt.wrenches[i].wrench;
@@ -398,6 +406,8 @@ Plant::Plant(const Robot& robot, const PlantOptions& options)
                               w.slip_velocity > 0.0,
                           "plant: walls[", i,
                           "]: stiffness, damping, friction must be >= 0 and slip_velocity > 0");
+    ORBITANK_THROW_UNLESS(w.damping_depth >= 0.0, "plant: walls[", i,
+                          "]: damping_depth must be >= 0");
     m.wall_site.push_back(site_of(f));
   }
   if (m.has_target) {
@@ -417,7 +427,8 @@ Plant::Plant(const Robot& robot, const PlantOptions& options)
                               tb.twist.allFinite(),
                           "plant: target: initial pose and twist must be finite");
     tb.attitude.normalize();
-    m.target_law = ContactLaw{tb.stiffness, tb.damping, tb.friction, tb.slip_velocity};
+    ORBITANK_THROW_UNLESS(tb.damping_depth >= 0.0, "plant: target.damping_depth must be >= 0");
+    m.target_law = ContactLaw{tb.stiffness, tb.damping, tb.friction, tb.slip_velocity, tb.damping_depth};
     m.target_contact_radius = tb.radius + tb.tool_radius;
     m.target_inertia_inv = tb.inertia.inverse();
     m.target_site = site_of(f);
@@ -761,6 +772,13 @@ PlantStatus Plant::Step(const Command& cmd) {
         ++info_.slip_events;
       }
     }
+    for (int j = 0; j < n; ++j) {
+      if (m.friction.law(j) != plant::FrictionLaw::kLuGre) continue;
+      const double w = state_.dtheta[j];
+      if (m.friction.params(j).sigma0 * std::abs(w) * h > 2.0 * m.friction.StribeckCurve(j, w)) {
+        info_.lugre_stiff = true;
+      }
+    }
     m.q0 = state_.q;
     m.v0 = state_.v;
     m.th0 = state_.theta;
@@ -773,7 +791,11 @@ PlantStatus Plant::Step(const Command& cmd) {
       m.VT0 = state_.target_twist;
     }
     const double t0 = t_tick + k * h;
+    m.in_step = true;
+    m.t0_step = t0;
+    m.h_step = h;
     m.rk4.Step(m, t0, h);
+    m.in_step = false;
     const VectorX& dx = m.rk4.increment();
     // Apply the increment on the groups.
     Integrate(model, m.q0, dx.segment(m.o_q, m.nv), state_.q);

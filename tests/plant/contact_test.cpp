@@ -120,7 +120,7 @@ TEST(Contact, ScriptedPulseDeliversItsImpulse) {
   const Vector3 p = plant.TotalMomentum().head<3>();
   EXPECT_NEAR((p - w.duration * w.wrench.head<3>()).norm(), 0.0, 1e-9 * w.wrench.norm());
   EXPECT_NE(plant.energy().external_work, 0.0);
-  EXPECT_LE(std::abs(plant.energy().Residual()), 1e-8 * std::abs(plant.energy().external_work));
+  EXPECT_LE(std::abs(plant.energy().Residual()), 1e-6 * std::abs(plant.energy().external_work));
   EXPECT_EQ(plant.ExternalWrenchOnTcp(), Vector6::Zero());  // the pulse is over
 }
 

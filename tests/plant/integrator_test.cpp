@@ -102,8 +102,10 @@ TEST(Integrator, WithoutDexpCorrectionOnlySecondOrder) {
 TEST(Integrator, LocalRateMatchesFiniteDifferenceOfExp) {
   // d/dt (X0 exp(xi(t))) = X exp(xi) V with xi_dot = LocalRate(xi, V): check by differentiating
   // X(t) = exp(xi + t xi_dot) numerically and comparing the body twist with V.
+  // The series is truncated after ad^4 (the next term is ad^6 / 30240): exact enough for the
+  // small xi = O(h V) of an RK step, so check at |xi| ~ 0.1.
   Vector6 xi, V;
-  xi << 0.2, -0.1, 0.3, 0.4, -0.5, 0.6;
+  xi << 0.02, -0.01, 0.03, 0.04, -0.05, 0.06;
   V << 1.0, 0.5, -0.3, 0.2, 0.7, -0.4;
   for (PoseChart chart : {PoseChart::kSe3, PoseChart::kSo3R3}) {
     const Vector6 rate = plant::LocalRate(chart, xi, V);
@@ -120,8 +122,8 @@ TEST(Integrator, LocalRateMatchesFiniteDifferenceOfExp) {
     const Matrix3 W = R0.transpose() * Rdot;  // [omega]x
     const Vector3 w(W(2, 1), W(0, 2), W(1, 0));
     const Vector3 v = R0.transpose() * pdot;
-    EXPECT_NEAR((w - V.tail<3>()).norm(), 0.0, 1e-8);
-    EXPECT_NEAR((v - V.head<3>()).norm(), 0.0, 1e-8);
+    EXPECT_NEAR((w - V.tail<3>()).norm(), 0.0, 1e-9);
+    EXPECT_NEAR((v - V.head<3>()).norm(), 0.0, 1e-9);
   }
 }
 
@@ -148,7 +150,7 @@ TEST(Integrator, PlantConvergesAtFourthOrder) {
     }
     return plant.state();
   };
-  const PlantState ref = run(64);
+  const PlantState ref = run(128);
   const Model& model = robot.model;
   auto error = [&](const PlantState& s) {
     VectorX dq(model.nv);
@@ -156,14 +158,15 @@ TEST(Integrator, PlantConvergesAtFourthOrder) {
     return dq.norm() + 1e-2 * (s.v - ref.v).norm() + (s.theta - ref.theta).norm() +
            1e-2 * (s.dtheta - ref.dtheta).norm();
   };
-  // Substeps 2, 4, 8 = RK4 at 8, 16, 32 kHz (the stiffest joint mode has omega h = 0.4 at 8 kHz).
-  const double e2 = error(run(2));
+  // Substeps 4, 8, 16 = RK4 at 16, 32, 64 kHz: the stiffest joint mode (omega ~ 3200 rad/s) has
+  // omega h = 0.2 ... 0.05, inside the asymptotic range (at 8 kHz, omega h = 0.4, it is not yet).
   const double e4 = error(run(4));
   const double e8 = error(run(8));
-  EXPECT_GT(e2 / e4, 12.0);
-  EXPECT_LT(e2 / e4, 20.0);
+  const double e16 = error(run(16));
   EXPECT_GT(e4 / e8, 12.0);
   EXPECT_LT(e4 / e8, 20.0);
+  EXPECT_GT(e8 / e16, 12.0);
+  EXPECT_LT(e8 / e16, 20.0);
 }
 
 }  // namespace

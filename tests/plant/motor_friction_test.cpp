@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "orbitank/common/error.hpp"
 #include "orbitank/plant/plant.hpp"
@@ -80,17 +81,34 @@ TEST(MotorFriction, StickSlipComesToRestAndStays) {
   EXPECT_EQ(plant.state().dtheta[0], 0.0);
 }
 
-TEST(MotorFriction, LuGreHoldsBelowBreakawayUpToPresliding) {
+// Motor angle at 1, 2, 3, 4 s under a constant load u from rest.
+std::vector<double> Trajectory(FrictionModel model, double u) {
   PlantOptions options;
-  options.friction_model = FrictionModel::kLuGre;
+  options.friction_model = model;
+  options.substeps = 8;  // LuGre bristles are stiff: RK4 at 32 kHz (docs/plant.md)
   Plant plant(FrictionRobot(FrictionParams::Kind::kLuGre), options);
-  // Below breakaway the bristles deflect (pre-sliding, ~u / sigma0 = 4.9e-5 rad) and stop.
-  const double d = Displacement(plant, 4.0, 1.0);
-  EXPECT_LT(std::abs(d), 1e-4);
-  const double d2 = Displacement(plant, 4.0, 2.0);
-  EXPECT_LT(std::abs(d2 - d), 1e-6);  // no creep: the motor settled
-  // Far above breakaway it slides.
-  EXPECT_GT(Displacement(plant, 8.0, 0.5), 1e-2);
+  Command cmd;
+  cmd.Resize(1);
+  cmd.u[0] = u;
+  std::vector<double> out;
+  for (int k = 1; k <= 4 * 4000; ++k) {
+    EXPECT_EQ(plant.Step(cmd), PlantStatus::kOk);
+    if (k % 4000 == 0) out.push_back(plant.state().theta[0]);
+  }
+  return out;
+}
+
+TEST(MotorFriction, LuGreHoldsBelowCoulombUpToDecayingPresliding) {
+  // LuGre below the Coulomb level: bounded pre-sliding that slows down (the known LuGre drift),
+  // not the steady creep of the smooth model; far above breakaway it slides.
+  const std::vector<double> lugre = Trajectory(FrictionModel::kLuGre, 3.0);
+  const std::vector<double> smooth = Trajectory(FrictionModel::kSmooth, 3.0);
+  EXPECT_LT(std::abs(lugre[3]), 1e-3);
+  EXPECT_LT(lugre[3] - lugre[2], lugre[0] / 3.0) << "pre-sliding slows down";
+  EXPECT_GT(smooth[3] - smooth[2], 0.8 * smooth[0]) << "smooth model: steady creep";
+  EXPECT_LT(lugre[3] - lugre[2], 0.1 * (smooth[3] - smooth[2]));
+  const std::vector<double> slide = Trajectory(FrictionModel::kLuGre, 8.0);
+  EXPECT_GT(slide[0], 1e-2);
 }
 
 TEST(MotorFriction, SmoothModelCreepsUnderSubBreakawayLoad) {

@@ -41,7 +41,7 @@ void RunAllocationFree(FrictionModel friction) {
   const Vector3 tcp = d.X_WF[robot.model.tcp_frame].translation();
   WallContact wall;
   wall.frame = "tcp";
-  wall.point_W = tcp + Vector3(0.001, 0, 0);
+  wall.point_W = tcp - Vector3(0.001, 0, 0);  // tcp 1 mm inside
   wall.normal_W = -Vector3::UnitX();
   wall.friction = 0.2;
   o.walls.push_back(wall);

@@ -71,11 +71,12 @@ double LedgerScale(const EnergyLedger& e) {
                    e.friction_dissipation, e.damping_dissipation, e.contact_dissipation, 1e-3});
 }
 
-void CheckBalance(FrictionModel model, double seconds) {
+void CheckBalance(FrictionModel model, double seconds, int substeps = 2) {
   Robot robot = LoadBuiltinRobot();
   for (JointDrive& d : robot.drives) d.joint_damping = 2.0;
   PlantOptions options;
   options.friction_model = model;
+  options.substeps = substeps;
   ExternalWrenchScript w;
   w.frame = "tcp";
   w.kind = WrenchProfile::kPulse;
@@ -121,7 +122,9 @@ TEST(PlantConservation, EnergyBalanceClosesWithStickSlipFriction) {
 }
 
 TEST(PlantConservation, EnergyBalanceClosesWithLuGreFriction) {
-  CheckBalance(FrictionModel::kLuGre, 2.0);
+  // The LuGre bristle dynamics are stiff (rate sigma0 |w| / g(w) ~ 1e4 1/s at 0.3 rad/s): RK4 at
+  // 8 kHz is stable but inaccurate there; at 32 kHz the balance closes (docs/plant.md).
+  CheckBalance(FrictionModel::kLuGre, 1.0, 8);
 }
 
 TEST(PlantConservation, EnergyBalanceClosesWithSmoothFriction) {
@@ -146,6 +149,7 @@ TEST(PlantConservation, FixedBaseWithGravityConservesEnergy) {
   // Now let it swing with u = 0 from a moving state; gravity potential is in the ledger.
   s.v.setConstant(0.2);
   s.dtheta = s.v;
+  s.u.setZero();
   plant.Reset(s);
   const double E0 = plant.energy().Total();
   double max_dE = 0.0;

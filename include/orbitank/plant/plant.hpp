@@ -44,6 +44,8 @@ struct PlantStepInfo {
   bool contact = false;            ///< some wall or target contact was active at the end of the step
   int stick_events = 0;            ///< motors that came to rest (stuck) during the step
   int slip_events = 0;             ///< motors that broke away during the step
+  bool lugre_stiff = false;        ///< a LuGre bristle rate sigma0 |w| h / g(w) exceeded 2: the
+                                   ///< step is too coarse for LuGre (raise substeps, docs/plant.md)
 };
 
 class Plant {

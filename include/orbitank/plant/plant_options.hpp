@@ -38,8 +38,9 @@ struct ExternalWrenchScript {
 };
 
 /// A compliant wall (half space) touched by one point of the robot: the origin of `frame`.
-/// Penetration d = (point - p_W) . (-n_W) > 0 gives the normal force max(0, k d + c d_dot) along
-/// n_W plus regularized Coulomb friction mu * F_n opposing the tangential slip velocity.
+/// Penetration d = (point - p_W) . (-n_W) > 0 gives the normal force max(0, k d + c s(d) d_dot)
+/// along n_W, s(d) = min(1, d / damping_depth), plus regularized Coulomb friction mu * F_n
+/// opposing the tangential slip velocity.
 struct WallContact {
   std::string frame;                      ///< robot frame whose origin touches the wall (usually the TCP)
   Vector3 point_W = Vector3::Zero();      ///< a point on the wall surface [m]
@@ -48,6 +49,7 @@ struct WallContact {
   double damping = 100.0;                 ///< c [N s/m]
   double friction = 0.0;                  ///< mu [-]
   double slip_velocity = 1e-3;            ///< regularization of the friction direction [m/s]
+  double damping_depth = 1e-3;            ///< damping ramps in over this penetration [m] (continuous force)
 };
 
 /// A free-floating rigid target (e.g. a client satellite) with a spherical contact surface centred
@@ -67,6 +69,7 @@ struct TargetBody {
   double damping = 100.0;                 ///< [N s/m]
   double friction = 0.0;                  ///< mu [-]
   double slip_velocity = 1e-3;            ///< [m/s]
+  double damping_depth = 1e-3;            ///< [m], as WallContact::damping_depth
 };
 
 /// Optional base attitude control ("actively compensated by satellite", assumption P.4):
