@@ -92,5 +92,290 @@ TEST(ControlCascade, CartesianStepWithFrictionAndObserverEveryTickModel) {
   EXPECT_LT(err, 1e-3);
 }
 
+
+TEST(ControlCascade, ConstantForceGivesStaticDisplacementKcInverseF) {
+  const Robot robot = FixedBaseRobot();
+  PlantOptions po = NoFriction();
+  ExternalWrenchScript w;
+  w.frame = "tcp";
+  w.kind = WrenchProfile::kRamp;
+  w.start = 0.1;
+  w.duration = 0.5;
+  w.wrench << 4.0, 6.0, -3.0, 0.0, 0.0, 0.0;
+  po.wrenches.push_back(w);
+  Sim sim(robot, po, CascadeParams());
+  const Isometry3 X_d = sim.ctrl.diagnostics().X_WT;
+  for (int k = 0; k < 5 * 4000; ++k) ASSERT_EQ(sim.Tick(), PlantStatus::kOk);
+  const CascadeDiagnostics& d = sim.ctrl.diagnostics();
+  Vector6 F = Vector6::Zero();
+  F.head<3>() = w.wrench.head<3>();
+  // Static balance F_c = -F_ext with F_c = -A^T K_c e_x (A = I + O(e)): e_x = K_c^-1 F.
+  const Vector6 e_pred = d.K_c.ldlt().solve(F);
+  const Vector3 e_true = sim.plant.data().X_WF[robot.model.tcp_frame].translation() - X_d.translation();
+  EXPECT_LT((e_true - e_pred.head<3>()).norm(), 0.02 * e_pred.head<3>().norm())
+      << "true " << e_true.transpose() << " predicted " << e_pred.head<3>().transpose();
+  EXPECT_LT((d.e_x.tail<3>() - e_pred.tail<3>()).norm(), 0.02 * e_pred.tail<3>().norm() + 1e-6);
+  EXPECT_GT(d.tank_energy, EnergyTankParams().min_energy);
+}
+
+// Random seeded force profile: a few ramps up and down with random directions, 10..40 N.
+void AddRandomForceProfile(unsigned seed, PlantOptions* po) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  double t = 0.2;
+  for (int i = 0; i < 3; ++i) {
+    Vector3 dir(U(rng), U(rng), U(rng));
+    dir.normalize();
+    const double mag = 10.0 + 30.0 * std::abs(U(rng));
+    const double rise = 0.3 + 0.5 * std::abs(U(rng)), hold = 0.5 + std::abs(U(rng));
+    ExternalWrenchScript up;
+    up.frame = "tcp";
+    up.kind = WrenchProfile::kRamp;
+    up.start = t;
+    up.duration = rise;
+    up.wrench.head<3>() = mag * dir;
+    ExternalWrenchScript down = up;
+    down.start = t + rise + hold;
+    down.wrench = -up.wrench;
+    po->wrenches.push_back(up);
+    po->wrenches.push_back(down);
+    t = down.start + rise + 0.2 * std::abs(U(rng));
+  }
+}
+
+struct PassivityResult {
+  double worst_margin = 1e9;  // min over intervals of [work - (V(t2) - V(t1))]
+  double min_T = 1e9;
+  double max_kc_change = 0.0;
+};
+
+// Closed loop on the plant (fixed base, no gravity, no friction) with the desired pose moving
+// slowly along a 0.3 m line (so that Lambda(q), hence K_c(q), changes) and a random external
+// force. V = V1 of (38) with the tank, V = (31) (1/2 e_d^T Lambda e_d + 1/2 e^T K_c(q) e) without.
+// The port power e_d^T F_ext uses the plant's true TCP twist and wrench.
+PassivityResult RunPassivity(unsigned seed, bool tank, ImpedanceGainMode mode, double L = 0.3) {
+  const Robot robot = FixedBaseRobot();
+  PlantOptions po = NoFriction();
+  AddRandomForceProfile(seed, &po);
+  CascadeParams cp;
+  cp.impedance.tank.enabled = tank;
+  cp.impedance.gains.mode = mode;
+  Sim sim(robot, po, cp);
+  const Isometry3 X0 = sim.ctrl.diagnostics().X_WT;
+  const Vector3 dir = Vector3(-0.6, 0.5, -0.6).normalized();
+  const double Tm = 8.0;
+  const int tcp = robot.model.tcp_frame;
+  Matrix6X J(6, robot.model.nv);
+  PassivityResult r;
+  auto V = [&](const CascadeDiagnostics& d) {
+    if (tank) return d.V1;
+    return d.V1_kinetic + 0.5 * d.e_x.dot(d.K_c * d.e_x);
+  };
+  double work = 0.0, max_M = 0.0;
+  const double V0 = V(sim.ctrl.diagnostics());
+  const Matrix6 K0 = sim.ctrl.diagnostics().K_c;
+  const double dt = sim.plant.control_dt();
+  CartesianReference ref;
+  ref.X_WD = X0;
+  for (int k = 0; k < static_cast<int>(Tm / dt); ++k) {
+    const double t = k * dt;
+    // quintic s(t) from 0 to 1 over [0, Tm]
+    const double x = t / Tm, s = x * x * x * (10 - 15 * x + 6 * x * x),
+                 ds = 30 * x * x * (1 - x) * (1 - x) / Tm, dds = 60 * x * (1 - x) * (1 - 2 * x) / (Tm * Tm);
+    ref.X_WD.translation() = X0.translation() + L * s * dir;
+    ref.V_D.head<3>() = L * ds * dir;
+    ref.A_D.head<3>() = L * dds * dir;
+    sim.ctrl.SetCartesianReference(ref);
+    // Port power over the tick: trapezoid of (V_true - V_D)^T F_ext at both ends.
+    FrameJacobian(robot.model, sim.plant.data(), tcp, ReferenceFrame::kWorld, J);
+    const double p0 = (J * sim.plant.state().v - ref.V_D).dot(sim.plant.ExternalWrenchOnTcp());
+    EXPECT_EQ(sim.Tick(), PlantStatus::kOk);
+    FrameJacobian(robot.model, sim.plant.data(), tcp, ReferenceFrame::kWorld, J);
+    const double p1 = (J * sim.plant.state().v - ref.V_D).dot(sim.plant.ExternalWrenchOnTcp());
+    work += 0.5 * dt * (p0 + p1);
+    const CascadeDiagnostics& d = sim.ctrl.diagnostics();
+    const double M = work - (V(d) - V0);
+    max_M = std::max(max_M, M);
+    r.worst_margin = std::min(r.worst_margin, M - max_M);
+    r.min_T = std::min(r.min_T, d.tank_energy);
+    r.max_kc_change = std::max(r.max_kc_change, (d.K_c - K0).norm() / K0.norm());
+  }
+  return r;
+}
+
+TEST(ControlCascade, PassiveWithTankOnThePlantOverSeededRandomForces) {
+  // With delta = 1 the ideal closed loop gives V1_dot = e_d^T F_ext exactly (no slack), so the
+  // residual is what V1 does not model: elastic joints, motor dynamics under the torque loop and
+  // the 4 kHz sampling. Measured: about -0.007 .. -0.027 J at 10..40 N; tolerance 0.05 J.
+  for (unsigned seed = 1; seed <= 3; ++seed) {
+    const PassivityResult r = RunPassivity(seed, true, ImpedanceGainMode::kNominal);
+    EXPECT_GE(r.worst_margin, -0.05) << "seed " << seed;
+    EXPECT_GE(r.min_T, EnergyTankParams().min_energy - 1e-9) << "seed " << seed;
+    EXPECT_GT(r.max_kc_change, 0.3) << "the profile must vary K_c(q) substantially";
+  }
+}
+
+TEST(ControlCascade, UpdateAllocatesNothingIncludingModelTicks) {
+  for (CartesianLaw law : {CartesianLaw::kFixedBaseP4_36, CartesianLaw::kFloatingBase27}) {
+    CascadeParams cp;
+    cp.impedance.law = law;
+    Sim sim(LoadBuiltinRobot(), PlantOptions(), cp);
+    for (int k = 0; k < 20; ++k) sim.Tick();
+    std::size_t count = 0;
+    for (int k = 0; k < 30; ++k) {
+      sim.plant.Sense(&sim.m);
+      {
+        testing::AllocationCounter counter;
+        sim.ctrl.Update(sim.m, sim.plant.control_dt(), &sim.cmd);
+        count += counter.count();
+      }
+      sim.plant.Step(sim.cmd);
+    }
+    EXPECT_EQ(count, 0u);
+    // Position mode with a Cartesian target (IK at the model rate) as well.
+    sim.ctrl.SetMode(ControlMode::kPosition);
+    CartesianReference ref;
+    ref.X_WD = sim.ctrl.diagnostics().X_WT;
+    ref.X_WD.translation().z() += 0.01;
+    sim.ctrl.SetCartesianReference(ref);
+    count = 0;
+    for (int k = 0; k < 30; ++k) {
+      sim.plant.Sense(&sim.m);
+      {
+        testing::AllocationCounter counter;
+        sim.ctrl.Update(sim.m, sim.plant.control_dt(), &sim.cmd);
+        count += counter.count();
+      }
+      sim.plant.Step(sim.cmd);
+    }
+    EXPECT_EQ(count, 0u);
+  }
+}
+
+TEST(ControlCascade, NonFiniteMeasurementGivesFiniteHoldAndRecovers) {
+  Sim sim(LoadBuiltinRobot(), PlantOptions(), CascadeParams());
+  for (int k = 0; k < 100; ++k) sim.Tick();
+  Measurement bad = sim.m;
+  sim.plant.Sense(&bad);
+  bad.theta[2] = std::nan("");
+  bad.tau[4] = INFINITY;
+  const std::uint32_t st = sim.ctrl.Update(bad, sim.plant.control_dt(), &sim.cmd);
+  EXPECT_TRUE(st & kControlBadInput);
+  EXPECT_TRUE(sim.cmd.u.allFinite());
+  Measurement nan_base = sim.m;
+  sim.plant.Sense(&nan_base);
+  nan_base.X_WB.translation().x() = std::nan("");
+  EXPECT_TRUE(sim.ctrl.Update(nan_base, sim.plant.control_dt(), &sim.cmd) & kControlBadInput);
+  EXPECT_TRUE(sim.cmd.u.allFinite());
+  // Recovery on the next valid sample, then normal operation.
+  for (int k = 0; k < 400; ++k) {
+    ASSERT_EQ(sim.Tick(), PlantStatus::kOk);
+    EXPECT_FALSE(sim.status & kControlBadInput);
+    EXPECT_TRUE(sim.cmd.u.allFinite());
+  }
+}
+
+TEST(ControlCascade, WalkingThroughAWorkspaceSingularityStaysBoundedAndFinite) {
+  // Pull the TCP 0.8 m outward: the arm stretches into the elbow singularity and stays there.
+  const Robot robot = FixedBaseRobot();
+  Sim sim(robot, NoFriction(), CascadeParams());
+  const Isometry3 X0 = sim.ctrl.diagnostics().X_WT;
+  const Vector3 out = Vector3(X0.translation().x(), X0.translation().y(), 0.0).normalized() + Vector3(0, 0, 0.3);
+  bool saw_singular = false;
+  double max_u = 0.0;
+  CartesianReference ref;
+  ref.X_WD = X0;
+  for (int k = 0; k < 4 * 4000; ++k) {
+    const double s = std::min(1.0, k / (3.0 * 4000));
+    ref.X_WD.translation() = X0.translation() + 0.8 * s * out.normalized();
+    sim.ctrl.SetCartesianReference(ref);
+    ASSERT_EQ(sim.Tick(), PlantStatus::kOk);
+    ASSERT_TRUE(sim.cmd.u.allFinite());
+    saw_singular = saw_singular || (sim.status & kControlSingular);
+    for (int j = 0; j < 7; ++j) {
+      max_u = std::max(max_u, std::abs(sim.cmd.u[j]) / robot.drives[j].max_motor_torque);
+    }
+    ASSERT_TRUE(sim.ctrl.diagnostics().tau_d.allFinite());
+    ASSERT_LE(sim.ctrl.diagnostics().F_c.head<3>().norm(), CartesianImpedanceParams().max_force + 1e-9);
+  }
+  EXPECT_TRUE(saw_singular);
+  EXPECT_LE(max_u, 1.0 + 1e-12);
+}
+
+TEST(ControlCascade, ModeSwitchHasNoTorqueJumpAndPositionModeTracks) {
+  Sim sim(LoadBuiltinRobot(), PlantOptions(), CascadeParams());
+  for (int k = 0; k < 2000; ++k) sim.Tick();
+  VectorX q_d = sim.ctrl.diagnostics().q_hat;
+  q_d[1] += 0.02;
+  q_d[3] -= 0.02;
+  sim.ctrl.SetJointReference(q_d);
+  VectorX u_prev = sim.cmd.u;
+  double max_jump = 0.0;
+  sim.ctrl.SetMode(ControlMode::kPosition);
+  for (int k = 0; k < 20; ++k) {
+    sim.Tick();
+    max_jump = std::max(max_jump, (sim.cmd.u - u_prev).cwiseAbs().maxCoeff());
+    u_prev = sim.cmd.u;
+  }
+  // The reference step itself is blended in over 50 ms: per tick at most a few Nm.
+  EXPECT_LT(max_jump, 2.0);
+  for (int k = 0; k < 4 * 4000; ++k) sim.Tick();
+  // Integrator + friction observer: the link estimate reaches the reference despite friction.
+  EXPECT_LT((sim.ctrl.diagnostics().q_hat - q_d).cwiseAbs().maxCoeff(), 2e-4);
+  // Back to impedance without a jump either.
+  u_prev = sim.cmd.u;
+  max_jump = 0.0;
+  sim.ctrl.SetMode(ControlMode::kImpedance);
+  for (int k = 0; k < 400; ++k) {
+    sim.Tick();
+    max_jump = std::max(max_jump, (sim.cmd.u - u_prev).cwiseAbs().maxCoeff());
+    u_prev = sim.cmd.u;
+  }
+  EXPECT_LT(max_jump, 2.0);
+}
+
+TEST(ControlCascade, PositionModeCartesianTargetThroughInverseKinematics) {
+  CascadeParams cp;
+  cp.initial_mode = ControlMode::kPosition;
+  Sim sim(LoadBuiltinRobot(), PlantOptions(), cp);
+  CartesianReference ref;
+  ref.X_WD = sim.ctrl.diagnostics().X_WT;
+  ref.X_WD.translation() += Vector3(0.02, -0.01, 0.015);
+  ref.X_WD.linear() = Eigen::AngleAxisd(0.05, Vector3::UnitX()).toRotationMatrix() * ref.X_WD.linear();
+  sim.ctrl.SetCartesianReference(ref);
+  for (int k = 0; k < 6 * 4000; ++k) ASSERT_EQ(sim.Tick(), PlantStatus::kOk);
+  const CascadeDiagnostics& d = sim.ctrl.diagnostics();
+  EXPECT_LT(d.position_error, 1e-3);
+  EXPECT_LT(d.orientation_error, 2e-3);
+}
+
+TEST(ControlCascade, RejectsInvalidConfiguration) {
+  const Robot robot = LoadBuiltinRobot();
+  CascadeParams cp;
+  cp.torque.k_T = VectorX::Ones(6);
+  EXPECT_THROW(ControlCascade(robot, cp), ConfigError);
+  cp = CascadeParams();
+  cp.impedance.gains.stiffness[2] = -1.0;
+  EXPECT_THROW(ControlCascade(robot, cp), ConfigError);
+  cp = CascadeParams();
+  cp.impedance.gains.use_explicit_K_const = true;
+  cp.impedance.gains.K_const = -Matrix6::Identity();
+  EXPECT_THROW(ControlCascade(robot, cp), ConfigError);
+  cp = CascadeParams();
+  cp.model_update_period = 0;
+  EXPECT_THROW(ControlCascade(robot, cp), ConfigError);
+  cp = CascadeParams();
+  cp.impedance.nullspace.damping = -2.0;
+  EXPECT_THROW(ControlCascade(robot, cp), ConfigError);
+  cp = CascadeParams();
+  cp.tcp_frame = "no_such_frame";
+  EXPECT_THROW(ControlCascade(robot, cp), ConfigError);
+  cp = CascadeParams();
+  cp.impedance.tank.min_energy = -1.0;
+  EXPECT_THROW(ControlCascade(robot, cp), ConfigError);
+  ControlCascade ok(robot, CascadeParams());
+  EXPECT_THROW(ok.SetJointReference(VectorX::Zero(3)), ConfigError);
+}
+
 }  // namespace
 }  // namespace orbitank
