@@ -1,6 +1,9 @@
-// Forward dynamics by CRBA + RNEA bias + a tree-sparse L^T D L factorization of M_s
-// (Featherstone, RBDA Table 6.3): the factor has the sparsity of the kinematic tree (no fill-in).
-// For nv = 13 this is faster than the articulated-body algorithm (docs/benchmarks.md).
+// Forward dynamics, eq. (2) solved for the acceleration. Two implementations:
+//  - ForwardDynamicsAba (aba.cpp): the articulated-body algorithm, O(n);
+//  - ForwardDynamicsCrba (here): CRBA + RNEA bias + a tree-sparse L^T D L factorization of M_s
+//    (Featherstone, RBDA Table 6.3; the factor has the sparsity of the kinematic tree).
+// Measured on the built-in robot (nv = 13, docs/benchmarks.md) ABA is ~1.4x faster, so
+// ForwardDynamics uses ABA.
 #include "orbitank/dynamics/algorithms.hpp"
 #include "detail.hpp"
 
@@ -44,6 +47,11 @@ void SolveLtdl(const MatrixX& H, const std::vector<int>& lambda, RefVectorX x) {
 
 const VectorX& ForwardDynamics(const Model& model, Data& data, ConstRefVectorX q,
                                ConstRefVectorX v, ConstRefVectorX tau) {
+  return ForwardDynamicsAba(model, data, q, v, tau);
+}
+
+const VectorX& ForwardDynamicsCrba(const Model& model, Data& data, ConstRefVectorX q,
+                                   ConstRefVectorX v, ConstRefVectorX tau) {
   detail::ComputePlacements(model, data, q);
   detail::CrbaPass(model, data);
   detail::RneaPass(model, data, v, nullptr, true, data.nle);

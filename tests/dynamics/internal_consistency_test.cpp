@@ -74,6 +74,10 @@ TEST(DynamicsConsistency, ForwardDynamicsMatchesMassMatrixSolve) {
       const VectorX ddq_ref = M.llt().solve(tau - nle);
       const VectorX ddq = ForwardDynamics(model, data, q, v, tau);
       EXPECT_LT(RelErr(ddq, ddq_ref), 1e-10) << model.name;
+      const VectorX ddq_aba = ForwardDynamicsAba(model, data, q, v, tau);
+      EXPECT_LT(RelErr(ddq_aba, ddq_ref), 1e-10) << model.name << " (ABA)";
+      const VectorX ddq_crba = ForwardDynamicsCrba(model, data, q, v, tau);
+      EXPECT_LT(RelErr(ddq_crba, ddq_ref), 1e-10) << model.name << " (CRBA + LTDL)";
       // M symmetric positive definite
       EXPECT_LT(RelErr(M, M.transpose()), 1e-15) << model.name;
       EXPECT_EQ(M.llt().info(), Eigen::Success) << model.name;
@@ -458,6 +462,8 @@ TEST(DynamicsConsistency, NoAllocationAfterDataConstruction) {
     expect_none("NonLinearEffects", [&] { NonLinearEffects(model, data, q, v); });
     expect_none("Rnea", [&] { Rnea(model, data, q, v, a); });
     expect_none("ForwardDynamics", [&] { ForwardDynamics(model, data, q, v, a); });
+    expect_none("ForwardDynamicsAba", [&] { ForwardDynamicsAba(model, data, q, v, a); });
+    expect_none("ForwardDynamicsCrba", [&] { ForwardDynamicsCrba(model, data, q, v, a); });
     expect_none("ComputeMomentumAndEnergy", [&] { ComputeMomentumAndEnergy(model, data, q, v); });
     expect_none("ComputeReducedDynamics", [&] { ComputeReducedDynamics(model, data, 0, extra); });
     expect_none("ComputeReducedDynamics(empty)", [&] { ComputeReducedDynamics(model, data, 0, empty); });

@@ -56,6 +56,8 @@ void CompareWithMujoco(const Model& model, std::uint32_t seed, int trials) {
     const VectorX ddq = ForwardDynamics(model, data, q, v, tau);
     const VectorX ddq_mj = mj.ForwardDynamics(tau);
     EXPECT_LT(RelErr(ddq, ddq_mj), kTol) << "forward dynamics, trial " << t;
+    EXPECT_LT(RelErr(ForwardDynamicsCrba(model, data, q, v, tau), ddq_mj), kTol)
+        << "forward dynamics (CRBA + LTDL), trial " << t;
   }
 }
 

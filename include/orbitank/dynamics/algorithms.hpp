@@ -3,7 +3,7 @@
 // Inputs come first, results are written into Data and returned by const reference.
 // None of these allocates or throws once the Data exists; sizes are checked only by assert.
 // Each algorithm lives in its own file under src/dynamics/ (kinematics.cpp, jacobian.cpp,
-// crba.cpp, rnea.cpp, aba.cpp, momentum.cpp, reduced_dynamics.cpp, configuration.cpp).
+// crba.cpp, rnea.cpp, forward_dynamics.cpp, aba.cpp, momentum.cpp, reduced_dynamics.cpp, configuration.cpp).
 #include "orbitank/common/eigen_types.hpp"
 #include "orbitank/model/data.hpp"
 #include "orbitank/model/model.hpp"
@@ -42,9 +42,18 @@ const VectorX& Rnea(const Model& model, Data& data, ConstRefVectorX q, ConstRefV
                     ConstRefVectorX a);
 
 /// Forward dynamics: the acceleration for generalized force tau (nv; zero on the free-floating
-/// base coordinates unless a base wrench acts) -> data.ddq.
+/// base coordinates unless a base wrench acts) -> data.ddq. Uses the articulated-body
+/// algorithm (ForwardDynamicsAba), measured faster than ForwardDynamicsCrba for nv = 13.
 const VectorX& ForwardDynamics(const Model& model, Data& data, ConstRefVectorX q,
                                ConstRefVectorX v, ConstRefVectorX tau);
+
+/// Forward dynamics by the articulated-body algorithm -> data.ddq (what ForwardDynamics runs).
+const VectorX& ForwardDynamicsAba(const Model& model, Data& data, ConstRefVectorX q,
+                                  ConstRefVectorX v, ConstRefVectorX tau);
+/// The same by CRBA + RNEA + tree-sparse L^T D L solve -> data.ddq; also leaves data.M and
+/// data.nle at this state (docs/benchmarks.md compares the two).
+const VectorX& ForwardDynamicsCrba(const Model& model, Data& data, ConstRefVectorX q,
+                                   ConstRefVectorX v, ConstRefVectorX tau);
 
 /// Total momentum and kinetic energy -> data.h_W, data.com_W, data.mass_total, data.kinetic_energy.
 void ComputeMomentumAndEnergy(const Model& model, Data& data, ConstRefVectorX q, ConstRefVectorX v);

@@ -64,7 +64,10 @@ struct Data {
   std::vector<Vector6> A_B;      ///< body accelerations (size nbodies)
   std::vector<Vector6> F_B;      ///< body forces (size nbodies)
   std::vector<spatial::Inertia> I_C;  ///< composite inertias (size nbodies)
-  std::vector<Matrix6> U_tmp;    ///< ABA scratch (size nbodies)
+  std::vector<Matrix6> U_tmp;    ///< ABA: articulated inertias (size nbodies)
+  std::vector<Vector6> aba_U;    ///< ABA: U_i = IA_i S_i (size nbodies)
+  VectorX aba_Dinv;              ///< ABA: 1 / (S_i^T U_i) (nv)
+  VectorX aba_u;                 ///< ABA: tau_i - S_i^T pA_i (nv)
   std::vector<Vector6> S;        ///< joint motion subspace in body frame (size nbodies)
   VectorX v_last;                ///< v of the last ForwardKinematics(q, v) (nv), for FrameJdotV
   VectorX tmp_nv;
