@@ -1,0 +1,152 @@
+// Eq. (7) gains (D3 modes) and the null-space projector (22)-(24) on the built-in robot.
+#include "orbitank/control/impedance_gains.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <gtest/gtest.h>
+
+#include "orbitank/common/error.hpp"
+#include "orbitank/control/cartesian_impedance_controller.hpp"
+#include "orbitank/control/nullspace.hpp"
+#include "orbitank/dynamics/algorithms.hpp"
+#include "orbitank/robot/robot_loader.hpp"
+
+namespace orbitank {
+namespace {
+
+VectorX ShapedInertia(const Robot& r) {
+  const VectorX kT = (VectorX(7) << 1.590, 4.966, 4.461, 2.495, 2.709, 1.940, 1.521).finished();
+  return r.MotorInertia().cwiseQuotient(VectorX::Ones(7) + kT);
+}
+
+VectorX FullConfiguration(const Robot& r, const VectorX& joints) {
+  VectorX q = r.model.Neutral();
+  q.tail(7) = joints;
+  return q;
+}
+
+// Matrix geometric mean A # B = A^1/2 (A^-1/2 B A^-1/2)^1/2 A^1/2 (independent reference).
+Matrix6 GeometricMean(const Matrix6& A, const Matrix6& B) {
+  Eigen::SelfAdjointEigenSolver<Matrix6> ea(A);
+  const Matrix6 As = ea.operatorSqrt(), Ais = ea.operatorInverseSqrt();
+  Eigen::SelfAdjointEigenSolver<Matrix6> em(Ais * B * Ais);
+  return As * em.operatorSqrt() * As;
+}
+
+bool Spd(const Matrix6& A) {
+  return A.isApprox(A.transpose(), 1e-10) &&
+         Eigen::SelfAdjointEigenSolver<Matrix6>(A).eigenvalues().minCoeff() > 0.0;
+}
+
+class GainsOnRobot : public ::testing::TestWithParam<CartesianLaw> {};
+
+TEST_P(GainsOnRobot, NominalModeReproducesTable2AtActivationAndPQIsLambda) {
+  const Robot robot = LoadBuiltinRobot();
+  CartesianImpedanceParams p;
+  p.law = GetParam();
+  CartesianImpedanceController c(robot.model, robot.model.tcp_frame, ShapedInertia(robot), p);
+  VectorX q = FullConfiguration(robot, robot.q_home);
+  c.UpdateKinematics(q, VectorX::Zero(robot.model.nv));
+  ASSERT_TRUE(c.Activate());
+  const ImpedanceGains& g = c.gains().gains();
+  const Matrix6 Lambda = c.state().Lambda;
+  const Matrix6 K_table = (Vector6() << 800, 800, 800, 200, 200, 200).finished().asDiagonal();
+  EXPECT_LT((g.P * g.Q - Lambda).norm(), 1e-9 * Lambda.norm());           // Lambda = P Q
+  EXPECT_LT((g.K_c - K_table).norm(), 1e-8 * K_table.norm());             // K_c(q0) = Table 2
+  EXPECT_TRUE(Spd(g.D_c));
+  // Uniform xi: D_c = 2 xi (Lambda # K_c) (model-and-control.md section 4.3).
+  EXPECT_LT((g.D_c - 2 * 0.7 * GeometricMean(Lambda, g.K_c)).norm(), 1e-8 * g.D_c.norm());
+  // Lambda is the operational-space inertia of the law's model (independent inverse).
+  const Matrix6 Linv = c.task_jacobian() * c.task_inertia().inverse() * c.task_jacobian().transpose();
+  EXPECT_LT((Lambda * Linv - Matrix6::Identity()).norm(), 1e-8);
+  // Elsewhere K_c follows Lambda(q), still with Lambda = P Q and SPD K_c, D_c.
+  q.tail(7) += (VectorX(7) << 0.3, -0.2, 0.4, 0.25, -0.3, 0.2, 0.1).finished();
+  c.UpdateKinematics(q, VectorX::Zero(robot.model.nv));
+  ASSERT_TRUE(c.UpdateModel());
+  const ImpedanceGains& g2 = c.gains().gains();
+  EXPECT_LT((g2.P * g2.Q - c.state().Lambda).norm(), 1e-9 * c.state().Lambda.norm());
+  EXPECT_TRUE(Spd(g2.K_c));
+  EXPECT_TRUE(Spd(g2.D_c));
+  EXPECT_GT((g2.K_c - K_table).norm(), 1e-3 * K_table.norm());
+  // The generalized modes keep K_w: Q K_c^-1... e_xq = Q e_x decouples (9).
+  const Matrix6 Kq = g2.Q.transpose().inverse() * g2.K_c * g2.Q.inverse();
+  EXPECT_LT((Kq - Matrix6(g2.K_w.cwiseAbs2().asDiagonal())).norm(), 1e-6 * Kq.norm());
+}
+
+TEST_P(GainsOnRobot, NullspaceProjectorIsDynamicallyConsistent) {
+  const Robot robot = LoadBuiltinRobot();
+  CartesianImpedanceParams p;
+  p.law = GetParam();
+  CartesianImpedanceController c(robot.model, robot.model.tcp_frame, ShapedInertia(robot), p);
+  for (int trial = 0; trial < 5; ++trial) {
+    VectorX joints = robot.q_home;
+    for (int j = 0; j < 7; ++j) joints[j] += 0.2 * std::sin(1.7 * trial + j);
+    c.UpdateKinematics(FullConfiguration(robot, joints), VectorX::Zero(robot.model.nv));
+    ASSERT_TRUE(c.UpdateModel());
+    const MatrixX& N = c.nullspace_projector();
+    const Matrix6X& J = c.task_jacobian();
+    // J M^-1 N = 0 with an independent inverse of M.
+    const Matrix6X JMN = J * c.task_inertia().inverse() * N;
+    EXPECT_LT(JMN.norm(), 1e-9 * (J * c.task_inertia().inverse()).norm()) << "trial " << trial;
+    // N^T leaves Cartesian forces alone: N^T J^T = ... and N is a projector: N N = N.
+    EXPECT_LT((N * N - N).norm(), 1e-9 * N.norm());
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(BothLaws, GainsOnRobot,
+                         ::testing::Values(CartesianLaw::kFixedBaseP4_36, CartesianLaw::kFloatingBase27));
+
+TEST(ReducedDynamics, MsigmaIsTheSchurComplementWithShapedInertia) {
+  // (22) from the blocks of M_s (4), independent of ComputeReducedDynamics.
+  const Robot robot = LoadBuiltinRobot();
+  Data data(robot.model);
+  const VectorX q = FullConfiguration(robot, robot.q_home);
+  ForwardKinematics(robot.model, data, q);
+  Crba(robot.model, data, q);
+  const VectorX b = ShapedInertia(robot);
+  ComputeReducedDynamics(robot.model, data, robot.model.tcp_frame, b);
+  const MatrixX Mb = data.M.topLeftCorner(6, 6), Mc = data.M.topRightCorner(6, 7);
+  MatrixX Ms = data.M.bottomRightCorner(7, 7);
+  Ms.diagonal() += b;
+  Ms -= Mc.transpose() * Mb.inverse() * Mc;
+  EXPECT_LT((Ms - data.M_sigma).norm(), 1e-9 * Ms.norm());
+}
+
+TEST(ImpedanceGains, ConstantAndLiteralModes) {
+  Matrix6 G;
+  for (int i = 0; i < 36; ++i) G(i) = std::sin(0.7 * i + 0.3);
+  const Matrix6 Lambda = G * G.transpose() + 3 * Matrix6::Identity();
+  Eigen::SelfAdjointEigenSolver<Matrix6> es(Lambda);
+  const Matrix6 Ls = es.operatorSqrt();
+  ImpedanceGainParams p;
+  p.mode = ImpedanceGainMode::kConstant;
+  ImpedanceGainScheduler s(p);
+  ASSERT_TRUE(s.Activate(Lambda));
+  const Matrix6 K_d = p.stiffness.asDiagonal();
+  EXPECT_LT((s.gains().K_c - K_d).norm(), 1e-8 * K_d.norm());
+  EXPECT_LT((s.gains().D_c - 1.4 * GeometricMean(Lambda, K_d)).norm(), 1e-8 * s.gains().D_c.norm());
+  EXPECT_LT((s.K_c_const() - K_d).norm(), 1e-12);
+  p.mode = ImpedanceGainMode::kLiteral;
+  ImpedanceGainScheduler l(p);
+  ASSERT_TRUE(l.Activate(Lambda));
+  EXPECT_LT((l.gains().K_c - Ls * K_d * Ls).norm(), 1e-8 * l.gains().K_c.norm());
+  EXPECT_LT((l.K_c_const() - 0.5 * l.gains().K_c).norm(), 1e-8 * l.gains().K_c.norm());
+}
+
+TEST(ImpedanceGains, RejectsInvalidParameters) {
+  ImpedanceGainParams p;
+  p.damping_ratio[1] = 0.0;
+  EXPECT_THROW(ImpedanceGainScheduler{p}, ConfigError);
+  p = ImpedanceGainParams();
+  p.k_const_scale = -0.5;
+  EXPECT_THROW(ImpedanceGainScheduler{p}, ConfigError);
+  p = ImpedanceGainParams();
+  p.use_explicit_K_const = true;
+  p.K_const = Matrix6::Identity();
+  p.K_const(0, 1) = 5.0;  // not symmetric
+  EXPECT_THROW(ImpedanceGainScheduler{p}, ConfigError);
+  ImpedanceGainScheduler ok{ImpedanceGainParams()};
+  EXPECT_FALSE(ok.Activate(-Matrix6::Identity()));
+}
+
+}  // namespace
+}  // namespace orbitank
