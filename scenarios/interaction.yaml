@@ -1,20 +1,26 @@
 # Interaction: approach and push a compliant wall (fixed in space) and a free-floating target
-# (a 20 kg sphere), pressing 2 cm beyond the surface, then slide along the wall and retract.
+# (a 20 kg sphere), pressing 1.5 cm beyond the surface, then slide along the wall and retract.
 # The stiffness K_c(q) varies with the configuration (nominal mode, D3); with the tank its
 # variation is paid from the tank (passive), without it K_c(q) is applied directly.
-# In orbit the contact force also pushes the whole servicer away: keep the push short and soft.
+# In orbit the contact force also pushes and spins the whole servicer (a 9 N push for 2 s, 1.5 m
+# from the system's centre of mass, spins the 800 kg base at ~4 deg/s, and the arm ends up
+# stretched into a singularity): the satellite holds its attitude during contact (P.4, "actively
+# compensated by satellite"), and the push is short and soft.
 name: interaction
-description: "push a compliant wall / a floating target 2 cm deep, slide, retract; tank vs no tank"
-duration: 6.0
+description: "push a compliant wall / a floating target 1.5 cm deep, slide, retract; tank vs no tank"
+duration: 5.0
 trajectory:
   kind: waypoints
   start: 0.3
   waypoints:
-    - {position: [0.0, 0.0, -0.05], duration: 1.5, hold: 0.3}   # 3 cm to the surface + 2 cm in
-    - {position: [0.0, 0.08, -0.05], duration: 1.5, hold: 0.2}  # slide
-    - {position: [0.0, 0.08, 0.0], duration: 1.2}               # retract
+    - {position: [0.0, 0.0, -0.045], duration: 1.2, hold: 0.5}   # 3 cm to the surface + 1.5 cm in
+    - {position: [0.0, 0.04, -0.045], duration: 1.0, hold: 0.2}  # slide along the surface
+    - {position: [0.0, 0.04, 0.0], duration: 1.0}                # retract
 controller:
   observer_kind: p
+plant:
+  base_attitude_control: true
+  base_attitude_max_torque: 30.0
 contacts:
   - {kind: wall, offset: [0.0, 0.0, -0.03], normal: [0.0, 0.0, 1.0], stiffness: 3000, damping: 30,
      friction: 0.1}

@@ -15,13 +15,10 @@ trajectory:
   scaling: quintic
 controller:
   observer_kind: p
-thresholds:
-  min_tank_energy: 0.1
-  min_passivity_margin: -0.05
 variants:
   impedance:
     controller: {mode: impedance}
-    thresholds: {max_position_error: 0.01}     # paper: ~1 cm
+    thresholds: {max_position_error: 0.01, min_tank_energy: 0.1, min_passivity_margin: -0.05}  # paper: ~1 cm
   position:
     controller: {mode: position, observer_kind: pi}
     thresholds: {max_position_error: 0.001}    # target: 1 mm

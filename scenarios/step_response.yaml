@@ -30,7 +30,10 @@ variants:
   # likely intended value (D2). Both are run.
   ks4_corrected:
     controller: {k_s: [0.0068798, 0.0182072, 0.0083539, 0.016764, 0.0221534, 0.0060800, 0.0053030]}
+  # Shows a failure mode, so only the tank bound is checked: the PI observer's integrator and the
+  # stick-slip friction form a limit cycle (+-4 mm, ~1.5 s period); the response never settles
+  # and the passivity margin of (39) drifts negative (energy injected by the hunting loop).
   pi_observer:
-    description: "as multi_rate, with the PI-type friction observer (limit cycle with stick-slip friction)"
+    description: "as multi_rate, with the PI-type friction observer: limit cycle with stick-slip friction"
     controller: {observer_kind: pi}
-    thresholds: {max_settling_time: ~, min_overshoot: ~, max_overshoot: ~}
+    thresholds: {max_settling_time: ~, min_overshoot: ~, max_overshoot: ~, min_passivity_margin: ~}

@@ -1,0 +1,168 @@
+// Every built-in scenario (every variant) runs to completion and meets its own thresholds;
+// interrupted and diverged runs stop cleanly and leave a valid truncated CSV; the resolved
+// scenario reproduces a run exactly; the report is written (plots only if gnuplot exists).
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "orbitank/common/error.hpp"
+#include "orbitank/scenario/report.hpp"
+#include "orbitank/scenario/runner.hpp"
+#include "orbitank/scenario/scenario_yaml.hpp"
+
+namespace orbitank {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string Describe(const RunResult& r) {
+  std::ostringstream o;
+  o << r.scenario.full_name() << ": " << ToString(r.status) << " " << r.message << "; " << MetricsLine(r);
+  for (const auto& c : r.checks)
+    if (!c.pass) o << "\n  failed: " << c.metric << " = " << c.value << " (limit " << c.op << " " << c.limit << ")";
+  return o.str();
+}
+
+class BuiltinScenario : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(BuiltinScenario, RunsAndMeetsItsThresholds) {
+  for (const Scenario& s : LoadBuiltinScenario(GetParam())) {
+    const RunResult r = RunScenario(s);  // no output folder: metrics only
+    EXPECT_EQ(r.status, RunStatus::kCompleted) << Describe(r);
+    EXPECT_NEAR(r.metrics.simulated_time, s.duration, 1e-9) << Describe(r);
+    EXPECT_TRUE(r.all_checks_pass()) << Describe(r);
+    EXPECT_FALSE(r.checks.empty()) << s.full_name() << " has no thresholds";
+    EXPECT_TRUE(std::isfinite(r.metrics.max_motor_torque));
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(All, BuiltinScenario, ::testing::ValuesIn(BuiltinScenarioNames()),
+                         [](const ::testing::TestParamInfo<std::string>& p) { return p.param; });
+
+/// A short free-motion scenario for the mechanics tests.
+Scenario Short(const std::vector<std::string>& sets = {}) {
+  std::vector<std::string> all = {"duration=0.6", "trajectory.start=0.1", "trajectory.duration=0.5",
+                                  "trajectory.position=[0, 0.01, 0]"};
+  all.insert(all.end(), sets.begin(), sets.end());
+  return LoadScenarioString("name: short\n", "short.yaml", "", all).front();
+}
+
+std::vector<std::string> Lines(const std::string& path) {
+  std::ifstream in(path);
+  std::vector<std::string> out;
+  for (std::string l; std::getline(in, l);) out.push_back(l);
+  return out;
+}
+
+TEST(Runner, WritesCsvSummaryAndResolvedScenario) {
+  const fs::path dir = fs::temp_directory_path() / "orbitank_runner_test" / "files";
+  fs::remove_all(dir);
+  RunOptions opt;
+  opt.out_dir = dir.string();
+  const RunResult r = RunScenario(Short(), opt);
+  ASSERT_EQ(r.status, RunStatus::kCompleted) << r.message;
+  const auto lines = Lines(r.csv_path);
+  // 0.6 s at 1 kHz: rows at t = 0, 0.001, ..., 0.6 plus the header.
+  ASSERT_EQ(lines.size(), 602u);
+  EXPECT_EQ(static_cast<long>(lines.size()) - 1, r.csv_rows);
+  const auto count = [](const std::string& l) { return std::count(l.begin(), l.end(), ',') + 1; };
+  for (const auto& l : lines) ASSERT_EQ(count(l), count(lines[0]));
+  for (const char* col : {"t,", "p_des_x", "e_p_x", "theta_7", "tau_1", "u_7", "tau_f_hat_1", "tank_T",
+                          "tank_inflow", "F_ext_fx", "base_quat_w", "V1_kinetic", "passivity_margin",
+                          "E_balance_residual"})
+    EXPECT_NE(lines[0].find(col), std::string::npos) << col;
+  EXPECT_EQ(lines.back().substr(0, 4), "0.6,");
+  std::ifstream js(r.summary_path);
+  std::stringstream ss;
+  ss << js.rdbuf();
+  EXPECT_NE(ss.str().find("\"status\": \"completed\""), std::string::npos);
+  EXPECT_NE(ss.str().find("\"max_position_error\": "), std::string::npos);
+  // The resolved scenario reproduces the run exactly.
+  const Scenario again = LoadScenarioFile(r.scenario_path).front();
+  const RunResult r2 = RunScenario(again);
+  EXPECT_EQ(r2.metrics.max_position_error, r.metrics.max_position_error);
+  EXPECT_EQ(r2.metrics.max_motor_torque, r.metrics.max_motor_torque);
+  EXPECT_EQ(r2.metrics.passivity_margin, r.metrics.passivity_margin);
+}
+
+TEST(Runner, InterruptLeavesAValidTruncatedCsv) {
+  const fs::path dir = fs::temp_directory_path() / "orbitank_runner_test" / "interrupt";
+  fs::remove_all(dir);
+  std::atomic<bool> stop{false};
+  RunOptions opt;
+  opt.out_dir = dir.string();
+  opt.interrupt = &stop;
+  opt.progress = [&](const RunProgress& p) {
+    if (p.t >= 0.25) stop.store(true);
+  };
+  const RunResult r = RunScenario(Short({"duration=5"}), opt);
+  EXPECT_EQ(r.status, RunStatus::kInterrupted);
+  EXPECT_NE(r.message.find("interrupted"), std::string::npos);
+  EXPECT_LT(r.metrics.simulated_time, 1.0);
+  const auto lines = Lines(r.csv_path);
+  ASSERT_GT(lines.size(), 100u);
+  const auto commas = std::count(lines[0].begin(), lines[0].end(), ',');
+  for (const auto& l : lines) ASSERT_EQ(std::count(l.begin(), l.end(), ','), commas);
+  EXPECT_FALSE(r.passed());
+}
+
+TEST(Runner, DivergenceStopsCleanly) {
+  // A plant that calls any joint deflection above 1 micro-radian a divergence.
+  const RunResult r = RunScenario(Short({"plant.max_deflection=1e-6", "trajectory.kind=step",
+                                         "trajectory.position=[0, 0.05, 0]"}));
+  EXPECT_EQ(r.status, RunStatus::kDiverged);
+  EXPECT_NE(r.message.find("plant"), std::string::npos) << r.message;
+  EXPECT_LT(r.metrics.simulated_time, 0.6);
+}
+
+TEST(Runner, ConfigurationErrorsNameTheKey) {
+  try {
+    RunScenario(Short({"controller.k_t=[1, 2, 3]"}));
+    ADD_FAILURE();
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("controller.k_t: 3 values given, the robot has 7 joints"), std::string::npos)
+        << e.what();
+  }
+  try {
+    RunScenario(Short({"model.q_init=[0, 0, 0, 0, 0, 0, 9]"}));
+    ADD_FAILURE();
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("model.q_init"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Report, WritesIndexReportAndSummary) {
+  const fs::path root = fs::temp_directory_path() / "orbitank_runner_test" / "report";
+  fs::remove_all(root);
+  std::vector<RunResult> runs;
+  for (const char* v : {"a", "b"}) {
+    Scenario s = Short({std::string("seed=") + (v[0] == 'a' ? "1" : "2")});
+    s.variant = v;
+    RunOptions opt;
+    opt.out_dir = (root / "short" / v).string();
+    runs.push_back(RunScenario(s, opt));
+    WriteRunPlots(&runs.back());
+  }
+  std::vector<std::string> warnings;
+  WriteReport(runs, ReportInfo{root.string(), "orbitank run test", 1.0}, &warnings);
+  for (const char* f : {"index.html", "report.md", "summary.json"}) EXPECT_TRUE(fs::exists(root / f)) << f;
+  std::ifstream md(root / "report.md");
+  std::stringstream ss;
+  ss << md.rdbuf();
+  EXPECT_NE(ss.str().find("| short/a |"), std::string::npos);
+  if (GnuplotAvailable()) {
+    EXPECT_TRUE(fs::exists(root / "short" / "a" / "fig5_translation_errors.png"));
+    EXPECT_TRUE(fs::exists(root / "short" / "a" / "tank_energy.png"));
+    EXPECT_TRUE(fs::exists(root / "short" / "compare_position_error.png"));
+    EXPECT_GE(runs[0].plots.size(), 8u);
+  } else {
+    EXPECT_TRUE(runs[0].plots.empty());
+  }
+}
+
+}  // namespace
+}  // namespace orbitank
