@@ -268,7 +268,8 @@ struct Plant::Impl final : public plant::OdeSystem {
 
   void Derivative(double t, const VectorX& x, VectorX& dx) override {
     Compose(x);
-    ForwardKinematics(model, stage, qs, vs);
+    // Frame poses are needed only where wrenches act; ForwardDynamics does its own placements.
+    if (!sites.empty()) ForwardKinematics(model, stage, qs, vs);
     const auto qj = qs.tail(n);
     const auto dqj = vs.tail(n);
     joint.Torque(ths, qj, dths, dqj, tau_s);  // (3)
