@@ -113,6 +113,27 @@ void WriteFile(const std::string& path, const std::string& text) {
 
 bool HasEnvironment(const Scenario& s) { return !s.contacts.empty() || !s.wrenches.empty(); }
 
+/// The plots read a decimated copy of the log (at most ~kPlotRows rows): gnuplot parses the file
+/// once per curve, which for the full log costs more than the simulation.
+constexpr long kPlotRows = 700;
+std::string PlotDataPath(const RunResult& r) { return (fs::path(r.out_dir) / "plot_data.csv").string(); }
+
+bool WritePlotData(const RunResult& r) {
+  std::ifstream in(r.csv_path);
+  std::ofstream out(PlotDataPath(r));
+  if (!in || !out) return false;
+  const long every = std::max(1L, r.csv_rows / kPlotRows);
+  std::string line, last;
+  long i = -1;
+  while (std::getline(in, line)) {
+    if (i < 0 || i % every == 0) out << line << "\n";
+    last = (i >= 0 && i % every != 0) ? line : std::string();
+    ++i;
+  }
+  if (!last.empty()) out << last << "\n";
+  return static_cast<bool>(out);
+}
+
 }  // namespace
 
 bool GnuplotAvailable() {
@@ -126,7 +147,8 @@ std::string WriteRunPlots(RunResult* r) {
   if (!GnuplotAvailable()) return "gnuplot not found: plots skipped (install gnuplot-nox)";
   if (r->csv_rows < 2) return "too few samples to plot for " + r->scenario.full_name();
   const Scenario& s = r->scenario;
-  const std::string csv = r->csv_path, dir = r->out_dir;
+  if (!WritePlotData(*r)) return "cannot write " + PlotDataPath(*r);
+  const std::string csv = PlotDataPath(*r), dir = r->out_dir;
   const bool impedance = s.controller.mode == ControlMode::kImpedance;
   const bool step = s.trajectory.kind == TrajectoryKind::kStep;
   const std::string tag = " - " + s.full_name();
@@ -228,9 +250,6 @@ std::string WriteRunPlots(RunResult* r) {
     plots.push_back(p);
   }
 
-  const long every = std::max(1L, r->csv_rows / 1500);
-  for (auto& p : plots)
-    for (auto& se : p.series) se.every = every;
   const std::string script = (fs::path(dir) / "plots.gp").string();
   {
     std::ofstream gp(script);
@@ -266,8 +285,8 @@ std::vector<std::string> WriteComparisonPlots(const std::vector<const RunResult*
     p.title = title + " - " + name;
     p.ylabel = ylabel;
     for (const auto* r : variants) {
-      p.series.push_back({r->csv_path, XY(col, scale), r->scenario.variant});
-      p.series.back().every = std::max(1L, r->csv_rows / 1500);
+      const std::string data = fs::exists(PlotDataPath(*r)) ? PlotDataPath(*r) : r->csv_path;
+      p.series.push_back({data, XY(col, scale), r->scenario.variant});
     }
     plots.push_back(p);
   };
