@@ -230,7 +230,8 @@ int main(int argc, char** argv) {
   auto* run = app.add_subcommand("run", "Run scenarios (default: all built-in ones) and write the report");
   run->add_option("scenarios", run_args, "scenario files or built-in names (none = all built-in scenarios)");
   run->add_option("-o,--out", out, "output folder")->capture_default_str();
-  run->add_option("-s,--set", sets, "override a key for every run, e.g. --set duration=2 (repeatable)");
+  run->add_option("-s,--set", sets, "override a key for every run, e.g. --set duration=2 (repeatable)")
+      ->allow_extra_args(false);
   run->add_flag("--no-plots", no_plots, "skip the gnuplot PNGs");
   run->add_flag("-q,--quiet", quiet, "no progress output");
 
@@ -238,7 +239,7 @@ int main(int argc, char** argv) {
   bool print = false;
   auto* check = app.add_subcommand("check", "Validate scenario files without running them");
   check->add_option("scenarios", check_files, "scenario files or built-in names")->required();
-  check->add_option("-s,--set", check_sets, "override a key, as for run");
+  check->add_option("-s,--set", check_sets, "override a key, as for run")->allow_extra_args(false);
   check->add_flag("-p,--print", print, "print the fully resolved scenario(s)");
 
   app.add_subcommand("list", "List the built-in scenarios and models");
