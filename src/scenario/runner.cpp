@@ -400,7 +400,13 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
     result.csv_path = (fs::path(options.out_dir) / "timeseries.csv").string();
     result.summary_path = (fs::path(options.out_dir) / "summary.json").string();
     result.scenario_path = (fs::path(options.out_dir) / "scenario.yaml").string();
-    WriteText(result.scenario_path, ScenarioToYaml(s));
+    // Relative model paths are made absolute, so the copy in out_dir repeats the run from anywhere.
+    Scenario resolved = s;
+    if (!resolved.model.urdf.empty()) {
+      resolved.model.urdf = fs::absolute(ResolvePath(s, s.model.urdf)).string();
+      resolved.model.yaml = fs::absolute(ResolvePath(s, s.model.yaml)).string();
+    }
+    WriteText(result.scenario_path, ScenarioToYaml(resolved));
     csv.Open(result.csv_path);
   }
 
