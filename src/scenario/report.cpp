@@ -147,6 +147,11 @@ std::string WriteRunPlots(RunResult* r) {
   if (!GnuplotAvailable()) return "gnuplot not found: plots skipped (install gnuplot-nox)";
   if (r->csv_rows < 2) return "too few samples to plot for " + r->scenario.full_name();
   const Scenario& s = r->scenario;
+  {  // PNGs of an earlier run into the same folder would be listed as this run's
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(r->out_dir, ec))
+      if (e.path().extension() == ".png") fs::remove(e.path(), ec);
+  }
   if (!WritePlotData(*r)) return "cannot write " + PlotDataPath(*r);
   const std::string csv = PlotDataPath(*r), dir = r->out_dir;
   const bool impedance = s.controller.mode == ControlMode::kImpedance;
@@ -179,8 +184,9 @@ std::string WriteRunPlots(RunResult* r) {
   }
   {
     PlotSpec p;
-    p.png = "fig5_translation_errors.png";
-    p.title = "Cartesian translation position errors (cf. paper Fig. 5)" + tag;
+    p.png = step ? "translation_errors.png" : "fig5_translation_errors.png";
+    p.title = (step ? std::string("Cartesian translation position errors")
+                    : std::string("Cartesian translation position errors (cf. paper Fig. 5)")) + tag;
     p.ylabel = "p - p_d [mm]";
     for (const char* ax : {"x", "y", "z"})
       p.series.push_back({csv, XY(std::string("e_p_") + ax, 1000.0), std::string("e_") + ax});
