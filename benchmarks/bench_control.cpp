@@ -13,8 +13,8 @@ namespace orbitank {
 namespace {
 
 struct Fixture {
-  explicit Fixture(int period, CartesianLaw law)
-      : robot(LoadBuiltinRobot()), plant(robot, PlantOptions()), ctrl(robot, Params(period, law)) {
+  explicit Fixture(int period, CartesianLaw law, bool eig = true)
+      : robot(LoadBuiltinRobot()), plant(robot, PlantOptions()), ctrl(robot, Params(period, law, eig)) {
     plant.Reset(plant.RestState(robot.q_home));
     cmd.Resize(robot.model.njoints);
     plant.Sense(&m);
@@ -26,8 +26,10 @@ struct Fixture {
     for (int k = 0; k < 500; ++k) plant.RunTick(ctrl, &m, &cmd);  // warm-up rollout
     plant.Sense(&m);
   }
-  static CascadeParams Params(int period, CartesianLaw law) {
+  static CascadeParams Params(int period, CartesianLaw law, bool eig) {
     CascadeParams p;
+    p.diagnostic_eigenvalues = eig;
+    p.impedance.check_kconst_bound = eig;
     p.model_update_period = period;
     p.impedance.law = law;
     return p;
@@ -48,6 +50,17 @@ void BM_ControlStepModelTick(benchmark::State& st) {
   }
 }
 BENCHMARK(BM_ControlStepModelTick)->Arg(0)->Arg(1)->ArgName("law27");
+
+void BM_ControlStepModelTickLean(benchmark::State& st) {
+  // Without the diagnostic eigenvalue solves (CascadeParams::diagnostic_eigenvalues and
+  // CartesianImpedanceParams::check_kconst_bound = false).
+  Fixture f(1, st.range(0) ? CartesianLaw::kFloatingBase27 : CartesianLaw::kFixedBaseP4_36, false);
+  for (auto _ : st) {
+    f.ctrl.Update(f.m, 2.5e-4, &f.cmd);
+    benchmark::DoNotOptimize(f.cmd.u.data());
+  }
+}
+BENCHMARK(BM_ControlStepModelTickLean)->Arg(0)->Arg(1)->ArgName("law27");
 
 void BM_ControlStepHeldTick(benchmark::State& st) {
   Fixture f(100, CartesianLaw::kFixedBaseP4_36);  // period 100: nearly every tick holds the model

@@ -113,9 +113,11 @@ bool CartesianImpedanceController::UpdateModel() {
   ComputeNullspaceProjector(J_, M_inv_, Lambda_, N_, scratch_);
   // (7) gains at the model rate.
   gains_.Update(Lambda_, Lambda_sqrt_);
-  const Matrix6 dK = gains_.gains().K_c - gains_.K_c_const();
-  Eigen::SelfAdjointEigenSolver<Matrix6> es_k(dK, Eigen::EigenvaluesOnly);
-  state_.kc_minus_kconst_min_eig = es_k.eigenvalues().minCoeff();
+  if (params_.check_kconst_bound) {
+    const Matrix6 dK = gains_.gains().K_c - gains_.K_c_const();
+    Eigen::SelfAdjointEigenSolver<Matrix6> es_k(dK, Eigen::EigenvaluesOnly);
+    state_.kc_minus_kconst_min_eig = es_k.eigenvalues().minCoeff();
+  }
   state_.model_ok = true;
   return true;
 }

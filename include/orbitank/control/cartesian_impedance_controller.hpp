@@ -58,6 +58,7 @@ struct CartesianImpedanceParams {
   double max_force = 200.0;        ///< |F_c translational| limit [N]
   double max_moment = 60.0;        ///< |F_c rotational| limit [Nm]
   bool acceleration_feedforward = true;  ///< Lambda x_dd_d term
+  bool check_kconst_bound = true;  ///< compute min eig(K_c - K_c_const) each model tick (diagnostic)
 };
 
 /// Everything the law computed in the last tick (for the cascade's diagnostics).
