@@ -154,7 +154,20 @@ std::uint32_t CartesianImpedanceController::Compute(const CartesianReference& re
   // Tank bookkeeping of the last tick: the work of the forces held over it, evaluated with the
   // measured displacement (exact for a zero-order hold), incl. the sampled-spring leak of the
   // K_c_const spring (section 5.4: "with the actually applied force").
-  if (have_prev_ && params_.tank.enabled) {
+  // A jump of the reference (a step command) is not motion through the port: the energy it puts
+  // into the spring belongs to the reference, not to the controller, so the bookkeeping is
+  // re-based at the new reference instead of charging that jump to the tank. A jump is reference
+  // displacement that the reference's own twist does not explain (smooth trajectories differ
+  // from it by O(a dt^2), nanometres at 4 kHz).
+  bool reference_jump = false;
+  if (have_prev_) {
+    Vector6 dXd;
+    dXd.head<3>() = ref.X_WD.translation() - Xd_prev_.translation();
+    const Eigen::AngleAxisd ad_ref(Matrix3(ref.X_WD.linear() * Xd_prev_.linear().transpose()));
+    dXd.tail<3>() = ad_ref.angle() * ad_ref.axis();
+    reference_jump = (dXd - 0.5 * dt * (ref.V_D + Vd_prev_)).norm() > kReferenceJumpTolerance;
+  }
+  if (have_prev_ && !reference_jump && params_.tank.enabled) {
     Vector6 dX;
     dX.head<3>() = (s.X_WT.translation() - X_prev_.translation()) -
                    (ref.X_WD.translation() - Xd_prev_.translation());
@@ -192,6 +205,7 @@ std::uint32_t CartesianImpedanceController::Compute(const CartesianReference& re
   U_prev_ = 0.5 * e.dot(K_const * e);
   X_prev_ = s.X_WT;
   Xd_prev_ = ref.X_WD;
+  Vd_prev_ = ref.V_D;
   have_prev_ = true;
   s.V1_kinetic = 0.5 * s.e_dot.dot(Lambda_ * s.e_dot);
   s.V1_potential = 0.5 * e.dot(K_const * e);

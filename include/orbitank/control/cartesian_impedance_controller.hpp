@@ -131,6 +131,9 @@ class CartesianImpedanceController {
   Matrix6 Lambda_, Lambda_sqrt_;
   // Tank bookkeeping: forces held over the last tick and the poses at its start.
   bool have_prev_ = false;
+  /// Reference displacement per tick [m, rad] beyond its own twist that counts as a jump (step).
+  static constexpr double kReferenceJumpTolerance = 1e-6;
+  Vector6 Vd_prev_ = Vector6::Zero();
   Isometry3 X_prev_ = Isometry3::Identity(), Xd_prev_ = Isometry3::Identity();
   Vector6 F_damp_prev_ = Vector6::Zero(), F_var_prev_ = Vector6::Zero(), F_const_prev_ = Vector6::Zero();
   double U_prev_ = 0.0;
