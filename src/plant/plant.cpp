@@ -645,19 +645,6 @@ void Plant::UpdateOutputs() {
   }
 }
 
-namespace {
-void CopyMeasurement(const Measurement& from, Measurement* to) {
-  to->t = from.t;
-  to->theta = from.theta;
-  to->dtheta = from.dtheta;
-  to->tau = from.tau;
-  to->dtau = from.dtau;
-  to->X_WB = from.X_WB;
-  to->V_B = from.V_B;
-  to->has_wrench = from.has_wrench;
-  to->F_sensor = from.F_sensor;
-}
-}  // namespace
 
 void Plant::FillIdealMeasurement() {
   Impl& m = *impl_;
@@ -710,7 +697,7 @@ void Plant::Sense(Measurement* meas) {
     m.sensors.Sample(m.ideal, &m.last_sample);
     m.sensed_tick = m.tick;
   }
-  CopyMeasurement(m.last_sample, meas);
+  *meas = m.last_sample;  // same sizes: Eigen assigns in place, no allocation
 }
 
 PlantStatus Plant::Step(const Command& cmd) {

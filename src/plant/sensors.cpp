@@ -14,18 +14,6 @@ void CheckChannel(const SensorChannel& c, const char* name) {
                         ".quantum must be finite and >= 0, got ", c.quantum);
 }
 
-void CopyInto(const Measurement& from, Measurement* to) {
-  to->t = from.t;
-  to->theta = from.theta;  // same sizes: no allocation
-  to->dtheta = from.dtheta;
-  to->tau = from.tau;
-  to->dtau = from.dtau;
-  to->X_WB = from.X_WB;
-  to->V_B = from.V_B;
-  to->has_wrench = from.has_wrench;
-  to->F_sensor = from.F_sensor;
-}
-
 }  // namespace
 
 SensorModel::SensorModel(const SensorOptions& options, int n, bool has_wrench)
@@ -55,7 +43,7 @@ double SensorModel::Channel(const SensorChannel& c, double x) {
 }
 
 void SensorModel::Corrupt(const Measurement& ideal, Measurement* m) {
-  CopyInto(ideal, m);
+  *m = ideal;  // same sizes: Eigen assigns in place, no allocation
   const int n = static_cast<int>(ideal.theta.size());
   for (int j = 0; j < n; ++j) {
     m->theta[j] = Channel(options_.theta, ideal.theta[j]);
@@ -101,7 +89,7 @@ void SensorModel::Sample(const Measurement& ideal, Measurement* out) {
   Corrupt(ideal, &line_[head_]);
   // The oldest sample in the ring is the one taken delay_ticks samples ago.
   const int read = (head_ + 1) % size;
-  CopyInto(line_[read], out);
+  *out = line_[read];
 }
 
 }  // namespace orbitank::plant
