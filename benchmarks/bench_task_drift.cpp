@@ -1,0 +1,65 @@
+// Cost of the operational-space Coriolis term (control/task_drift.hpp) on the built-in floating
+// robot (nv = 13): TCP drift acceleration x_dd0 and Phi = -Lambda x_dd0 for the laws (27) and (36).
+//  - BM_TaskDriftReuseM: Compute(q, v, M_s) with the caller's CRBA mass matrix (what the
+//    controller would call right after its own Crba in UpdateModel).
+//  - BM_TaskDriftSelfContained: Compute(q, v), which runs its own CRBA.
+// Arg law27 = 1: kFloatingBase27 (13 x 13 solve), 0: kFixedBaseP4_36 (7 x 7 solve).
+#include <benchmark/benchmark.h>
+
+#include <random>
+
+#include "orbitank/control/task_drift.hpp"
+#include "orbitank/dynamics/algorithms.hpp"
+#include "orbitank/robot/robot_loader.hpp"
+
+namespace orbitank {
+namespace {
+
+struct DriftSetup {
+  explicit DriftSetup(CartesianLaw law)
+      : robot(LoadBuiltinRobot()),
+        data(robot.model),
+        drift(robot.model, robot.model.tcp_frame, VectorX::Constant(robot.model.njoints, 0.6), law) {
+    std::mt19937 rng(1);
+    std::uniform_real_distribution<double> u(-0.5, 0.5);
+    q = robot.HomeConfiguration();
+    for (int j = 0; j < robot.model.njoints; ++j) q[robot.model.joint_q_offset() + j] += u(rng);
+    v = VectorX::Zero(robot.model.nv);
+    for (int i = 0; i < robot.model.nv; ++i) v[i] = 0.2 * u(rng);
+    Crba(robot.model, data, q);
+  }
+  Robot robot;
+  Data data;
+  TaskDrift drift;
+  VectorX q, v;
+};
+
+CartesianLaw LawOf(const benchmark::State& st) {
+  return st.range(0) ? CartesianLaw::kFloatingBase27 : CartesianLaw::kFixedBaseP4_36;
+}
+
+void BM_TaskDriftReuseM(benchmark::State& st) {
+  DriftSetup s(LawOf(st));
+  const Matrix6 Lambda = Matrix6::Identity() * 20.0;
+  for (auto _ : st) {
+    const Vector6& x = s.drift.Compute(s.q, s.v, s.data.M);
+    Vector6 phi = s.drift.Phi(Lambda);
+    benchmark::DoNotOptimize(x.data());
+    benchmark::DoNotOptimize(phi.data());
+  }
+}
+BENCHMARK(BM_TaskDriftReuseM)->Arg(0)->Arg(1)->ArgName("law27");
+
+void BM_TaskDriftSelfContained(benchmark::State& st) {
+  DriftSetup s(LawOf(st));
+  for (auto _ : st) {
+    const Vector6& x = s.drift.Compute(s.q, s.v);
+    benchmark::DoNotOptimize(x.data());
+  }
+}
+BENCHMARK(BM_TaskDriftSelfContained)->Arg(0)->Arg(1)->ArgName("law27");
+
+}  // namespace
+}  // namespace orbitank
+
+BENCHMARK_MAIN();
