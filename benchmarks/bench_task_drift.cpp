@@ -3,6 +3,8 @@
 //  - BM_TaskDriftReuseM: Compute(q, v, M_s) with the caller's CRBA mass matrix (what the
 //    controller would call right after its own Crba in UpdateModel).
 //  - BM_TaskDriftSelfContained: Compute(q, v), which runs its own CRBA.
+//  - BM_TaskDriftReuseFactors: Compute(data, q, v, J_full, J M^-1), reusing the controller's
+//    reduced dynamics / J M^-1 (no mass matrix, no factorization here): the path to wire in.
 // Arg law27 = 1: kFloatingBase27 (13 x 13 solve), 0: kFixedBaseP4_36 (7 x 7 solve).
 #include <benchmark/benchmark.h>
 
@@ -26,12 +28,27 @@ struct DriftSetup {
     for (int j = 0; j < robot.model.njoints; ++j) q[robot.model.joint_q_offset() + j] += u(rng);
     v = VectorX::Zero(robot.model.nv);
     for (int i = 0; i < robot.model.nv; ++i) v[i] = 0.2 * u(rng);
-    Crba(robot.model, data, q);
+    const Model& m = robot.model;
+    const int n = m.njoints;
+    const VectorX bt = VectorX::Constant(n, 0.6);
+    ForwardKinematics(m, data, q);
+    Crba(m, data, q);
+    J_full.setZero(6, m.nv);
+    FrameJacobian(m, data, m.tcp_frame, ReferenceFrame::kWorld, J_full);
+    if (law == CartesianLaw::kFloatingBase27) {
+      ComputeReducedDynamics(m, data, m.tcp_frame, bt);
+      JMinv = data.J_gen * data.M_sigma.inverse();
+    } else {
+      MatrixX Ma = data.M.bottomRightCorner(n, n);
+      Ma.diagonal() += bt;
+      JMinv = J_full.rightCols(n) * Ma.inverse();
+    }
   }
   Robot robot;
   Data data;
   TaskDrift drift;
   VectorX q, v;
+  Matrix6X J_full, JMinv;
 };
 
 CartesianLaw LawOf(const benchmark::State& st) {
@@ -58,6 +75,15 @@ void BM_TaskDriftSelfContained(benchmark::State& st) {
   }
 }
 BENCHMARK(BM_TaskDriftSelfContained)->Arg(0)->Arg(1)->ArgName("law27");
+
+void BM_TaskDriftReuseFactors(benchmark::State& st) {
+  DriftSetup s(LawOf(st));
+  for (auto _ : st) {
+    const Vector6& x = s.drift.Compute(s.data, s.q, s.v, s.J_full, s.JMinv);
+    benchmark::DoNotOptimize(x.data());
+  }
+}
+BENCHMARK(BM_TaskDriftReuseFactors)->Arg(0)->Arg(1)->ArgName("law27");
 
 }  // namespace
 }  // namespace orbitank

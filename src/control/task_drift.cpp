@@ -43,6 +43,7 @@ TaskDrift::TaskDrift(const Model& model, int frame, ConstRefVectorX shaped_motor
   llt_ = Eigen::LLT<MatrixX>(nm);
   llt_.compute(M_eff_);
   rhs_.setZero(nm);
+  tmp_n_.setZero(n_);
   vdot0_.setZero(nv);
 }
 
@@ -55,16 +56,25 @@ const Vector6& TaskDrift::Compute(ConstRefVectorX q, ConstRefVectorX v, const Ma
   return Finish(q, v, M_s);
 }
 
-const Vector6& TaskDrift::Finish(ConstRefVectorX q, ConstRefVectorX v, const MatrixX& M_s) {
+Vector6 TaskDrift::BiasAndJdotV(ConstRefVectorX q, ConstRefVectorX v, const Isometry3& X_WF) {
   // P.4 (29): x_b const, base twist and acceleration zero -> the arm on a held base.
   v_eff_ = v;
   if (locked_base_) v_eff_.head<6>().setZero();
-  // Kinematics at (q, v_eff): poses, body twists; J and J_dot v (18), world-aligned.
-  ForwardKinematics(model_, data_, q, v_eff_);
+  // C_s(q, v) v of (16) on the gravity-free copy; this pass also leaves the placements and body
+  // twists that J_dot v (18) needs. J_dot v in frame axes, then to world axes.
+  NonLinearEffects(model_, data_, q, v_eff_);
+  const Vector6 local = FrameJdotV(model_, data_, frame_, ReferenceFrame::kLocal);
+  Vector6 out;
+  out.head<3>().noalias() = X_WF.linear() * local.head<3>();
+  out.tail<3>().noalias() = X_WF.linear() * local.tail<3>();
+  return out;
+}
+
+const Vector6& TaskDrift::Finish(ConstRefVectorX q, ConstRefVectorX v, const MatrixX& M_s) {
+  ForwardKinematics(model_, data_, q);
   FrameJacobian(model_, data_, frame_, ReferenceFrame::kWorld, J_);
-  const Vector6 jdot_v = FrameJdotV(model_, data_, frame_, ReferenceFrame::kWorld);
-  // C_s(q, v) v (gravity-free copy of the model): the bias of (16).
-  const VectorX& b = NonLinearEffects(model_, data_, q, v_eff_);
+  const Vector6 jdot_v = BiasAndJdotV(q, v, data_.X_WF[static_cast<std::size_t>(frame_)]);
+  const VectorX& b = data_.nle;
   // M' = M_s + diag(0_6, B_theta) (22), or M + B_theta under P.4 (30).
   if (locked_base_) {
     M_eff_ = M_s.bottomRightCorner(n_, n_);
@@ -96,6 +106,30 @@ const Vector6& TaskDrift::Finish(ConstRefVectorX q, ConstRefVectorX v, const Mat
     xdd0_.setZero();
     vdot0_.setZero();
   }
+  return xdd0_;
+}
+
+const Vector6& TaskDrift::Compute(const Data& data, ConstRefVectorX q, ConstRefVectorX v,
+                                  const Matrix6X& J_full, const Matrix6X& JMinv) {
+  const Vector6 jdot_v = BiasAndJdotV(q, v, data.X_WF[static_cast<std::size_t>(frame_)]);
+  const VectorX& b = data_.nle;
+  if (model_.floating() && !locked_base_) {
+    // Block inverse of M' = [M_b M_c; M_c^T M + B_theta] (22):
+    // J (M')^-1 = [J_b M_b^-1 - J_gen M_sigma^-1 M_c^T M_b^-1,  J_gen M_sigma^-1].
+    Vector6 y = b.head<6>();
+    data.llt_Mb.solveInPlace(y);                              // M_b^-1 b_b
+    tmp_n_ = b.tail(n_);
+    tmp_n_.noalias() -= data.Mbinv_Mc.transpose() * b.head<6>();  // b_m - M_c^T M_b^-1 b_b
+    xdd0_.noalias() = -(J_full.leftCols<6>() * y);
+    xdd0_.noalias() -= JMinv * tmp_n_;
+  } else {
+    // Held or fixed base: x_dd0 = -J_m (M + B_theta)^-1 C q_dot + J_dot q_dot (20)
+    xdd0_.noalias() = -(JMinv * b.tail(n_));
+  }
+  xdd0_ += jdot_v;
+  ok_ = xdd0_.allFinite();
+  vdot0_.setZero();  // not formed on this path
+  if (!ok_) xdd0_.setZero();
   return xdd0_;
 }
 

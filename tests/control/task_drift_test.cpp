@@ -185,6 +185,52 @@ TEST(TaskDrift, ReusedMassMatrixGivesTheSameResult) {
   }
 }
 
+/// The controller-side terms at q: FK, CRBA, reduced dynamics (27), J_full, J_task M_task^-1.
+struct ControllerTerms {
+  ControllerTerms(const Model& model, int frame, const VectorX& bt, CartesianLaw law, const VectorX& q)
+      : data(model), J_full(6, model.nv) {
+    const int n = model.njoints;
+    ForwardKinematics(model, data, q);
+    Crba(model, data, q);
+    FrameJacobian(model, data, frame, ReferenceFrame::kWorld, J_full);
+    if (law == CartesianLaw::kFloatingBase27 || !model.floating()) {
+      ComputeReducedDynamics(model, data, frame, bt);
+      JMinv = data.J_gen * data.M_sigma.inverse();
+    } else {
+      MatrixX Ma = data.M.bottomRightCorner(n, n);
+      Ma.diagonal() += bt;
+      JMinv = J_full.rightCols(n) * Ma.inverse();
+    }
+  }
+  Data data;
+  Matrix6X J_full;
+  Matrix6X JMinv;
+};
+
+TEST(TaskDrift, ReusedControllerFactorsGiveTheSameResult) {
+  // Compute(data, q, v, J_full, J M^-1) (block-inverse formula, no factorization) against the
+  // self-contained Compute (dense LLT of M'), both laws, general momentum.
+  std::mt19937 rng(10);
+  for (const Case& c : Cases()) {
+    SCOPED_TRACE(c.name);
+    const int f = Tcp(c.model);
+    const VectorX bt = RandomBTheta(c.model.njoints, rng);
+    for (CartesianLaw law : {CartesianLaw::kFloatingBase27, CartesianLaw::kFixedBaseP4_36}) {
+      TaskDrift a(c.model, f, bt, law);
+      TaskDrift b(c.model, f, bt, law);
+      for (int t = 0; t < 3; ++t) {
+        const VectorX q = RandomConfiguration(c.model, rng);
+        const VectorX v = RandomVector(c.model.nv, rng, 1.0);
+        const ControllerTerms ct(c.model, f, bt, law, q);
+        const Vector6 ref = a.Compute(q, v);
+        const Vector6 x = b.Compute(ct.data, q, v, ct.J_full, ct.JMinv);
+        EXPECT_TRUE(b.ok());
+        EXPECT_LT((x - ref).norm(), 1e-10 * Scale(ref)) << "law " << static_cast<int>(law) << ", trial " << t;
+      }
+    }
+  }
+}
+
 TEST(TaskDrift, FixedBaseP4EqualsTheArmOnAWeldedBase) {
   // P.4 on the floating model == the same arm on a fixed base at the current base pose (either
   // law), and the base twist in v is ignored.
@@ -444,11 +490,13 @@ TEST(TaskDrift, ComputeDoesNotAllocate) {
     Crba(model, data, q);
     for (CartesianLaw law : {CartesianLaw::kFloatingBase27, CartesianLaw::kFixedBaseP4_36}) {
       TaskDrift drift(model, model.tcp_frame, bt, law);
+      const ControllerTerms ct(model, model.tcp_frame, bt, law, q);
       Vector6 sink = Vector6::Zero();
       testing::AllocationCounter counter;
       for (int k = 0; k < 3; ++k) {
         sink += drift.Compute(q, v);
         sink += drift.Compute(q, v, data.M);
+        sink += drift.Compute(ct.data, q, v, ct.J_full, ct.JMinv);
         sink += drift.Phi(Matrix6::Identity());
       }
       EXPECT_EQ(counter.count(), 0u);

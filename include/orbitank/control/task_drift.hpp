@@ -57,10 +57,26 @@ class TaskDrift {
   /// Allocation-free. Returns drift().
   const Vector6& Compute(ConstRefVectorX q, ConstRefVectorX v, const MatrixX& M_s);
 
+  /// Cheapest path: reuses the task terms the controller already has at the model rate, so no
+  /// mass matrix and no factorization is formed here (one gravity-free RNEA + J_dot v + small
+  /// products). Preconditions, all at the SAME q, on a Data of the same model:
+  ///  - data: ForwardKinematics(q) done (data.X_WF is read); for kFloatingBase27 on a floating
+  ///    model also ComputeReducedDynamics(model, data, frame, .) (data.llt_Mb, data.Mbinv_Mc are read);
+  ///  - J_full: FrameJacobian(model, data, frame, kWorld, .), 6 x nv;
+  ///  - JMinv: J_task M_task^-1 (6 x n) of the law, with the shaped motor inertia included:
+  ///    J_gen M_sigma^-1 (22) for (27), J_m (M + B_theta)^-1 for (36)/P.4 (or a fixed base).
+  ///    The B_theta given to the constructor is NOT used on this path (it is inside JMinv).
+  /// `data` is only read. Allocation-free. Returns drift(); ok() false (drift zero) if not finite.
+  ///   (27):  x_dd0 = J_dot v - J_b M_b^-1 b_b - J_gen M_sigma^-1 (b_m - M_c^T M_b^-1 b_b)
+  ///   (36):  x_dd0 = J_dot q_dot - J_m (M + B_theta)^-1 b_m,     b = C_s v (16)
+  const Vector6& Compute(const Data& data, ConstRefVectorX q, ConstRefVectorX v, const Matrix6X& J_full,
+                         const Matrix6X& JMinv);
+
   /// x_dd0 of the last Compute (zero if it was not finite or the inertia was not positive
   /// definite; then ok() is false).
   const Vector6& drift() const { return xdd0_; }
-  /// The generalized acceleration at tau = 0 of the last Compute (nv; base rows zero under P.4).
+  /// The generalized acceleration at tau = 0 of the last Compute (nv; base rows zero under P.4;
+  /// all zero after the factor-reusing Compute, which does not form it).
   const VectorX& drift_velocity_derivative() const { return vdot0_; }
   /// Phi = -Lambda x_dd0 for the task inertia in use (Lambda_sigma (24) for (27), Lambda (30) for
   /// (36), possibly the singularity-robust one): the term added to F_c in (27)/(36).
@@ -71,6 +87,8 @@ class TaskDrift {
 
  private:
   const Vector6& Finish(ConstRefVectorX q, ConstRefVectorX v, const MatrixX& M_s);
+  /// v_eff, gravity-free C_s v_eff -> data_.nle, J_dot v_eff (world axes, rotated with X_WF).
+  Vector6 BiasAndJdotV(ConstRefVectorX q, ConstRefVectorX v, const Isometry3& X_WF);
 
   Model model_;        ///< gravity-free copy of the nominal model
   int frame_;
@@ -81,6 +99,7 @@ class TaskDrift {
   VectorX b_theta_;
   VectorX v_eff_;      ///< v with the base twist zeroed under P.4
   Matrix6X J_;         ///< 6 x nv world-aligned TCP Jacobian
+  VectorX tmp_n_;
   MatrixX M_eff_;      ///< M_s + diag(0, B_theta) (27) or M + B_theta (P.4)
   Eigen::LLT<MatrixX> llt_;
   VectorX rhs_;
