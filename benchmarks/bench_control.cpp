@@ -2,7 +2,15 @@
 //  - BM_ControlStepModelTick: one full ControlCascade::Update on a model-update tick
 //    (sensors -> u: FK, J, M, reduced dynamics, Lambda, P/Q, K_c, D_c, N, tank, torque loop).
 //  - BM_ControlStepHeldTick: a tick between model updates (model terms held).
-//  - BM_ModelUpdateOnly: CartesianImpedanceController::UpdateModel alone.
+//  - BM_KinematicsAndModelUpdate: CartesianImpedanceController::UpdateKinematics (FK, TCP
+//    Jacobian and twist, needed every tick) + UpdateModel (the model-rate terms); BM_KinematicsOnly:
+//    the first alone, so the model update alone is the difference.
+// Each iteration feeds the next of 2000 recorded consecutive measurements (0.5 s of a 2 cm
+// Cartesian step response, 4 kHz): the model terms really change from tick to tick, as they do
+// in operation (the eigen-decomposition of Lambda is warm-started from the previous update, so
+// replaying one frozen measurement would flatter it).
+#include <vector>
+
 #include <benchmark/benchmark.h>
 
 #include "orbitank/control/control_cascade.hpp"
@@ -13,23 +21,34 @@ namespace orbitank {
 namespace {
 
 struct Fixture {
-  explicit Fixture(int period, CartesianLaw law, bool eig = true)
-      : robot(LoadBuiltinRobot()), plant(robot, PlantOptions()), ctrl(robot, Params(period, law, eig)) {
+  explicit Fixture(int period, CartesianLaw law)
+      : robot(LoadBuiltinRobot()), plant(robot, PlantOptions()), ctrl(robot, Params(period, law)) {
     plant.Reset(plant.RestState(robot.q_home));
     cmd.Resize(robot.model.njoints);
     plant.Sense(&m);
     ctrl.Activate(m);
     CartesianReference ref;
     ref.X_WD = ctrl.diagnostics().X_WT;
-    ref.X_WD.translation().x() += 0.01;
+    ref.X_WD.translation().x() += 0.02;
     ctrl.SetCartesianReference(ref);
-    for (int k = 0; k < 500; ++k) plant.RunTick(ctrl, &m, &cmd);  // warm-up rollout
-    plant.Sense(&m);
+    for (int k = 0; k < 20; ++k) plant.RunTick(ctrl, &m, &cmd);  // warm-up
+    recorded.reserve(kRecorded);
+    for (int k = 0; k < kRecorded; ++k) {
+      plant.RunTick(ctrl, &m, &cmd);
+      recorded.push_back(m);
+      q_rec.push_back(plant.state().q);
+      v_rec.push_back(plant.state().v);
+    }
   }
-  static CascadeParams Params(int period, CartesianLaw law, bool eig) {
+  // The next recorded measurement (cycling).
+  const Measurement& Next() {
+    const Measurement& r = recorded[next];
+    next = (next + 1) % recorded.size();
+    return r;
+  }
+  static constexpr int kRecorded = 2000;
+  static CascadeParams Params(int period, CartesianLaw law) {
     CascadeParams p;
-    p.diagnostic_eigenvalues = eig;
-    p.impedance.check_kconst_bound = eig;
     p.model_update_period = period;
     p.impedance.law = law;
     return p;
@@ -39,46 +58,57 @@ struct Fixture {
   ControlCascade ctrl;
   Measurement m;
   Command cmd;
+  std::vector<Measurement> recorded;
+  std::vector<VectorX> q_rec, v_rec;
+  std::size_t next = 0;
 };
 
 void BM_ControlStepModelTick(benchmark::State& st) {
   // period 1: every Update is a model-update tick.
   Fixture f(1, st.range(0) ? CartesianLaw::kFloatingBase27 : CartesianLaw::kFixedBaseP4_36);
+  double sweeps = 0.0;
   for (auto _ : st) {
-    f.ctrl.Update(f.m, 2.5e-4, &f.cmd);
+    f.ctrl.Update(f.Next(), 2.5e-4, &f.cmd);
     benchmark::DoNotOptimize(f.cmd.u.data());
+    sweeps += f.ctrl.impedance_controller().state().eigen_sweeps;
   }
+  st.counters["jacobi_sweeps"] = benchmark::Counter(sweeps, benchmark::Counter::kAvgIterations);
 }
 BENCHMARK(BM_ControlStepModelTick)->Arg(0)->Arg(1)->ArgName("law27");
-
-void BM_ControlStepModelTickLean(benchmark::State& st) {
-  // Without the diagnostic eigenvalue solves (CascadeParams::diagnostic_eigenvalues and
-  // CartesianImpedanceParams::check_kconst_bound = false).
-  Fixture f(1, st.range(0) ? CartesianLaw::kFloatingBase27 : CartesianLaw::kFixedBaseP4_36, false);
-  for (auto _ : st) {
-    f.ctrl.Update(f.m, 2.5e-4, &f.cmd);
-    benchmark::DoNotOptimize(f.cmd.u.data());
-  }
-}
-BENCHMARK(BM_ControlStepModelTickLean)->Arg(0)->Arg(1)->ArgName("law27");
 
 void BM_ControlStepHeldTick(benchmark::State& st) {
   Fixture f(100, CartesianLaw::kFixedBaseP4_36);  // period 100: nearly every tick holds the model
   for (auto _ : st) {
-    f.ctrl.Update(f.m, 2.5e-4, &f.cmd);
+    f.ctrl.Update(f.Next(), 2.5e-4, &f.cmd);
     benchmark::DoNotOptimize(f.cmd.u.data());
   }
 }
 BENCHMARK(BM_ControlStepHeldTick);
 
-void BM_ModelUpdateOnly(benchmark::State& st) {
+// The recorded plant states (q, v): the impedance controller's own kinematics and model update.
+void BM_KinematicsAndModelUpdate(benchmark::State& st) {
   Fixture f(1, st.range(0) ? CartesianLaw::kFloatingBase27 : CartesianLaw::kFixedBaseP4_36);
-  CartesianImpedanceController& imp = const_cast<CartesianImpedanceController&>(f.ctrl.impedance_controller());
+  auto& imp = const_cast<CartesianImpedanceController&>(f.ctrl.impedance_controller());
+  std::size_t i = 0;
   for (auto _ : st) {
+    imp.UpdateKinematics(f.q_rec[i], f.v_rec[i]);
     benchmark::DoNotOptimize(imp.UpdateModel());
+    i = (i + 1) % f.q_rec.size();
   }
 }
-BENCHMARK(BM_ModelUpdateOnly)->Arg(0)->Arg(1)->ArgName("law27");
+BENCHMARK(BM_KinematicsAndModelUpdate)->Arg(0)->Arg(1)->ArgName("law27");
+
+void BM_KinematicsOnly(benchmark::State& st) {
+  Fixture f(1, CartesianLaw::kFixedBaseP4_36);
+  auto& imp = const_cast<CartesianImpedanceController&>(f.ctrl.impedance_controller());
+  std::size_t i = 0;
+  for (auto _ : st) {
+    imp.UpdateKinematics(f.q_rec[i], f.v_rec[i]);
+    benchmark::DoNotOptimize(imp.state().V_T.data());
+    i = (i + 1) % f.q_rec.size();
+  }
+}
+BENCHMARK(BM_KinematicsOnly);
 
 }  // namespace
 }  // namespace orbitank

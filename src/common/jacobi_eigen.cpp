@@ -46,26 +46,35 @@ bool JacobiEigen6::Compute(const Matrix6& A) {
         const double bpq = B_(p, q);
         if (std::abs(bpq) <= 1e-16 * std::sqrt(std::abs(B_(p, p) * B_(q, q))) + abs_floor) continue;
         ++rotations;
-        // Symmetric Schur 2x2 (Golub & Van Loan 8.5.2): zero B(p, q).
+        // Symmetric Schur 2x2 (Golub & Van Loan 8.5.2): B <- J^T B J zeroes B(p, q).
         const double tau = (B_(q, q) - B_(p, p)) / (2.0 * bpq);
-        const double t = (tau >= 0.0 ? 1.0 : -1.0) / (std::abs(tau) + std::sqrt(1.0 + tau * tau));
-        const double c = 1.0 / std::sqrt(1.0 + t * t), s = t * c;
-        for (int k = 0; k < 6; ++k) {  // B <- B J (columns p, q)
-          const double bkp = B_(k, p), bkq = B_(k, q);
-          B_(k, p) = c * bkp - s * bkq;
-          B_(k, q) = s * bkp + c * bkq;
+        const double at = std::abs(tau);
+        double t, c;
+        if (at > 1e4) {
+          // Nearly diagonal pair (the warm-started case): sqrt(1 + tau^2) = |tau| + 1/(2|tau|)
+          // and 1/sqrt(1 + t^2) = 1 - t^2/2 to O(tau^-4) < 1e-16, one division instead of
+          // two square roots and two divisions.
+          t = 1.0 / (2.0 * at + 0.5 / at);
+          c = 1.0 - 0.5 * t * t;
+        } else {
+          t = 1.0 / (at + std::sqrt(1.0 + tau * tau));
+          c = 1.0 / std::sqrt(1.0 + t * t);
         }
-        for (int k = 0; k < 6; ++k) {  // B <- J^T B (rows p, q)
-          const double bpk = B_(p, k), bqk = B_(q, k);
-          B_(p, k) = c * bpk - s * bqk;
-          B_(q, k) = s * bpk + c * bqk;
-        }
+        if (tau < 0.0) t = -t;
+        const double s = t * c;
+        // Columns p, q of B J (contiguous, vectorized); rows k != p, q of the result are these,
+        // the 2x2 block has the closed form, and rows p, q follow by symmetry.
+        const Vector6 bp = B_.col(p), bq = B_.col(q);
+        B_.col(p) = c * bp - s * bq;
+        B_.col(q) = s * bp + c * bq;
+        B_(p, p) = bp(p) - t * bpq;
+        B_(q, q) = bq(q) + t * bpq;
         B_(p, q) = B_(q, p) = 0.0;
-        for (int k = 0; k < 6; ++k) {  // V <- V J
-          const double vkp = V_(k, p), vkq = V_(k, q);
-          V_(k, p) = c * vkp - s * vkq;
-          V_(k, q) = s * vkp + c * vkq;
-        }
+        B_.row(p) = B_.col(p).transpose();
+        B_.row(q) = B_.col(q).transpose();
+        const Vector6 vp = V_.col(p), vq = V_.col(q);  // V <- V J
+        V_.col(p) = c * vp - s * vq;
+        V_.col(q) = s * vp + c * vq;
       }
     }
   }

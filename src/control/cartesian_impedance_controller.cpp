@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include <Eigen/Eigenvalues>
-
 #include "orbitank/common/error.hpp"
 #include "orbitank/control/controller.hpp"
 #include "orbitank/dynamics/algorithms.hpp"
@@ -38,7 +36,7 @@ CartesianImpedanceController::CartesianImpedanceController(const Model& model, i
   J_.setZero(6, n_);
   JMinv_.setZero(6, n_);
   M_ = MatrixX::Identity(n_, n_);
-  M_inv_ = MatrixX::Identity(n_, n_);
+  MinvJt_.setZero(n_, 6);
   N_ = MatrixX::Identity(n_, n_);
   llt_ = Eigen::LLT<MatrixX>(n_);
   Lambda_.setIdentity();
@@ -60,17 +58,11 @@ void CartesianImpedanceController::UpdateKinematics(ConstRefVectorX q, ConstRefV
 }
 
 bool CartesianImpedanceController::UpdateModel() {
-  const int off = model_.joint_v_offset();
   Crba(model_, data_, q_);
-  const bool floating27 = model_.floating() && params_.law == CartesianLaw::kFloatingBase27;
-  if (floating27) {
-    // (22) M_sigma with the shaped motor inertia, generalized Jacobian (zero momentum).
-    ComputeReducedDynamics(model_, data_, frame_, b_theta_);
-    tmp_n_.setZero();
-    if (!data_.M_sigma.allFinite() || !data_.J_gen.allFinite()) {
-      state_.model_ok = false;
-      return false;
-    }
+  if (model_.floating() && params_.law == CartesianLaw::kFloatingBase27) {
+    // (22) M_sigma with the shaped motor inertia, generalized Jacobian (zero momentum); (24) is
+    // formed below with the singularity floor, so the reduction skips its own Lambda_sigma.
+    ComputeReducedDynamics(model_, data_, frame_, b_theta_, /*compute_lambda=*/false);
     M_ = data_.M_sigma;
     J_ = data_.J_gen;
   } else {
@@ -78,48 +70,44 @@ bool CartesianImpedanceController::UpdateModel() {
     M_ = data_.M.bottomRightCorner(n_, n_);
     M_.diagonal() += b_theta_;
     J_ = J_full_.rightCols(n_);
-    (void)off;
   }
-  if (!M_.allFinite() || !J_.allFinite()) {
-    state_.model_ok = false;
-    return false;
-  }
+  if (!M_.allFinite() || !J_.allFinite()) return ModelFailed();
   llt_.compute(M_);
-  if (llt_.info() != Eigen::Success) {
-    state_.model_ok = false;
-    return false;
-  }
-  M_inv_.setIdentity();
-  llt_.solveInPlace(M_inv_);
+  if (llt_.info() != Eigen::Success) return ModelFailed();
+  // M^-1 J^T by two triangular solves (no explicit inverse).
+  MinvJt_ = J_.transpose();
+  llt_.solveInPlace(MinvJt_);
+  JMinv_ = MinvJt_.transpose();
   // (24) Lambda = (J M^-1 J^T)^-1, singularity robust: eigenvalues of J M^-1 J^T >= floor.
-  JMinv_.noalias() = J_ * M_inv_;
   Matrix6 Linv;
-  Linv.noalias() = JMinv_ * J_.transpose();
-  Linv = 0.5 * (Linv + Linv.transpose()).eval();
-  Eigen::SelfAdjointEigenSolver<Matrix6> es(Linv);
-  Vector6 mu = es.eigenvalues();
-  if (!mu.allFinite()) {
-    state_.model_ok = false;
-    return false;
-  }
+  Linv.noalias() = J_.lazyProduct(MinvJt_);
+  if (!eig_.Compute(Linv)) return ModelFailed();
+  state_.eigen_sweeps = eig_.last_sweeps();
+  Vector6 mu = eig_.eigenvalues();
   state_.lambda_inv_min = mu.minCoeff();
-  state_.singular = mu.minCoeff() < params_.lambda_inv_floor;
+  state_.singular = state_.lambda_inv_min < params_.lambda_inv_floor;
   mu = mu.cwiseMax(params_.lambda_inv_floor);
-  const Matrix6& V = es.eigenvectors();
+  const Matrix6& V = eig_.eigenvectors();
   Lambda_.noalias() = V * mu.cwiseInverse().asDiagonal() * V.transpose();
   Lambda_sqrt_.noalias() = V * mu.cwiseSqrt().cwiseInverse().asDiagonal() * V.transpose();
   state_.Lambda = Lambda_;
   // (23) dynamically consistent null-space projector.
-  ComputeNullspaceProjector(J_, M_inv_, Lambda_, N_, scratch_);
+  ComputeNullspaceProjector(J_, JMinv_, Lambda_, N_, scratch_);
   // (7) gains at the model rate.
   gains_.Update(Lambda_, Lambda_sqrt_);
-  if (params_.check_kconst_bound) {
-    const Matrix6 dK = gains_.gains().K_c - gains_.K_c_const();
-    Eigen::SelfAdjointEigenSolver<Matrix6> es_k(dK, Eigen::EigenvaluesOnly);
-    state_.kc_minus_kconst_min_eig = es_k.eigenvalues().minCoeff();
-  }
+  // Is K_c_const still a lower bound (K_c - K_c_const PSD)? A Cholesky answers in ~50 ns; the
+  // smallest eigenvalue of the difference is left to whoever logs it.
+  const Matrix6 dK = gains_.gains().K_c - gains_.K_c_const();
+  kconst_llt_.compute(dK);
+  state_.kconst_below_kc = kconst_llt_.info() == Eigen::Success;
   state_.model_ok = true;
   return true;
+}
+
+bool CartesianImpedanceController::ModelFailed() {
+  state_.model_ok = false;
+  eig_.Reset();
+  return false;
 }
 
 bool CartesianImpedanceController::Activate() {

@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include <Eigen/Eigenvalues>
-
 #include "orbitank/common/error.hpp"
 
 namespace orbitank {
@@ -390,16 +388,8 @@ void ControlCascade::FillDiagnostics(const Measurement& m, double w_pos, bool mo
     d.D_c = g.D_c;
     d.K_c_const = imp.gains().K_c_const();
     d.K_w = g.K_w;
-    if (params_.diagnostic_eigenvalues) {
-      Eigen::SelfAdjointEigenSolver<Matrix6> ek(g.K_c, Eigen::EigenvaluesOnly);
-      Eigen::SelfAdjointEigenSolver<Matrix6> ed(g.D_c, Eigen::EigenvaluesOnly);
-      d.K_c_eig = ek.eigenvalues();
-      d.D_c_eig = ed.eigenvalues();
-    } else {
-      d.K_c_eig = g.K_c.diagonal();
-      d.D_c_eig = g.D_c.diagonal();
-    }
     d.lambda_inv_min = s.lambda_inv_min;
+    d.kconst_below_kc = s.kconst_below_kc;
   }
   const EnergyTank& tank = imp.tank();
   d.tank_energy = tank.energy();

@@ -6,17 +6,13 @@
 
 namespace orbitank {
 
-void ComputeNullspaceProjector(const Eigen::Ref<const Matrix6X>& J, const Eigen::Ref<const MatrixX>& M_inv,
+void ComputeNullspaceProjector(const Eigen::Ref<const Matrix6X>& J, const Eigen::Ref<const Matrix6X>& JMinv,
                                const Matrix6& Lambda, Eigen::Ref<MatrixX> N, Matrix6X& scratch) {
-  // (23) N = I - J^T Lambda_sigma J M_sigma^-1
-  scratch.noalias() = J * M_inv;                 // J M^-1 (6 x n)
-  N.setIdentity();
-  Matrix6X& JMinv = scratch;
-  // N -= J^T (Lambda (J M^-1)); evaluate Lambda * JMinv column block by block without temporaries.
-  for (int c = 0; c < JMinv.cols(); ++c) {
-    const Vector6 col = Lambda * JMinv.col(c);
-    N.col(c).noalias() -= J.transpose() * col;
-  }
+  // (23) N = I - J^T Lambda_sigma J M_sigma^-1. Coefficient-based products: for 6 x 7 operands
+  // Eigen's blocked GEMM path costs more than the arithmetic.
+  scratch.noalias() = Lambda.lazyProduct(JMinv);  // Lambda J M^-1 (6 x n)
+  N.noalias() = -J.transpose().lazyProduct(scratch);
+  N.diagonal().array() += 1.0;
 }
 
 NullspaceTask::NullspaceTask(int n, const NullspaceParams& params) : params_(params) {

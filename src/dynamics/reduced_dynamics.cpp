@@ -9,7 +9,7 @@
 namespace orbitank {
 
 void ComputeReducedDynamics(const Model& model, Data& data, int frame,
-                            ConstRefVectorX extra_joint_inertia) {
+                            ConstRefVectorX extra_joint_inertia, bool compute_lambda) {
   const int n = model.njoints;
   if (!model.floating()) {
     // Fixed base: no base block; M_sigma = M + extra, J_gen = J.
@@ -26,13 +26,14 @@ void ComputeReducedDynamics(const Model& model, Data& data, int frame,
     data.llt_Mb.solveInPlace(data.Mbinv_Mc);
     // (22)
     data.M_sigma = data.M.bottomRightCorner(n, n);
-    data.M_sigma.noalias() -= Mc.transpose() * data.Mbinv_Mc;
+    data.M_sigma.noalias() -= Mc.transpose().lazyProduct(data.Mbinv_Mc);  // small: no GEMM blocking
     if (extra_joint_inertia.size() == n) data.M_sigma.diagonal() += extra_joint_inertia;
     // Generalized Jacobian, world-aligned: J_gen = J_m - J_b M_b^-1 M_c.
     FrameJacobian(model, data, frame, ReferenceFrame::kWorld, data.J_scratch);
     data.J_gen = data.J_scratch.rightCols(n);
     data.J_gen.noalias() -= data.J_scratch.leftCols<6>() * data.Mbinv_Mc;
   }
+  if (!compute_lambda) return;
   // (24): with M_sigma = L L^T and Y = L^-1 J_gen^T, J_gen M_sigma^-1 J_gen^T = Y^T Y (exactly
   // symmetric, PSD). Its inverse by a pivoted LDLT (robust near, not at, singular poses).
   data.llt_sigma.compute(data.M_sigma);

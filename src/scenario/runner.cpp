@@ -1,5 +1,7 @@
 #include "orbitank/scenario/runner.hpp"
 
+#include <Eigen/Eigenvalues>
+
 #include <Eigen/Cholesky>
 #include <chrono>
 #include <cmath>
@@ -528,9 +530,12 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
       csv.Set(c_V, storage);
       csv.Set(c_W, metrics.port_work());
       csv.Set(c_pm, impedance ? metrics.current_margin() : 0.0);
-      csv.Set(c_Kmin, d.K_c_eig[0]);
-      csv.Set(c_Kmax, d.K_c_eig[5]);
-      csv.Set(c_KmK, cascade.impedance_controller().state().kc_minus_kconst_min_eig);
+      // Eigenvalues for the log only: computed here, outside the real-time control step.
+      const Eigen::SelfAdjointEigenSolver<Matrix6> eig_K(d.K_c, Eigen::EigenvaluesOnly);
+      const Eigen::SelfAdjointEigenSolver<Matrix6> eig_dK(d.K_c - d.K_c_const, Eigen::EigenvaluesOnly);
+      csv.Set(c_Kmin, eig_K.eigenvalues()[0]);
+      csv.Set(c_Kmax, eig_K.eigenvalues()[5]);
+      csv.Set(c_KmK, eig_dK.eigenvalues()[0]);
       const EnergyLedger& E = plant.energy();
       csv.Set(c_Etot, E.Total());
       csv.Set(c_Eact, E.actuator_work);

@@ -31,6 +31,7 @@
 #include <Eigen/Cholesky>
 
 #include "orbitank/common/eigen_types.hpp"
+#include "orbitank/common/jacobi_eigen.hpp"
 #include "orbitank/control/energy_tank.hpp"
 #include "orbitank/control/impedance_gains.hpp"
 #include "orbitank/control/nullspace.hpp"
@@ -58,7 +59,6 @@ struct CartesianImpedanceParams {
   double max_force = 200.0;        ///< |F_c translational| limit [N]
   double max_moment = 60.0;        ///< |F_c rotational| limit [Nm]
   bool acceleration_feedforward = true;  ///< Lambda x_dd_d term
-  bool check_kconst_bound = true;  ///< compute min eig(K_c - K_c_const) each model tick (diagnostic)
 };
 
 /// Everything the law computed in the last tick (for the cascade's diagnostics).
@@ -71,7 +71,8 @@ struct CartesianImpedanceState {
   Vector6 F_var = Vector6::Zero();          ///< variable-stiffness wrench before the valve
   Matrix6 Lambda = Matrix6::Identity();     ///< (singularity-robust) task inertia in use
   double lambda_inv_min = 0.0;              ///< smallest eigenvalue of J M^-1 J^T before the clamp
-  double kc_minus_kconst_min_eig = 0.0;     ///< min eig(K_c - K_c_const) (bound check)
+  int eigen_sweeps = 0;                     ///< Jacobi sweeps of the last model update (warm start)
+  bool kconst_below_kc = true;              ///< K_c - K_c_const is positive definite (bound holds)
   double p_diss = 0.0, p_out = 0.0;         ///< tank flows booked this tick (last interval) [W]
   double V1_kinetic = 0.0, V1_potential = 0.0;  ///< 1/2 e_d^T Lambda e_d, 1/2 e_x^T K_c_const e_x
   double power_applied = 0.0;               ///< e_d^T F_c [W]
@@ -107,13 +108,14 @@ class CartesianImpedanceController {
   NullspaceTask& nullspace() { return nullspace_; }
   const Matrix6X& task_jacobian() const { return J_; }       ///< J_gen (27) or J (36), 6 x n
   const MatrixX& task_inertia() const { return M_; }         ///< M_sigma (22) or M + B_theta
-  const MatrixX& task_inertia_inverse() const { return M_inv_; }
   const MatrixX& nullspace_projector() const { return N_; }  ///< N (23)
   const Data& data() const { return data_; }
   const CartesianImpedanceParams& params() const { return params_; }
   int frame() const { return frame_; }
 
  private:
+  bool ModelFailed();  // marks the model unusable and drops the eigen warm start
+
   const Model& model_;
   int frame_;
   int n_;
@@ -126,8 +128,11 @@ class CartesianImpedanceController {
   CartesianImpedanceState state_;
   // Model-rate terms (held between updates).
   Matrix6X J_full_, J_, JMinv_;
-  MatrixX M_, M_inv_, N_;
+  MatrixX M_, N_;
+  Eigen::Matrix<double, Eigen::Dynamic, 6> MinvJt_;  // M^-1 J^T
   Eigen::LLT<MatrixX> llt_;
+  Eigen::LLT<Matrix6> kconst_llt_;
+  JacobiEigen6 eig_;  // of J M^-1 J^T, warm-started from the previous model update
   Matrix6 Lambda_, Lambda_sqrt_;
   // Tank bookkeeping: forces held over the last tick and the poses at its start.
   bool have_prev_ = false;

@@ -59,9 +59,6 @@ struct CascadeParams {
   VectorX max_torque_rate;                   ///< |du/dt| limits [Nm/s]; empty: robot drives
   VectorX max_link_torque;                   ///< |tau_d| limits; empty: model effort limits
   std::string tcp_frame;                     ///< empty: model.tcp_frame
-  /// Diagnostics K_c_eig / D_c_eig: true = eigenvalues (two 6x6 solves per model tick),
-  /// false = the diagonals (cheaper; what the benchmark's "lean" variant measures).
-  bool diagnostic_eigenvalues = true;
 };
 
 /// Everything a log needs, refreshed by every Update.
@@ -85,7 +82,7 @@ struct CascadeDiagnostics {
   // Impedance.
   Vector6 F_c = Vector6::Zero();
   Matrix6 K_c = Matrix6::Zero(), D_c = Matrix6::Zero(), K_c_const = Matrix6::Zero();
-  Vector6 K_c_eig = Vector6::Zero(), D_c_eig = Vector6::Zero();   ///< ascending eigenvalues (or diagonals, see CascadeParams::diagnostic_eigenvalues)
+  bool kconst_below_kc = true;              ///< K_c - K_c_const positive definite (eigenvalues: log side)
   Vector6 K_w = Vector6::Zero();            ///< natural frequencies [rad/s]
   double lambda_inv_min = 0.0;              ///< min eig(J M^-1 J^T) (singularity measure)
   // Tank.

@@ -16,9 +16,9 @@
 
 namespace orbitank {
 
-/// N = I - J^T Lambda J M^-1 (23) with M^-1 given. N must be n x n. Allocation-free when
-/// `scratch` (6 x n) is pre-sized.
-void ComputeNullspaceProjector(const Eigen::Ref<const Matrix6X>& J, const Eigen::Ref<const MatrixX>& M_inv,
+/// N = I - J^T Lambda J M^-1 (23) with JMinv = J M^-1 (6 x n) given. N must be n x n.
+/// Allocation-free when `scratch` (6 x n) is pre-sized.
+void ComputeNullspaceProjector(const Eigen::Ref<const Matrix6X>& J, const Eigen::Ref<const Matrix6X>& JMinv,
                                const Matrix6& Lambda, Eigen::Ref<MatrixX> N, Matrix6X& scratch);
 
 struct NullspaceParams {

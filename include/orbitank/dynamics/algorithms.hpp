@@ -62,9 +62,10 @@ void ComputeMomentumAndEnergy(const Model& model, Data& data, ConstRefVectorX q,
 /// (world-aligned, ReferenceFrame::kWorld) and Lambda_sigma, eqs. (21)-(24), from the current
 /// data.M (call Crba first) and the pose of the last ForwardKinematics. `extra_joint_inertia`
 /// (size n, may be empty) is added to the diagonal of M before the reduction, which is how the
-/// shaped motor inertia (I + K_T)^-1 B of eq. (13)/(22) enters.
+/// shaped motor inertia (I + K_T)^-1 B of eq. (13)/(22) enters. compute_lambda = false skips
+/// (24) (for callers that invert J_gen M_sigma^-1 J_gen^T themselves, e.g. with a floor).
 void ComputeReducedDynamics(const Model& model, Data& data, int frame,
-                            ConstRefVectorX extra_joint_inertia);
+                            ConstRefVectorX extra_joint_inertia, bool compute_lambda = true);
 
 // --- configuration space (a Lie group for the floating base) ---------------------------------
 
