@@ -3,7 +3,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <random>
 
 #include <gtest/gtest.h>
 
@@ -118,102 +117,7 @@ TEST(ControlCascade, ConstantForceGivesStaticDisplacementKcInverseF) {
   EXPECT_GT(d.tank_energy, EnergyTankParams().min_energy);
 }
 
-// Random seeded force profile: a few ramps up and down with random directions, 10..40 N.
-void AddRandomForceProfile(unsigned seed, PlantOptions* po) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> U(-1.0, 1.0);
-  double t = 0.2;
-  for (int i = 0; i < 3; ++i) {
-    Vector3 dir(U(rng), U(rng), U(rng));
-    dir.normalize();
-    const double mag = 10.0 + 30.0 * std::abs(U(rng));
-    const double rise = 0.3 + 0.5 * std::abs(U(rng)), hold = 0.5 + std::abs(U(rng));
-    ExternalWrenchScript up;
-    up.frame = "tcp";
-    up.kind = WrenchProfile::kRamp;
-    up.start = t;
-    up.duration = rise;
-    up.wrench.head<3>() = mag * dir;
-    ExternalWrenchScript down = up;
-    down.start = t + rise + hold;
-    down.wrench = -up.wrench;
-    po->wrenches.push_back(up);
-    po->wrenches.push_back(down);
-    t = down.start + rise + 0.2 * std::abs(U(rng));
-  }
-}
-
-struct PassivityResult {
-  double worst_margin = 1e9;  // min over intervals of [work - (V(t2) - V(t1))]
-  double min_T = 1e9;
-  double max_kc_change = 0.0;
-};
-
-// Closed loop on the plant (fixed base, no gravity, no friction) with the desired pose moving
-// slowly along a 0.3 m line (so that Lambda(q), hence K_c(q), changes) and a random external
-// force. V = V1 of (38) with the tank, V = (31) (1/2 e_d^T Lambda e_d + 1/2 e^T K_c(q) e) without.
-// The port power e_d^T F_ext uses the plant's true TCP twist and wrench.
-PassivityResult RunPassivity(unsigned seed, bool tank, ImpedanceGainMode mode, double L = 0.3) {
-  const Robot robot = FixedBaseRobot();
-  PlantOptions po = NoFriction();
-  AddRandomForceProfile(seed, &po);
-  CascadeParams cp;
-  cp.impedance.tank.enabled = tank;
-  cp.impedance.gains.mode = mode;
-  Sim sim(robot, po, cp);
-  const Isometry3 X0 = sim.ctrl.diagnostics().X_WT;
-  const Vector3 dir = Vector3(-0.6, 0.5, -0.6).normalized();
-  const double Tm = 8.0;
-  const int tcp = robot.model.tcp_frame;
-  Matrix6X J(6, robot.model.nv);
-  PassivityResult r;
-  auto V = [&](const CascadeDiagnostics& d) {
-    if (tank) return d.V1;
-    return d.V1_kinetic + 0.5 * d.e_x.dot(d.K_c * d.e_x);
-  };
-  double work = 0.0, max_M = 0.0;
-  const double V0 = V(sim.ctrl.diagnostics());
-  const Matrix6 K0 = sim.ctrl.diagnostics().K_c;
-  const double dt = sim.plant.control_dt();
-  CartesianReference ref;
-  ref.X_WD = X0;
-  for (int k = 0; k < static_cast<int>(Tm / dt); ++k) {
-    const double t = k * dt;
-    // quintic s(t) from 0 to 1 over [0, Tm]
-    const double x = t / Tm, s = x * x * x * (10 - 15 * x + 6 * x * x),
-                 ds = 30 * x * x * (1 - x) * (1 - x) / Tm, dds = 60 * x * (1 - x) * (1 - 2 * x) / (Tm * Tm);
-    ref.X_WD.translation() = X0.translation() + L * s * dir;
-    ref.V_D.head<3>() = L * ds * dir;
-    ref.A_D.head<3>() = L * dds * dir;
-    sim.ctrl.SetCartesianReference(ref);
-    // Port power over the tick: trapezoid of (V_true - V_D)^T F_ext at both ends.
-    FrameJacobian(robot.model, sim.plant.data(), tcp, ReferenceFrame::kWorld, J);
-    const double p0 = (J * sim.plant.state().v - ref.V_D).dot(sim.plant.ExternalWrenchOnTcp());
-    EXPECT_EQ(sim.Tick(), PlantStatus::kOk);
-    FrameJacobian(robot.model, sim.plant.data(), tcp, ReferenceFrame::kWorld, J);
-    const double p1 = (J * sim.plant.state().v - ref.V_D).dot(sim.plant.ExternalWrenchOnTcp());
-    work += 0.5 * dt * (p0 + p1);
-    const CascadeDiagnostics& d = sim.ctrl.diagnostics();
-    const double M = work - (V(d) - V0);
-    max_M = std::max(max_M, M);
-    r.worst_margin = std::min(r.worst_margin, M - max_M);
-    r.min_T = std::min(r.min_T, d.tank_energy);
-    r.max_kc_change = std::max(r.max_kc_change, (d.K_c - K0).norm() / K0.norm());
-  }
-  return r;
-}
-
-TEST(ControlCascade, PassiveWithTankOnThePlantOverSeededRandomForces) {
-  // With delta = 1 the ideal closed loop gives V1_dot = e_d^T F_ext exactly (no slack), so the
-  // residual is what V1 does not model: elastic joints, motor dynamics under the torque loop and
-  // the 4 kHz sampling. Measured: about -0.007 .. -0.027 J at 10..40 N; tolerance 0.05 J.
-  for (unsigned seed = 1; seed <= 3; ++seed) {
-    const PassivityResult r = RunPassivity(seed, true, ImpedanceGainMode::kNominal);
-    EXPECT_GE(r.worst_margin, -0.05) << "seed " << seed;
-    EXPECT_GE(r.min_T, EnergyTankParams().min_energy - 1e-9) << "seed " << seed;
-    EXPECT_GT(r.max_kc_change, 0.3) << "the profile must vary K_c(q) substantially";
-  }
-}
+// Passivity on the plant (with and without the tank): passivity_plant_test.cpp.
 
 TEST(ControlCascade, UpdateAllocatesNothingIncludingModelTicks) {
   for (CartesianLaw law : {CartesianLaw::kFixedBaseP4_36, CartesianLaw::kFloatingBase27}) {
