@@ -325,8 +325,25 @@ TEST(PlantPassivity, DISABLED_PumpingResidualVsSpeed) {
   for (double T_move : {1.5, 3.0, 6.0, 12.0}) {
     const PlantPassivityCase c = PumpingCase(true, T_move);
     const PlantPassivityResult r = RunPlantPassivity(c);
-    std::printf("T_move %5.1f s: V1 %+.5f  loop as port %+.5f  (no-tank quasi-static %+.4f)\n", T_move, r.margin,
-                r.margin_loop, QuasiStaticPumpingMargin(c, r));
+    std::printf("T_move %5.1f s: V1 %+.5f  loop as port %+.5f  tank paid %.3f J, min T %.3f J  (no-tank quasi-static %+.4f)\n",
+                T_move, r.margin, r.margin_loop, r.tank_out, r.min_T, QuasiStaticPumpingMargin(c, r));
+  }
+}
+
+// Open problem (prints): the same 40 N hold with the reference moving 0.15 m outward (+x, towards
+// the stretched arm): K_c(q) follows Lambda(q) up by ~80x, the loop rings violently with and
+// without the tank, and with the tank T leaves [epsilon, T_max]:
+//   orbitank_control_tests --gtest_also_run_disabled_tests --gtest_filter='*OutwardTowardsTheStretchedArm*'
+TEST(PlantPassivity, DISABLED_OutwardTowardsTheStretchedArm) {
+  for (bool tank : {false, true}) {
+    PlantPassivityCase c = PumpingCase(tank);
+    c.path_dir = Vector3::UnitX();
+    c.L = 0.15;
+    c.wrenches.clear();
+    AddHeldForce(40.0 * Vector3(0.8, 0.5, 0.3).normalized(), 0.2, 4.5, 0.5, &c.wrenches);
+    const PlantPassivityResult r = RunPlantPassivity(c);
+    std::printf("tank %d: margin %+.4f  min T %.4f  max |K_c - K_c(0)| / |K_c(0)| %.1f\n", tank, r.margin, r.min_T,
+                r.max_kc_change);
   }
 }
 
