@@ -20,7 +20,8 @@ CartesianImpedanceController::CartesianImpedanceController(const Model& model, i
       b_theta_(shaped_motor_inertia),
       gains_(params.gains),
       tank_(params.tank),
-      nullspace_(model.njoints, params.nullspace) {
+      nullspace_(model.njoints, params.nullspace),
+      drift_(model, frame, shaped_motor_inertia, params.law) {
   ORBITANK_THROW_UNLESS(frame >= 0 && frame < static_cast<int>(model.frames.size()),
                         "Cartesian impedance: TCP frame index ", frame, " out of range (model '",
                         model.name, "' has ", model.frames.size(), " frames)");
@@ -41,6 +42,7 @@ CartesianImpedanceController::CartesianImpedanceController(const Model& model, i
   llt_ = Eigen::LLT<MatrixX>(n_);
   Lambda_.setIdentity();
   Lambda_sqrt_.setIdentity();
+  Lambda_prev_.setIdentity();
   q_ = model.Neutral();
   v_.setZero(model.nv);
   tau_n_.setZero(n_);
@@ -62,7 +64,7 @@ bool CartesianImpedanceController::UpdateModel() {
   if (model_.floating() && params_.law == CartesianLaw::kFloatingBase27) {
     // (22) M_sigma with the shaped motor inertia, generalized Jacobian (zero momentum); (24) is
     // formed below with the singularity floor, so the reduction skips its own Lambda_sigma.
-    ComputeReducedDynamics(model_, data_, frame_, b_theta_, /*compute_lambda=*/false);
+    ComputeReducedDynamics(model_, data_, J_full_, b_theta_, /*compute_lambda=*/false);
     M_ = data_.M_sigma;
     J_ = data_.J_gen;
   } else {
@@ -78,6 +80,11 @@ bool CartesianImpedanceController::UpdateModel() {
   MinvJt_ = J_.transpose();
   llt_.solveInPlace(MinvJt_);
   JMinv_ = MinvJt_.transpose();
+  if (params_.coriolis_feedforward) {
+    // (20)/(27)/(36) Phi = -Lambda x_dd0 (x_dd0: TCP drift at zero torque, task_drift.hpp).
+    drift_.Compute(data_, q_, v_, J_full_, JMinv_);
+    if (!drift_.ok()) return ModelFailed();
+  }
   // (24) Lambda = (J M^-1 J^T)^-1, singularity robust: eigenvalues of J M^-1 J^T >= floor.
   Matrix6 Linv;
   Linv.noalias() = J_.lazyProduct(MinvJt_);
@@ -88,9 +95,12 @@ bool CartesianImpedanceController::UpdateModel() {
   state_.singular = state_.lambda_inv_min < params_.lambda_inv_floor;
   mu = mu.cwiseMax(params_.lambda_inv_floor);
   const Matrix6& V = eig_.eigenvectors();
+  Lambda_prev_ = Lambda_;
   Lambda_.noalias() = V * mu.cwiseInverse().asDiagonal() * V.transpose();
   Lambda_sqrt_.noalias() = V * mu.cwiseSqrt().cwiseInverse().asDiagonal() * V.transpose();
   state_.Lambda = Lambda_;
+  if (params_.coriolis_feedforward) Phi_.noalias() = -(Lambda_ * drift_.drift());
+  lambda_updated_ = true;
   // (23) dynamically consistent null-space projector.
   ComputeNullspaceProjector(J_, JMinv_, Lambda_, N_, scratch_);
   // (7) gains at the model rate.
@@ -116,6 +126,8 @@ bool CartesianImpedanceController::Activate() {
   UpdateModel();  // gains with the fixed R / K_c_const
   tank_.Reset();
   have_prev_ = false;
+  Lambda_prev_ = Lambda_;
+  lambda_updated_ = false;
   nullspace_.Reset(q_.tail(n_));
   state_.F_c.setZero();
   return true;
@@ -138,6 +150,7 @@ std::uint32_t CartesianImpedanceController::Compute(const CartesianReference& re
   const Vector6 F_damp = -g.D_c * s.e_dot;                                // -D_c e_dot
   Vector6 F_ff = Vector6::Zero();
   if (params_.acceleration_feedforward) F_ff.noalias() = Lambda_ * ref.A_D;  // Lambda x_dd_d
+  if (params_.coriolis_feedforward) F_ff += Phi_;  // + Phi of (27)/(36), held at the model rate
 
   // Tank bookkeeping of the last tick: the work of the forces held over it, evaluated with the
   // measured displacement (exact for a zero-order hold), incl. the sampled-spring leak of the
@@ -165,6 +178,13 @@ std::uint32_t CartesianImpedanceController::Compute(const CartesianReference& re
     const double U_now = 0.5 * e.dot(K_const * e);
     s.p_diss = -F_damp_prev_.dot(dX) / dt;
     s.p_out = ((F_var_prev_ + F_const_prev_).dot(dX) + (U_now - U_prev_)) / dt;
+    if (params_.coriolis_feedforward && lambda_updated_) {
+      // With Phi cancelled, V1's kinetic term 1/2 e_d^T Lambda e_d is no longer balanced by the
+      // plant's own Coriolis power: its change through Lambda is the 1/2 e_d^T Lambda_dot e_d of
+      // (34) (D_var = D_c - Lambda_dot/2). Lambda is held between model updates, so that change
+      // is the jump at the update, booked exactly here.
+      s.p_out += 0.5 * s.e_dot.dot((Lambda_ - Lambda_prev_) * s.e_dot) / dt;
+    }
     tank_.Integrate(s.p_diss, s.p_out, dt);
   }
 
@@ -195,6 +215,7 @@ std::uint32_t CartesianImpedanceController::Compute(const CartesianReference& re
   Xd_prev_ = ref.X_WD;
   Vd_prev_ = ref.V_D;
   have_prev_ = true;
+  lambda_updated_ = false;
   s.V1_kinetic = 0.5 * s.e_dot.dot(Lambda_ * s.e_dot);
   s.V1_potential = 0.5 * e.dot(K_const * e);
   s.power_applied = s.e_dot.dot(F);

@@ -10,13 +10,18 @@ namespace orbitank {
 
 void ComputeReducedDynamics(const Model& model, Data& data, int frame,
                             ConstRefVectorX extra_joint_inertia, bool compute_lambda) {
+  FrameJacobian(model, data, frame, ReferenceFrame::kWorld, data.J_scratch);
+  ComputeReducedDynamics(model, data, data.J_scratch, extra_joint_inertia, compute_lambda);
+}
+
+void ComputeReducedDynamics(const Model& model, Data& data, const Matrix6X& J_world,
+                            ConstRefVectorX extra_joint_inertia, bool compute_lambda) {
   const int n = model.njoints;
   if (!model.floating()) {
     // Fixed base: no base block; M_sigma = M + extra, J_gen = J.
     data.M_sigma = data.M;
     if (extra_joint_inertia.size() == n) data.M_sigma.diagonal() += extra_joint_inertia;
-    FrameJacobian(model, data, frame, ReferenceFrame::kWorld, data.J_scratch);
-    data.J_gen = data.J_scratch;
+    data.J_gen = J_world;
   } else {
     const auto Mb = data.M.topLeftCorner<6, 6>();
     const auto Mc = data.M.topRightCorner(6, n);
@@ -29,9 +34,8 @@ void ComputeReducedDynamics(const Model& model, Data& data, int frame,
     data.M_sigma.noalias() -= Mc.transpose().lazyProduct(data.Mbinv_Mc);  // small: no GEMM blocking
     if (extra_joint_inertia.size() == n) data.M_sigma.diagonal() += extra_joint_inertia;
     // Generalized Jacobian, world-aligned: J_gen = J_m - J_b M_b^-1 M_c.
-    FrameJacobian(model, data, frame, ReferenceFrame::kWorld, data.J_scratch);
-    data.J_gen = data.J_scratch.rightCols(n);
-    data.J_gen.noalias() -= data.J_scratch.leftCols<6>() * data.Mbinv_Mc;
+    data.J_gen = J_world.rightCols(n);
+    data.J_gen.noalias() -= J_world.leftCols<6>() * data.Mbinv_Mc;
   }
   if (!compute_lambda) return;
   // (24): with M_sigma = L L^T and Y = L^-1 J_gen^T, J_gen M_sigma^-1 J_gen^T = Y^T Y (exactly

@@ -192,6 +192,7 @@ CascadeParams MakeCascadeParams(const Scenario& s, int n) {
   imp.max_force = c.max_force;
   imp.max_moment = c.max_moment;
   imp.acceleration_feedforward = c.acceleration_feedforward;
+  imp.coriolis_feedforward = c.coriolis_feedforward;
   p.model_update_period = c.model_divider;
   p.initial_mode = c.mode;
   p.link_estimate = c.link_estimate;

@@ -5,20 +5,23 @@
 // Two selectable laws (D5):
 //  kFloatingBase27 - the full floating-base law (27): reduced (zero-momentum) model with the shaped
 //    motor inertia, M_sigma (22), generalized Jacobian J_gen, Lambda_sigma (24), projector N (23):
-//      F_c = Lambda_sigma x_dd_d - D_c(q) e_d - A^T K_c(q) e_x                  (27)
+//      F_c = Lambda_sigma x_dd_d + Phi - D_c(q) e_d - A^T K_c(q) e_x                (27)
 //    The paper's Psi (below (26)) is garbled; in the zero-momentum reduction the null-space
 //    coupling term -Lambda_c^T Lambda_b^-1 M_b^-1 M_c M_sigma^-1 N tau_n vanishes because
-//    J_gen M_sigma^-1 N = 0, and the Phi terms (operational-space Coriolis mu_sigma x_dot) are
-//    left in the loop (see kFixedBaseP4_36 and docs/controllers.md). With the tank enabled the
-//    stiffness is split as in (33)/(36); with it disabled K_c(q) is applied directly (the
-//    paper's "cannot ensure passivity" case).
+//    J_gen M_sigma^-1 N = 0, and the Phi terms -Lambda_c^T Lambda_b^-1 Phi_s1 + Phi_s2 are
+//    -Lambda_sigma x_dd0 (task_drift.hpp). With the tank enabled the stiffness is split as in
+//    (33)/(36); with it disabled K_c(q) is applied directly (the paper's "cannot ensure
+//    passivity" case).
 //  kFixedBaseP4_36 (default) - the tank law (36) under assumption P.4 (base treated as fixed,
 //    x_b const), fixed-base arm Jacobian J, M + (I+K_T)^-1 B, Lambda (30). The applied law,
 //    derived from the target closed loop (33) and the model (30) (D4, docs/controllers.md):
-//      F_c = Lambda x_dd_d - D_c e_d - A^T K_c_const e_x + gamma F_var,
-//      F_var = -A^T (K_c - K_c_const) e_x   (= w x_t of (35)),   gamma = tank valve
-//    which gives Lambda e_dd + (mu + D_c) e_d + A^T K_c_const e_x - gamma F_var = F_ext; with
-//    e_d^T mu e_d = 1/2 e_d^T Lambda_dot e_d this is (33) with D_c = D_var + Lambda_dot/2 (34).
+//      F_c = Lambda x_dd_d + Phi_s2 - D_c e_d - A^T K_c_const e_x + gamma F_var,
+//      F_var = -A^T (K_c - K_c_const) e_x   (= w x_t of (35)),   gamma = tank valve,
+//      Phi_s2 = -Lambda x_dd0 (20),
+//    which gives (33) exactly: Lambda e_dd + D_c e_d + A^T K_c_const e_x - gamma F_var = F_ext.
+//    The kinetic storage then changes by 1/2 e_d^T Lambda_dot e_d, which (34) moves into the
+//    damping (D_var = D_c - Lambda_dot/2); the tank books it. coriolis_feedforward = false keeps
+//    the plant's Coriolis term in the loop instead (docs/controllers.md).
 //
 // Both: tau_d = J^T F_c + N tau_n (13a), tau_n by (14). e_x, A: orientation_error.hpp;
 // e_d = V - V_d, V = J_full v the TCP twist from the full measured state (base twist from
@@ -32,16 +35,16 @@
 
 #include "orbitank/common/eigen_types.hpp"
 #include "orbitank/common/jacobi_eigen.hpp"
+#include "orbitank/control/cartesian_law.hpp"
 #include "orbitank/control/energy_tank.hpp"
 #include "orbitank/control/impedance_gains.hpp"
 #include "orbitank/control/nullspace.hpp"
 #include "orbitank/control/orientation_error.hpp"
+#include "orbitank/control/task_drift.hpp"
 #include "orbitank/model/data.hpp"
 #include "orbitank/model/model.hpp"
 
 namespace orbitank {
-
-enum class CartesianLaw { kFloatingBase27, kFixedBaseP4_36 };
 
 /// Desired TCP motion, world axes: pose X_WD, twist [v; omega], acceleration [a; alpha].
 struct CartesianReference {
@@ -59,6 +62,11 @@ struct CartesianImpedanceParams {
   double max_force = 200.0;        ///< |F_c translational| limit [N]
   double max_moment = 60.0;        ///< |F_c rotational| limit [Nm]
   bool acceleration_feedforward = true;  ///< Lambda x_dd_d term
+  /// Phi of (27)/(36) (operational-space Coriolis/centrifugal, task_drift.hpp), at the model rate.
+  /// On: the closed loop is (33) exactly and the tank books 1/2 e_d^T Lambda_dot e_d (34).
+  /// Off: the plant's Coriolis term stays in the loop (passive by Lambda_dot - 2 mu skew, up to
+  /// mu x_dot_d); see docs/controllers.md.
+  bool coriolis_feedforward = true;
 };
 
 /// Everything the law computed in the last tick (for the cascade's diagnostics).
@@ -125,6 +133,7 @@ class CartesianImpedanceController {
   ImpedanceGainScheduler gains_;
   EnergyTank tank_;
   NullspaceTask nullspace_;
+  TaskDrift drift_;
   CartesianImpedanceState state_;
   // Model-rate terms (held between updates).
   Matrix6X J_full_, J_, JMinv_;
@@ -133,7 +142,9 @@ class CartesianImpedanceController {
   Eigen::LLT<MatrixX> llt_;
   Eigen::LLT<Matrix6> kconst_llt_;
   JacobiEigen6 eig_;  // of J M^-1 J^T, warm-started from the previous model update
-  Matrix6 Lambda_, Lambda_sqrt_;
+  Matrix6 Lambda_, Lambda_sqrt_, Lambda_prev_;
+  Vector6 Phi_ = Vector6::Zero();  // -Lambda x_dd0, held
+  bool lambda_updated_ = false;    // a model update since the last Compute
   // Tank bookkeeping: forces held over the last tick and the poses at its start.
   bool have_prev_ = false;
   /// Reference displacement per tick [m, rad] beyond its own twist that counts as a jump (step).

@@ -34,7 +34,7 @@
 #include <Eigen/Cholesky>
 
 #include "orbitank/common/eigen_types.hpp"
-#include "orbitank/control/cartesian_impedance_controller.hpp"  // CartesianLaw only
+#include "orbitank/control/cartesian_law.hpp"
 #include "orbitank/model/data.hpp"
 #include "orbitank/model/model.hpp"
 

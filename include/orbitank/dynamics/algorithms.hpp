@@ -66,6 +66,9 @@ void ComputeMomentumAndEnergy(const Model& model, Data& data, ConstRefVectorX q,
 /// (24) (for callers that invert J_gen M_sigma^-1 J_gen^T themselves, e.g. with a floor).
 void ComputeReducedDynamics(const Model& model, Data& data, int frame,
                             ConstRefVectorX extra_joint_inertia, bool compute_lambda = true);
+/// The same with the frame's world-aligned Jacobian (6 x nv) already computed by the caller.
+void ComputeReducedDynamics(const Model& model, Data& data, const Matrix6X& J_world,
+                            ConstRefVectorX extra_joint_inertia, bool compute_lambda = true);
 
 // --- configuration space (a Lie group for the floating base) ---------------------------------
 

@@ -196,6 +196,7 @@ struct ControllerConfig {
   double max_force = 200.0;
   double max_moment = 60.0;
   bool acceleration_feedforward = true;
+  bool coriolis_feedforward = true;
   // Table 1, per joint.
   std::vector<double> k_t = {1.590, 4.966, 4.461, 2.495, 2.709, 1.940, 1.521};
   std::vector<double> k_s = {0.0068798, 0.0182072, 0.0083539, 0.0016764,
@@ -237,6 +238,8 @@ struct ControllerConfig {
     a("max_force", max_force, "N", "limit of the Cartesian force F_c");
     a("max_moment", max_moment, "Nm", "limit of the Cartesian moment F_c");
     a("acceleration_feedforward", acceleration_feedforward, "", "Lambda x_dd_d term");
+    a("coriolis_feedforward", coriolis_feedforward, "",
+      "Phi = -Lambda x_dd0 of (27)/(36); the tank then books Lambda_dot/2 (34)");
     a("k_t", k_t, "", "Table 1 K_T K^-1 per joint (dimensionless)");
     a("k_s", k_s, "s", "Table 1 K_S K^-1 per joint");
     a("k_d", k_d, "Nm s/rad", "Table 1 K_D per joint (position mode only)");
