@@ -119,6 +119,45 @@ TEST(ControlCascade, ConstantForceGivesStaticDisplacementKcInverseF) {
 
 // Passivity on the plant (with and without the tank): passivity_plant_test.cpp.
 
+// Fast motion (0.4 m in 1.2 s, peak 0.63 m/s) on the floating base: max TCP tracking error with
+// and without Phi (operational-space Coriolis/centrifugal term of (27)/(36)).
+double FastMotionTrackingError(CartesianLaw law, bool coriolis) {
+  const Robot robot = LoadBuiltinRobot();
+  CascadeParams cp;
+  cp.impedance.law = law;
+  cp.impedance.coriolis_feedforward = coriolis;
+  Sim sim(robot, NoFriction(), cp);
+  const Isometry3 X0 = sim.ctrl.diagnostics().X_WT;
+  const Vector3 dir = Vector3(-0.6, 0.5, -0.6).normalized();
+  const double L = 0.4, Tm = 1.2, dt = sim.plant.control_dt();
+  const int tcp = robot.model.tcp_frame;
+  CartesianReference ref = {X0, Vector6::Zero(), Vector6::Zero()};
+  double worst = 0.0;
+  for (int k = 0; k < static_cast<int>((Tm + 0.3) / dt); ++k) {
+    const double x = std::min(1.0, k * dt / Tm), s = x * x * x * (10 - 15 * x + 6 * x * x),
+                 ds = 30 * x * x * (1 - x) * (1 - x) / Tm, dds = 60 * x * (1 - x) * (1 - 2 * x) / (Tm * Tm);
+    ref.X_WD.translation() = X0.translation() + L * s * dir;
+    ref.V_D.head<3>() = L * ds * dir;
+    ref.A_D.head<3>() = L * dds * dir;
+    sim.ctrl.SetCartesianReference(ref);
+    EXPECT_EQ(sim.Tick(), PlantStatus::kOk);
+    worst = std::max(worst, (sim.plant.data().X_WF[tcp].translation() - ref.X_WD.translation()).norm());
+  }
+  return worst;
+}
+
+TEST(ControlCascade, CoriolisTermPhiReducesTheTrackingErrorOfAFastMotion) {
+  // Without Phi the velocity-product force of (20) acts as a disturbance on the impedance;
+  // with it the closed loop is (33). A wrong sign would double the disturbance instead.
+  for (CartesianLaw law : {CartesianLaw::kFixedBaseP4_36, CartesianLaw::kFloatingBase27}) {
+    const double with_phi = FastMotionTrackingError(law, true);
+    const double without = FastMotionTrackingError(law, false);
+    std::printf("fast motion, law %s: max error %.3f mm with Phi, %.3f mm without\n",
+                law == CartesianLaw::kFloatingBase27 ? "27" : "36", 1e3 * with_phi, 1e3 * without);
+    EXPECT_LT(with_phi, 0.5 * without);
+  }
+}
+
 TEST(ControlCascade, UpdateAllocatesNothingIncludingModelTicks) {
   for (CartesianLaw law : {CartesianLaw::kFixedBaseP4_36, CartesianLaw::kFloatingBase27}) {
     CascadeParams cp;
