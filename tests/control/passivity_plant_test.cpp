@@ -37,6 +37,8 @@ struct PlantPassivityCase {
   unsigned seed = 1;              ///< random force profile (AddRandomForceProfile); 0: `wrenches` only
   std::vector<ExternalWrenchScript> wrenches;
   bool tank = true;
+  double tank_initial_energy = EnergyTankParams().initial_energy;  ///< T(0) [J]
+  double tank_delta = EnergyTankParams().delta;                    ///< share of dissipation stored
   ImpedanceGainMode mode = ImpedanceGainMode::kNominal;
   // Reference: quintic along path_dir over [t_move, t_move + T_move], length L.
   Vector3 path_dir = Vector3(-0.6, 0.5, -0.6).normalized();
@@ -126,6 +128,8 @@ PlantPassivityResult RunPlantPassivity(const PlantPassivityCase& c) {
   if (c.seed != 0) AddRandomForceProfile(c.seed, &po.wrenches);
   CascadeParams cp;
   cp.impedance.tank.enabled = c.tank;
+  cp.impedance.tank.initial_energy = c.tank_initial_energy;
+  cp.impedance.tank.delta = c.tank_delta;
   cp.impedance.gains.mode = c.mode;
   cp.model_update_period = c.model_update_period;
   cp.torque.k_S *= c.k_S_scale;
@@ -276,6 +280,22 @@ TEST(PlantPassivity, WithTankTheSamePumpingProfileIsPassive) {
   // never ran low) and delivered at least the pumped energy.
   EXPECT_GT(r.min_T, EnergyTankParams().min_energy + EnergyTankParams().band);
   EXPECT_GT(r.tank_out, 0.8 * std::abs(QuasiStaticPumpingMargin(c, r)));
+}
+
+TEST(PlantPassivity, WithTankRunningDryThePumpingProfileStaysPassive) {
+  // T(0) = 0.3 J and delta = 0.02 (little refill) < the ~0.6 J the variable stiffness draws on
+  // this profile: the valve gamma closes smoothly and the rest of the hold runs on K_c_const.
+  PlantPassivityCase c = PumpingCase(true);
+  c.tank_initial_energy = 0.3;
+  c.tank_delta = 0.02;
+  const PlantPassivityResult r = RunPlantPassivity(c);
+  // Measured: margin -2e-5 J (delta = 0.02 leaves most of the dissipation as slack), min T 0.109 J.
+  EXPECT_GE(r.margin, -0.05);
+  EXPECT_GE(r.min_T, EnergyTankParams().min_energy - 1e-6);
+  // The case exercises the valve: T reached the switching band and the tank paid less than the
+  // free variable stiffness would have drawn.
+  EXPECT_LT(r.min_T, EnergyTankParams().min_energy + EnergyTankParams().band);
+  EXPECT_LT(r.tank_out, 0.6 * std::abs(QuasiStaticPumpingMargin(c, r)));
 }
 
 // Where the with-tank residual comes from (prints a table; not a pass/fail test):
