@@ -63,6 +63,7 @@ struct PlantPassivityResult {
   double work = 0.0;            ///< integral e_dot^T F_ext at the end [J]
   double T_end = 0.0;           ///< tank energy at the end [J]
   double tank_out = 0.0;        ///< energy the tank paid to the variable stiffness [J]
+  double min_lambda_inv = 1e9;  ///< min eig(J M^-1 J^T) seen (singularity measure) [1/kg]
   Matrix6 K_move_start = Matrix6::Zero(), K_move_end = Matrix6::Zero();  ///< K_c when the reference starts / stops
 };
 
@@ -211,6 +212,7 @@ PlantPassivityResult RunPlantPassivity(const PlantPassivityCase& c) {
     if (k == static_cast<int>(std::lround((c.t_move + c.T_move) / dt))) r.K_move_end = d.K_c;
     r.T_end = d.tank_energy;
     r.tank_out = d.tank_energy_out;
+    r.min_lambda_inv = std::min(r.min_lambda_inv, d.lambda_inv_min);
   }
   r.margin = m_v.worst();
   r.margin_spring = m_spring.worst();
@@ -350,20 +352,26 @@ TEST(PlantPassivity, DISABLED_PumpingResidualVsSpeed) {
   }
 }
 
-// Open problem (prints): the same 40 N hold with the reference moving 0.15 m outward (+x, towards
-// the stretched arm): K_c(q) follows Lambda(q) up by ~80x, the loop rings violently with and
-// without the tank, and with the tank T leaves [epsilon, T_max]:
+// Open problem (prints, docs/controllers.md): the reference moving 0.15 m outward (+x, into the
+// stretched arm): the loop rings violently with and without the tank, also with constant K_c and
+// without force, and with the tank T leaves [epsilon, T_max]:
 //   orbitank_control_tests --gtest_also_run_disabled_tests --gtest_filter='*OutwardTowardsTheStretchedArm*'
 TEST(PlantPassivity, DISABLED_OutwardTowardsTheStretchedArm) {
-  for (bool tank : {false, true}) {
+  const char* names[] = {"no tank", "tank", "tank, constant K_c", "tank, no force", "tank, 20 N",
+                         "tank, no force, L = 0.05 m", "tank, no force, L = 0.10 m"};
+  for (int variant = 0; variant < 7; ++variant) {
+    const bool tank = variant != 0;
     PlantPassivityCase c = PumpingCase(tank);
+    if (variant == 2) c.mode = ImpedanceGainMode::kConstant;  // K_c = Table 2 for all q
     c.path_dir = Vector3::UnitX();
     c.L = 0.15;
     c.wrenches.clear();
-    AddHeldForce(40.0 * Vector3(0.8, 0.5, 0.3).normalized(), 0.2, 4.5, 0.5, &c.wrenches);
+    const double f = (variant == 3 || variant >= 5) ? 0.0 : variant == 4 ? 20.0 : 40.0;
+    if (variant >= 5) c.L = 0.05 * (variant - 4);
+    AddHeldForce(f * Vector3(0.8, 0.5, 0.3).normalized(), 0.2, 4.5, 0.5, &c.wrenches);
     const PlantPassivityResult r = RunPlantPassivity(c);
-    std::printf("tank %d: margin %+.4f  min T %.4f  max |K_c - K_c(0)| / |K_c(0)| %.1f\n", tank, r.margin, r.min_T,
-                r.max_kc_change);
+    std::printf("%-27s: margin %+.4f  min T %.4f  max |K_c - K_c(0)| / |K_c(0)| %.1f  min eig(J M^-1 J^T) %.2e\n",
+                names[variant], r.margin, r.min_T, r.max_kc_change, r.min_lambda_inv);
   }
 }
 
