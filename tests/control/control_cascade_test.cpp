@@ -245,6 +245,45 @@ TEST(ControlCascade, WalkingThroughAWorkspaceSingularityStaysBoundedAndFinite) {
   EXPECT_LE(max_u, 1.0 + 1e-12);
 }
 
+// The reference runs L outward along `dir` (over 4 s, then held) past the reach of the arm: the
+// arm stretches into the singular boundary and must come to rest there (no ringing), with the
+// tank above epsilon. Returns the largest joint speed in the last second.
+double RestAtTheBoundaryAfterAnUnreachableReference(const Vector3& dir, double L, double* min_T) {
+  const Robot robot = FixedBaseRobot();
+  Sim sim(robot, NoFriction(), CascadeParams());
+  const Isometry3 X0 = sim.ctrl.diagnostics().X_WT;
+  CartesianReference ref;
+  ref.X_WD = X0;
+  const double dt = sim.plant.control_dt();
+  double max_speed_end = 0.0;
+  *min_T = 1e9;
+  const int steps = static_cast<int>(7.0 / dt);
+  for (int k = 0; k < steps; ++k) {
+    const double x = std::min(1.0, k * dt / 4.0), s = x * x * x * (10 - 15 * x + 6 * x * x);
+    ref.X_WD.translation() = X0.translation() + L * s * dir;
+    sim.ctrl.SetCartesianReference(ref);
+    EXPECT_EQ(sim.Tick(), PlantStatus::kOk);
+    if (!sim.cmd.u.allFinite()) return 1e9;
+    *min_T = std::min(*min_T, sim.ctrl.diagnostics().tank_energy);
+    if (k * dt > 6.0) {
+      max_speed_end = std::max(max_speed_end, sim.plant.state().v.tail(7).cwiseAbs().maxCoeff());
+    }
+  }
+  return max_speed_end;
+}
+
+TEST(ControlCascade, UnreachableReferenceComesToRestAtTheBoundaryWithoutRinging) {
+  const Robot robot = FixedBaseRobot();
+  for (const double L : {0.15, 0.3}) {
+    double min_T = 0.0;
+    const double speed = RestAtTheBoundaryAfterAnUnreachableReference(Vector3::UnitX(), L, &min_T);
+    std::printf("unreachable reference %.2f m along +x: max joint speed in the last second %.2e rad/s, "
+                "min T %.3f J\n", L, speed, min_T);
+    EXPECT_LT(speed, 1e-3) << "L = " << L;
+    EXPECT_GE(min_T, EnergyTankParams().min_energy - 1e-9) << "L = " << L;
+  }
+}
+
 TEST(ControlCascade, ModeSwitchHasNoTorqueJumpAndPositionModeTracks) {
   Sim sim(LoadBuiltinRobot(), PlantOptions(), CascadeParams());
   for (int k = 0; k < 2000; ++k) sim.Tick();

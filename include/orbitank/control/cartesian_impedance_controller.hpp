@@ -58,7 +58,7 @@ struct CartesianImpedanceParams {
   ImpedanceGainParams gains;
   NullspaceParams nullspace;
   EnergyTankParams tank;
-  double lambda_inv_floor = 1e-3;  ///< eigenvalue floor of J M^-1 J^T [1/kg]: apparent mass <= 1000
+  double lambda_inv_floor = 1e-2;  ///< eigenvalue floor of J M^-1 J^T [1/kg]: apparent mass <= 100 (docs/controllers.md)
   double max_force = 200.0;        ///< |F_c translational| limit [N]
   double max_moment = 60.0;        ///< |F_c rotational| limit [Nm]
   bool acceleration_feedforward = true;  ///< Lambda x_dd_d term

@@ -192,7 +192,7 @@ struct ControllerConfig {
   Vector6 stiffness = (Vector6() << 800, 800, 800, 200, 200, 200).finished();  ///< Table 2
   Vector6 damping_ratio = Vector6::Constant(0.7);                                 ///< Table 2
   double k_const_scale = 0.5;    ///< K_c_const = scale * K_c(q0) (D3)
-  double lambda_inv_floor = 1e-3;
+  double lambda_inv_floor = 1e-2;
   double max_force = 200.0;
   double max_moment = 60.0;
   bool acceleration_feedforward = true;
