@@ -126,6 +126,7 @@ bool CartesianImpedanceController::Activate() {
   UpdateModel();  // gains with the fixed R / K_c_const
   tank_.Reset();
   have_prev_ = false;
+  p_other_prev_ = 0.0;
   Lambda_prev_ = Lambda_;
   lambda_updated_ = false;
   nullspace_.Reset(q_.tail(n_));
@@ -185,11 +186,15 @@ std::uint32_t CartesianImpedanceController::Compute(const CartesianReference& re
       // is the jump at the update, booked exactly here.
       s.p_out += 0.5 * s.e_dot.dot((Lambda_ - Lambda_prev_) * s.e_dot) / dt;
     }
+    // Reserve for the next valve decision: what was booked beyond the variable force's work.
+    p_other_prev_ = s.p_out - F_var_prev_.dot(dX) / dt;
+    const double deficit_before = tank_.deficit();
     tank_.Integrate(s.p_diss, s.p_out, dt);
+    if (tank_.deficit() > deficit_before) status |= kControlTankDeficit;
   }
 
   const double p_var = s.e_dot.dot(s.F_var);
-  const double gamma = tank_.Gamma(p_var, dt);          // valve (1 without tank)
+  const double gamma = tank_.Gamma(p_var, dt, p_other_prev_);  // valve (1 without tank)
   Vector6 F = F_ff + F_damp + F_spring + gamma * s.F_var;
 
   // Bounded output: scale force and moment parts (direction preserving).

@@ -396,6 +396,7 @@ void ControlCascade::FillDiagnostics(const Measurement& m, double w_pos, bool mo
   d.tank_state = tank.state();
   d.tank_inflow = tank.last_inflow();
   d.tank_outflow = tank.last_outflow();
+  d.tank_deficit = tank.deficit();
   d.tank_energy_in = tank.energy_in();
   d.tank_energy_out = tank.energy_out();
   d.gamma = tank.last_gamma();

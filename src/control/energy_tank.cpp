@@ -31,7 +31,7 @@ EnergyTank::EnergyTank(const EnergyTankParams& p) : params_(p) {
 
 void EnergyTank::Reset() {
   T_ = params_.initial_energy;
-  p_in_ = p_out_ = E_in_ = E_out_ = 0.0;
+  p_in_ = p_out_ = E_in_ = E_out_ = deficit_ = 0.0;
   gamma_ = 1.0;
   sigma_ = 1.0;
 }
@@ -45,7 +45,7 @@ double EnergyTank::Sigma() const {
   return 0.5 * (1.0 + std::cos(kPi * (T_ - lo) / params_.band));
 }
 
-double EnergyTank::Gamma(double p_var, double dt) const {
+double EnergyTank::Gamma(double p_var, double dt, double p_other) const {
   if (!params_.enabled) return 1.0;
   const double eps = params_.min_energy;
   double g;
@@ -56,9 +56,11 @@ double EnergyTank::Gamma(double p_var, double dt) const {
   } else {
     g = 0.5 * (1.0 - std::cos(kPi * (T_ - eps) / params_.band));
   }
-  // Discrete guard: one tick must not take T below epsilon.
+  // Discrete guard: one tick must not take T below epsilon, with the outflow the valve cannot
+  // stop held in reserve.
   if (p_var > 0.0 && dt > 0.0) {
-    const double avail = std::max(T_ - eps, 0.0);
+    const double reserve = std::isfinite(p_other) ? std::max(p_other, 0.0) * dt : 0.0;
+    const double avail = std::max(T_ - eps - reserve, 0.0);
     g = std::min(g, avail / (p_var * dt));
   }
   return std::max(0.0, std::min(1.0, g));
@@ -73,7 +75,10 @@ void EnergyTank::Integrate(double p_diss, double p_out, double dt) {
     return;
   }
   T_ += dt * (p_in_ - p_out_);  // (33) second row, written for T = x_t^2/2
-  T_ = std::max(T_, 0.0);
+  if (T_ < 0.0) {  // an outflow the valve could not stop: report it, never create energy silently
+    deficit_ -= T_;
+    T_ = 0.0;
+  }
   // Upper bound (D4): energy returned above T_max is dropped (a passive loss, never a gain).
   T_ = std::min(T_, params_.max_energy);
   E_in_ += dt * p_in_;

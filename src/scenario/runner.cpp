@@ -381,7 +381,7 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
   const int c_T = csv.AddColumn("tank_T"), c_Tin = csv.AddColumn("tank_inflow"),
             c_Tout = csv.AddColumn("tank_outflow"), c_gam = csv.AddColumn("tank_gamma"),
             c_sig = csv.AddColumn("tank_sigma"), c_Ein = csv.AddColumn("tank_E_in"),
-            c_Eout = csv.AddColumn("tank_E_out");
+            c_Eout = csv.AddColumn("tank_E_out"), c_Edef = csv.AddColumn("tank_deficit");
   const int c_F = csv.AddColumns("F_ext", w6), c_Fc = csv.AddColumns("F_c", w6);
   const int c_bp = csv.AddColumns("base_p", xyz), c_bq = csv.AddColumns("base_quat", xyzw);
   const int c_br = csv.AddColumns("base_rot", xyz), c_bra = csv.AddColumn("base_rot_angle");
@@ -519,6 +519,7 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
       csv.Set(c_sig, d.sigma);
       csv.Set(c_Ein, d.tank_energy_in);
       csv.Set(c_Eout, d.tank_energy_out);
+      csv.Set(c_Edef, d.tank_deficit);
       csv.Set(c_F, F_ext);
       csv.Set(c_Fc, d.F_c);
       csv.Set(c_bp, X_B.translation());

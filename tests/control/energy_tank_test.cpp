@@ -42,6 +42,26 @@ TEST(EnergyTank, ValvesAreSmoothAndBounded) {
   EXPECT_GT(t2.energy(), p.max_energy - p.band);
 }
 
+TEST(EnergyTank, AnOutflowBeyondTheContentIsReportedAsDeficitNotCreated) {
+  EnergyTankParams p;  // T(0) = 2 J
+  EnergyTank tank(p);
+  tank.Integrate(0.0, 1000.0, 2.5e-3);  // books 2.5 J out of 2 J
+  EXPECT_EQ(tank.energy(), 0.0);
+  EXPECT_NEAR(tank.deficit(), 0.5, 1e-12);
+  tank.Reset();
+  EXPECT_EQ(tank.deficit(), 0.0);
+}
+
+TEST(EnergyTank, ValveKeepsTheUnstoppableOutflowInReserve) {
+  EnergyTankParams p;
+  p.initial_energy = 0.5;  // 0.4 J above epsilon, well above the valve band
+  EnergyTank tank(p);
+  const double dt = 1e-3;
+  EXPECT_NEAR(tank.Gamma(200.0, dt), 1.0, 1e-12);          // 0.2 J demand: fits
+  EXPECT_NEAR(tank.Gamma(200.0, dt, 300.0), 0.5, 1e-12);   // 0.3 J reserved: half of it fits
+  EXPECT_EQ(tank.Gamma(200.0, dt, 500.0), 0.0);            // nothing left
+}
+
 TEST(EnergyTank, RejectsInvalidParameters) {
   EnergyTankParams p;
   p.min_energy = 0.0;

@@ -153,6 +153,7 @@ class CartesianImpedanceController {
   Isometry3 X_prev_ = Isometry3::Identity(), Xd_prev_ = Isometry3::Identity();
   Vector6 F_damp_prev_ = Vector6::Zero(), F_var_prev_ = Vector6::Zero(), F_const_prev_ = Vector6::Zero();
   double U_prev_ = 0.0;
+  double p_other_prev_ = 0.0;  // booked outflow of the last tick beyond the variable force [W]
   // Scratch.
   VectorX q_, v_, tau_n_, tmp_n_;
   Matrix6X scratch_;

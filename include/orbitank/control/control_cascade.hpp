@@ -90,6 +90,7 @@ struct CascadeDiagnostics {
   double tank_state = 0.0;                  ///< x_t
   double tank_inflow = 0.0;                 ///< sigma delta P_diss [W] (dissipation in)
   double tank_outflow = 0.0;                ///< P_out [W] (power out to the variable stiffness)
+  double tank_deficit = 0.0;                ///< booked outflow the tank could not cover [J] (0 when passive)
   double tank_energy_in = 0.0, tank_energy_out = 0.0;  ///< integrals [J]
   double gamma = 1.0, sigma = 1.0;          ///< valves
   // Passivity check (39).

@@ -14,6 +14,7 @@ enum ControlStatus : std::uint32_t {
   kControlSingular = 1u << 1,       ///< singularity-robust inversion active
   kControlBadInput = 1u << 2,       ///< non-finite measurement: safe fallback applied
   kControlTankEmpty = 1u << 3,      ///< energy tank at its lower bound, non-passive terms off
+  kControlTankDeficit = 1u << 4,    ///< the tank could not pay a booked outflow (T hit 0): passivity not guaranteed
 };
 
 class Controller {

@@ -39,10 +39,13 @@ class EnergyTank {
   void Reset();
   /// Extraction valve for a variable-force power demand p_var = e_d^T F_var over dt: gamma in
   /// [0, 1] (smooth in T, capped so T stays >= epsilon). Returns 1 if the tank is disabled.
-  double Gamma(double p_var, double dt) const;
+  /// p_other: the outflow expected over the same tick that the valve cannot stop (the booked
+  /// non-variable part of the last tick: sampled-spring leak, Lambda update), kept in reserve.
+  double Gamma(double p_var, double dt, double p_other = 0.0) const;
   /// Filling valve sigma(T) in [0, 1].
   double Sigma() const;
-  /// T += dt (sigma delta p_diss - p_out), then clamped to [0, T_max]. Allocation-free.
+  /// T += dt (sigma delta p_diss - p_out), then clamped to [0, T_max]. Allocation-free. Energy
+  /// the clamp at 0 would create is not hidden: it accumulates in deficit().
   void Integrate(double p_diss, double p_out, double dt);
 
   double energy() const { return T_; }                 ///< T [J]
@@ -53,12 +56,13 @@ class EnergyTank {
   double last_sigma() const { return sigma_; }
   double energy_in() const { return E_in_; }           ///< integral of inflow [J]
   double energy_out() const { return E_out_; }         ///< integral of outflow [J]
+  double deficit() const { return deficit_; }          ///< booked outflow T could not cover [J]
   void set_last_gamma(double g) { gamma_ = g; }
   const EnergyTankParams& params() const { return params_; }
 
  private:
   EnergyTankParams params_;
-  double T_ = 0.0, p_in_ = 0.0, p_out_ = 0.0, gamma_ = 1.0, sigma_ = 1.0, E_in_ = 0.0, E_out_ = 0.0;
+  double T_ = 0.0, p_in_ = 0.0, p_out_ = 0.0, gamma_ = 1.0, sigma_ = 1.0, E_in_ = 0.0, E_out_ = 0.0, deficit_ = 0.0;
 };
 
 }  // namespace orbitank
