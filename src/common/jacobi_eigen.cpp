@@ -33,7 +33,7 @@ bool JacobiEigen6::Compute(const Matrix6& A) {
   B_ = 0.5 * (T + T.transpose());
   // An off-diagonal entry is negligible at rounding level relative to its diagonal pair (keeps
   // the relative accuracy of small eigenvalues of SPD matrices, Demmel & Veselic) or to the norm.
-  const double abs_floor = 1e-16 * S.norm();
+  const double abs_floor2 = 1e-32 * S.squaredNorm();
   sweeps_ = 0;
   for (int rotations = 1; rotations > 0;) {
     if (++sweeps_ > kMaxSweeps) {
@@ -44,7 +44,9 @@ bool JacobiEigen6::Compute(const Matrix6& A) {
     for (int p = 0; p < 5; ++p) {
       for (int q = p + 1; q < 6; ++q) {
         const double bpq = B_(p, q);
-        if (std::abs(bpq) <= 1e-16 * std::sqrt(std::abs(B_(p, p) * B_(q, q))) + abs_floor) continue;
+        // |b_pq| <= 1e-16 sqrt(|b_pp b_qq|) or <= 1e-16 |S|, compared squared (no sqrt).
+        const double bpq2 = bpq * bpq;
+        if (bpq2 <= 1e-32 * std::abs(B_(p, p) * B_(q, q)) || bpq2 <= abs_floor2) continue;
         ++rotations;
         // Symmetric Schur 2x2 (Golub & Van Loan 8.5.2): B <- J^T B J zeroes B(p, q).
         const double tau = (B_(q, q) - B_(p, p)) / (2.0 * bpq);
