@@ -3,7 +3,7 @@
 //  - BM_TaskDriftReuseM: Compute(q, v, M_s) with the caller's CRBA mass matrix (what the
 //    controller would call right after its own Crba in UpdateModel).
 //  - BM_TaskDriftSelfContained: Compute(q, v), which runs its own CRBA.
-//  - BM_TaskDriftReuseFactors: Compute(data, q, v, J_full, J M^-1), reusing the controller's
+//  - BM_TaskDriftReuseFactors: Compute(data, v, J_full, J M^-1), reusing the controller's
 //    reduced dynamics / J M^-1 (no mass matrix, no factorization here): the path to wire in.
 // Arg law27 = 1: kFloatingBase27 (13 x 13 solve), 0: kFixedBaseP4_36 (7 x 7 solve).
 #include <benchmark/benchmark.h>
@@ -79,7 +79,7 @@ BENCHMARK(BM_TaskDriftSelfContained)->Arg(0)->Arg(1)->ArgName("law27");
 void BM_TaskDriftReuseFactors(benchmark::State& st) {
   DriftSetup s(LawOf(st));
   for (auto _ : st) {
-    const Vector6& x = s.drift.Compute(s.data, s.q, s.v, s.J_full, s.JMinv);
+    const Vector6& x = s.drift.Compute(s.data, s.v, s.J_full, s.JMinv);
     benchmark::DoNotOptimize(x.data());
   }
 }

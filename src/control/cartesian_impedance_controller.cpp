@@ -82,7 +82,7 @@ bool CartesianImpedanceController::UpdateModel() {
   JMinv_ = MinvJt_.transpose();
   if (params_.coriolis_feedforward) {
     // (20)/(27)/(36) Phi = -Lambda x_dd0 (x_dd0: TCP drift at zero torque, task_drift.hpp).
-    drift_.Compute(data_, q_, v_, J_full_, JMinv_);
+    drift_.Compute(data_, v_, J_full_, JMinv_);
     if (!drift_.ok()) return ModelFailed();
   }
   // (24) Lambda = (J M^-1 J^T)^-1, singularity robust: eigenvalues of J M^-1 J^T >= floor.

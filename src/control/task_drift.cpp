@@ -109,10 +109,18 @@ const Vector6& TaskDrift::Finish(ConstRefVectorX q, ConstRefVectorX v, const Mat
   return xdd0_;
 }
 
-const Vector6& TaskDrift::Compute(const Data& data, ConstRefVectorX q, ConstRefVectorX v,
-                                  const Matrix6X& J_full, const Matrix6X& JMinv) {
-  const Vector6 jdot_v = BiasAndJdotV(q, v, data.X_WF[static_cast<std::size_t>(frame_)]);
-  const VectorX& b = data_.nle;
+const Vector6& TaskDrift::Compute(Data& data, ConstRefVectorX v, const Matrix6X& J_full,
+                                  const Matrix6X& JMinv) {
+  // C_s v and J_dot v on the caller's Data at its last pose (no second placement pass); the
+  // gravity-free copy model_ has the caller's structure, and gravity is left out explicitly.
+  v_eff_ = v;
+  if (locked_base_) v_eff_.head<6>().setZero();  // P.4 (29)
+  const VectorX& b = VelocityProductsAtLastPose(model_, data, v_eff_);
+  const Vector6 local = FrameJdotV(model_, data, frame_, ReferenceFrame::kLocal);
+  const Matrix3& R_WF = data.X_WF[static_cast<std::size_t>(frame_)].linear();
+  Vector6 jdot_v;
+  jdot_v.head<3>().noalias() = R_WF * local.head<3>();
+  jdot_v.tail<3>().noalias() = R_WF * local.tail<3>();
   if (model_.floating() && !locked_base_) {
     // Block inverse of M' = [M_b M_c; M_c^T M + B_theta] (22):
     // J (M')^-1 = [J_b M_b^-1 - J_gen M_sigma^-1 M_c^T M_b^-1,  J_gen M_sigma^-1].

@@ -107,6 +107,12 @@ const VectorX& NonLinearEffects(const Model& model, Data& data, ConstRefVectorX 
   return data.nle;
 }
 
+const VectorX& VelocityProductsAtLastPose(const Model& model, Data& data, ConstRefVectorX v) {
+  detail::RneaPass(model, data, v, nullptr, false, data.nle);
+  data.v_last = v;
+  return data.nle;
+}
+
 const VectorX& Rnea(const Model& model, Data& data, ConstRefVectorX q, ConstRefVectorX v,
                     ConstRefVectorX a) {
   detail::ComputePlacements(model, data, q);

@@ -208,7 +208,7 @@ struct ControllerTerms {
 };
 
 TEST(TaskDrift, ReusedControllerFactorsGiveTheSameResult) {
-  // Compute(data, q, v, J_full, J M^-1) (block-inverse formula, no factorization) against the
+  // Compute(data, v, J_full, J M^-1) (block-inverse formula, no factorization) against the
   // self-contained Compute (dense LLT of M'), both laws, general momentum.
   std::mt19937 rng(10);
   for (const Case& c : Cases()) {
@@ -221,9 +221,9 @@ TEST(TaskDrift, ReusedControllerFactorsGiveTheSameResult) {
       for (int t = 0; t < 3; ++t) {
         const VectorX q = RandomConfiguration(c.model, rng);
         const VectorX v = RandomVector(c.model.nv, rng, 1.0);
-        const ControllerTerms ct(c.model, f, bt, law, q);
+        ControllerTerms ct(c.model, f, bt, law, q);
         const Vector6 ref = a.Compute(q, v);
-        const Vector6 x = b.Compute(ct.data, q, v, ct.J_full, ct.JMinv);
+        const Vector6 x = b.Compute(ct.data, v, ct.J_full, ct.JMinv);
         EXPECT_TRUE(b.ok());
         EXPECT_LT((x - ref).norm(), 1e-10 * Scale(ref)) << "law " << static_cast<int>(law) << ", trial " << t;
       }
@@ -490,13 +490,13 @@ TEST(TaskDrift, ComputeDoesNotAllocate) {
     Crba(model, data, q);
     for (CartesianLaw law : {CartesianLaw::kFloatingBase27, CartesianLaw::kFixedBaseP4_36}) {
       TaskDrift drift(model, model.tcp_frame, bt, law);
-      const ControllerTerms ct(model, model.tcp_frame, bt, law, q);
+      ControllerTerms ct(model, model.tcp_frame, bt, law, q);
       Vector6 sink = Vector6::Zero();
       testing::AllocationCounter counter;
       for (int k = 0; k < 3; ++k) {
         sink += drift.Compute(q, v);
         sink += drift.Compute(q, v, data.M);
-        sink += drift.Compute(ct.data, q, v, ct.J_full, ct.JMinv);
+        sink += drift.Compute(ct.data, v, ct.J_full, ct.JMinv);
         sink += drift.Phi(Matrix6::Identity());
       }
       EXPECT_EQ(counter.count(), 0u);

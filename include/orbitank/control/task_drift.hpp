@@ -58,19 +58,22 @@ class TaskDrift {
   const Vector6& Compute(ConstRefVectorX q, ConstRefVectorX v, const MatrixX& M_s);
 
   /// Cheapest path: reuses the task terms the controller already has at the model rate, so no
-  /// mass matrix and no factorization is formed here (one gravity-free RNEA + J_dot v + small
-  /// products). Preconditions, all at the SAME q, on a Data of the same model:
-  ///  - data: ForwardKinematics(q) done (data.X_WF is read); for kFloatingBase27 on a floating
-  ///    model also ComputeReducedDynamics(model, data, frame, .) (data.llt_Mb, data.Mbinv_Mc are read);
+  /// mass matrix, no factorization and no second kinematics pass is formed here (one
+  /// gravity-free RNEA pass + J_dot v + small products). Preconditions, on a Data of the same
+  /// model (the one given to the constructor), all at the same configuration q:
+  ///  - data: ForwardKinematics(q) done (its joint placements and data.X_WF are used); for
+  ///    kFloatingBase27 on a floating model also ComputeReducedDynamics (data.llt_Mb,
+  ///    data.Mbinv_Mc are read);
   ///  - J_full: FrameJacobian(model, data, frame, kWorld, .), 6 x nv;
   ///  - JMinv: J_task M_task^-1 (6 x n) of the law, with the shaped motor inertia included:
   ///    J_gen M_sigma^-1 (22) for (27), J_m (M + B_theta)^-1 for (36)/P.4 (or a fixed base).
   ///    The B_theta given to the constructor is NOT used on this path (it is inside JMinv).
-  /// `data` is only read. Allocation-free. Returns drift(); ok() false (drift zero) if not finite.
+  /// Writes data.nle, the body twists / accelerations and data.v_last (the velocity-product pass);
+  /// poses, M and the reduced terms are untouched. Allocation-free. Returns drift(); ok() false
+  /// (drift zero) if not finite.
   ///   (27):  x_dd0 = J_dot v - J_b M_b^-1 b_b - J_gen M_sigma^-1 (b_m - M_c^T M_b^-1 b_b)
   ///   (36):  x_dd0 = J_dot q_dot - J_m (M + B_theta)^-1 b_m,     b = C_s v (16)
-  const Vector6& Compute(const Data& data, ConstRefVectorX q, ConstRefVectorX v, const Matrix6X& J_full,
-                         const Matrix6X& JMinv);
+  const Vector6& Compute(Data& data, ConstRefVectorX v, const Matrix6X& J_full, const Matrix6X& JMinv);
 
   /// x_dd0 of the last Compute (zero if it was not finite or the inertia was not positive
   /// definite; then ok() is false).

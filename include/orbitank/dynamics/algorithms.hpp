@@ -36,6 +36,10 @@ const MatrixX& Crba(const Model& model, Data& data, ConstRefVectorX q);
 /// C_s(q, v) v + g(q) by RNEA with zero acceleration -> data.nle.
 const VectorX& NonLinearEffects(const Model& model, Data& data, ConstRefVectorX q,
                                 ConstRefVectorX v);
+/// The velocity-product part C(q, v) v of the bias, without gravity, at the q of the last
+/// ForwardKinematics / placement pass on `data` (precondition: that pass was at the wanted q):
+/// no joint transforms are recomputed. -> data.nle; leaves the body twists for FrameJdotV.
+const VectorX& VelocityProductsAtLastPose(const Model& model, Data& data, ConstRefVectorX v);
 
 /// Inverse dynamics M a + C v + g -> data.tau.
 const VectorX& Rnea(const Model& model, Data& data, ConstRefVectorX q, ConstRefVectorX v,
