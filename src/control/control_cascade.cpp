@@ -176,7 +176,7 @@ void ControlCascade::Activate(const Measurement& m) {
   tau_d_ = m.tau;
   if (mode_ == ControlMode::kPosition) EnterPosition();
   u_ = m.tau;
-  FillDiagnostics(m, mode_ == ControlMode::kPosition ? 1.0 : 0.0, true);
+  FillDiagnostics(m, mode_ == ControlMode::kPosition ? 1.0 : 0.0, true, false);
   diag_.status = kControlOk;
 }
 
@@ -356,11 +356,12 @@ std::uint32_t ControlCascade::Update(const Measurement& m, double dt, Command* c
   u_prev_ = u_;
   first_tick_ = false;
   diag_.status = status;
-  FillDiagnostics(m, w_pos, model_tick);
+  FillDiagnostics(m, w_pos, model_tick, need_imp);
   return status;
 }
 
-void ControlCascade::FillDiagnostics(const Measurement& m, double w_pos, bool model_tick) {
+void ControlCascade::FillDiagnostics(const Measurement& m, double w_pos, bool model_tick,
+                                     bool impedance_ran) {
   CascadeDiagnostics& d = diag_;
   const CartesianImpedanceState& s = impedance_->state();
   const CartesianImpedanceController& imp = *impedance_;
@@ -370,7 +371,8 @@ void ControlCascade::FillDiagnostics(const Measurement& m, double w_pos, bool mo
   d.model_updated = model_tick;
   d.X_WT = s.X_WT;
   d.X_WD = cart_ref_.X_WD;
-  const PoseError err = ComputePoseError(s.X_WT, cart_ref_.X_WD);
+  // The impedance law computed this error already when it ran this tick (same pose, same reference).
+  const PoseError err = impedance_ran ? s.error : ComputePoseError(s.X_WT, cart_ref_.X_WD);
   d.e_x = err.e;
   d.e_dot = s.V_T - cart_ref_.V_D;
   d.position_error = err.e.head<3>().norm();

@@ -136,7 +136,7 @@ class ControlCascade : public Controller {
   void SafeHold(const Measurement& m, double dt, Command* cmd);
   void ComputeLinkEstimate(const Measurement& m);
   void Saturate(double dt, RefVectorX u);
-  void FillDiagnostics(const Measurement& m, double w_pos, bool model_tick);
+  void FillDiagnostics(const Measurement& m, double w_pos, bool model_tick, bool impedance_ran);
   void EnterPosition();
   void EnterImpedance();
 
