@@ -337,6 +337,10 @@ TEST(PlantPassivity, DISABLED_ResidualStudy) {
       const PlantPassivityResult r = RunPlantPassivity(c);
       std::printf("%-44s seed %u: V1 %+.5f  +spring %+.5f  +motors %+.5f  loop as port %+.5f  max spring %.4f  dKc %.2f\n",
                   v.name, seed, r.margin, r.margin_spring, r.margin_drive, r.margin_loop, r.max_spring, r.max_kc_change);
+      // What docs/controllers.md concludes from the table: the 0.05 J V1 tolerance and the 0.01 J
+      // loop-as-port tolerance hold for every variant, not only at the default gains.
+      EXPECT_GE(r.margin, -0.05) << v.name << ", seed " << seed;
+      EXPECT_GE(r.margin_loop, -0.01) << v.name << ", seed " << seed;
     }
   }
 }
@@ -349,12 +353,15 @@ TEST(PlantPassivity, DISABLED_PumpingResidualVsSpeed) {
     const PlantPassivityResult r = RunPlantPassivity(c);
     std::printf("T_move %5.1f s: V1 %+.5f  loop as port %+.5f  tank paid %.3f J, min T %.3f J  (no-tank quasi-static %+.4f)\n",
                 T_move, r.margin, r.margin_loop, r.tank_out, r.min_T, QuasiStaticPumpingMargin(c, r));
+    // With Phi the residual no longer grows with the square of the reference speed.
+    EXPECT_GE(r.margin, -0.005) << "T_move " << T_move;
   }
 }
 
-// Open problem (prints, docs/controllers.md): the reference moving 0.15 m outward (+x, into the
-// stretched arm): the loop rings violently with and without the tank, also with constant K_c and
-// without force, and with the tank T leaves [epsilon, T_max]:
+// The reference moving 0.15 m outward (+x, into the stretched arm; docs/controllers.md). With the
+// former singularity floor 1e-3 the loop rang and the tank was drained to 0; with 1e-2 the tank
+// stays in [epsilon, T_max] (the margins of a few J are the reference running away from an arm
+// that cannot follow, printed for the record):
 //   orbitank_control_tests --gtest_also_run_disabled_tests --gtest_filter='*OutwardTowardsTheStretchedArm*'
 TEST(PlantPassivity, DISABLED_OutwardTowardsTheStretchedArm) {
   const char* names[] = {"no tank", "tank", "tank, constant K_c", "tank, no force", "tank, 20 N",
@@ -372,6 +379,7 @@ TEST(PlantPassivity, DISABLED_OutwardTowardsTheStretchedArm) {
     const PlantPassivityResult r = RunPlantPassivity(c);
     std::printf("%-27s: margin %+.4f  min T %.4f  max |K_c - K_c(0)| / |K_c(0)| %.1f  min eig(J M^-1 J^T) %.2e\n",
                 names[variant], r.margin, r.min_T, r.max_kc_change, r.min_lambda_inv);
+    if (tank) EXPECT_GE(r.min_T, EnergyTankParams().min_energy - 1e-9) << names[variant];
   }
 }
 
