@@ -379,7 +379,9 @@ TEST(PlantPassivity, DISABLED_OutwardTowardsTheStretchedArm) {
     const PlantPassivityResult r = RunPlantPassivity(c);
     std::printf("%-27s: margin %+.4f  min T %.4f  max |K_c - K_c(0)| / |K_c(0)| %.1f  min eig(J M^-1 J^T) %.2e\n",
                 names[variant], r.margin, r.min_T, r.max_kc_change, r.min_lambda_inv);
-    if (tank) EXPECT_GE(r.min_T, EnergyTankParams().min_energy - 1e-9) << names[variant];
+    if (tank) {
+      EXPECT_GE(r.min_T, EnergyTankParams().min_energy - 1e-9) << names[variant];
+    }
   }
 }
 
