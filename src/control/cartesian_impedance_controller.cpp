@@ -39,7 +39,7 @@ CartesianImpedanceController::CartesianImpedanceController(const Model& model, i
   M_ = MatrixX::Identity(n_, n_);
   MinvJt_.setZero(n_, 6);
   N_ = MatrixX::Identity(n_, n_);
-  llt_ = Eigen::LLT<MatrixX>(n_);
+  llt_.compute(M_);  // sizes the factor (copying a default-sized LLT would read its unset info)
   Lambda_.setIdentity();
   Lambda_sqrt_.setIdentity();
   Lambda_prev_.setIdentity();

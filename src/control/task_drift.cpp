@@ -40,7 +40,6 @@ TaskDrift::TaskDrift(const Model& model, int frame, ConstRefVectorX shaped_motor
   v_eff_.setZero(nv);
   J_.setZero(6, nv);
   M_eff_ = MatrixX::Identity(nm, nm);
-  llt_ = Eigen::LLT<MatrixX>(nm);
   llt_.compute(M_eff_);
   rhs_.setZero(nm);
   tmp_n_.setZero(n_);
