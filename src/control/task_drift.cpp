@@ -55,24 +55,25 @@ const Vector6& TaskDrift::Compute(ConstRefVectorX q, ConstRefVectorX v, const Ma
   return Finish(q, v, M_s);
 }
 
-Vector6 TaskDrift::BiasAndJdotV(ConstRefVectorX q, ConstRefVectorX v, const Isometry3& X_WF) {
+Vector6 TaskDrift::BiasAndJdotV(Data& data, ConstRefVectorX v) {
   // P.4 (29): x_b const, base twist and acceleration zero -> the arm on a held base.
   v_eff_ = v;
   if (locked_base_) v_eff_.head<6>().setZero();
-  // C_s(q, v) v of (16) on the gravity-free copy; this pass also leaves the placements and body
-  // twists that J_dot v (18) needs. J_dot v in frame axes, then to world axes.
-  NonLinearEffects(model_, data_, q, v_eff_);
-  const Vector6 local = FrameJdotV(model_, data_, frame_, ReferenceFrame::kLocal);
+  // C_s(q, v) v of (16), gravity left out, at the placements of the caller's last kinematics
+  // pass; this pass also leaves the body twists that J_dot v (18) needs (frame axes -> world).
+  VelocityProductsAtLastPose(model_, data, v_eff_);
+  const Vector6 local = FrameJdotV(model_, data, frame_, ReferenceFrame::kLocal);
+  const Matrix3& R_WF = data.X_WF[static_cast<std::size_t>(frame_)].linear();
   Vector6 out;
-  out.head<3>().noalias() = X_WF.linear() * local.head<3>();
-  out.tail<3>().noalias() = X_WF.linear() * local.tail<3>();
+  out.head<3>().noalias() = R_WF * local.head<3>();
+  out.tail<3>().noalias() = R_WF * local.tail<3>();
   return out;
 }
 
 const Vector6& TaskDrift::Finish(ConstRefVectorX q, ConstRefVectorX v, const MatrixX& M_s) {
   ForwardKinematics(model_, data_, q);
   FrameJacobian(model_, data_, frame_, ReferenceFrame::kWorld, J_);
-  const Vector6 jdot_v = BiasAndJdotV(q, v, data_.X_WF[static_cast<std::size_t>(frame_)]);
+  const Vector6 jdot_v = BiasAndJdotV(data_, v);
   const VectorX& b = data_.nle;
   // M' = M_s + diag(0_6, B_theta) (22), or M + B_theta under P.4 (30).
   if (locked_base_) {
@@ -110,16 +111,9 @@ const Vector6& TaskDrift::Finish(ConstRefVectorX q, ConstRefVectorX v, const Mat
 
 const Vector6& TaskDrift::Compute(Data& data, ConstRefVectorX v, const Matrix6X& J_full,
                                   const Matrix6X& JMinv) {
-  // C_s v and J_dot v on the caller's Data at its last pose (no second placement pass); the
-  // gravity-free copy model_ has the caller's structure, and gravity is left out explicitly.
-  v_eff_ = v;
-  if (locked_base_) v_eff_.head<6>().setZero();  // P.4 (29)
-  const VectorX& b = VelocityProductsAtLastPose(model_, data, v_eff_);
-  const Vector6 local = FrameJdotV(model_, data, frame_, ReferenceFrame::kLocal);
-  const Matrix3& R_WF = data.X_WF[static_cast<std::size_t>(frame_)].linear();
-  Vector6 jdot_v;
-  jdot_v.head<3>().noalias() = R_WF * local.head<3>();
-  jdot_v.tail<3>().noalias() = R_WF * local.tail<3>();
+  // C_s v and J_dot v on the caller's Data at its last pose (no second placement pass).
+  const Vector6 jdot_v = BiasAndJdotV(data, v);
+  const VectorX& b = data.nle;
   if (model_.floating() && !locked_base_) {
     // Block inverse of M' = [M_b M_c; M_c^T M + B_theta] (22):
     // J (M')^-1 = [J_b M_b^-1 - J_gen M_sigma^-1 M_c^T M_b^-1,  J_gen M_sigma^-1].

@@ -90,8 +90,9 @@ class TaskDrift {
 
  private:
   const Vector6& Finish(ConstRefVectorX q, ConstRefVectorX v, const MatrixX& M_s);
-  /// v_eff, gravity-free C_s v_eff -> data_.nle, J_dot v_eff (world axes, rotated with X_WF).
-  Vector6 BiasAndJdotV(ConstRefVectorX q, ConstRefVectorX v, const Isometry3& X_WF);
+  /// v_eff (base twist zeroed under P.4), C_s v_eff without gravity -> data.nle at the
+  /// placements of data's last kinematics pass, and J_dot v_eff in world axes.
+  Vector6 BiasAndJdotV(Data& data, ConstRefVectorX v);
 
   Model model_;        ///< gravity-free copy of the nominal model
   int frame_;
