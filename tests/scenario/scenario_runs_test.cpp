@@ -4,6 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <cmath>
+#include <cstdlib>
+#include <iomanip>
+#include <map>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -29,9 +33,56 @@ std::string Describe(const RunResult& r) {
 
 class BuiltinScenario : public ::testing::TestWithParam<std::string> {};
 
+// The metrics of every built-in run, pinned (tests/data/golden_metrics.txt). A refactoring must
+// reproduce them to 1e-9 relative; a deliberate change of behaviour regenerates the file with
+// ORBITANK_WRITE_GOLDEN=1 and says why in its commit. Timings are not pinned.
+std::vector<std::pair<const char*, double>> PinnedValues(const RunResult& r) {
+  const Metrics& m = r.metrics;
+  return {{"max_position_error", m.max_position_error},   {"rms_position_error", m.rms_position_error},
+          {"final_position_error", m.final_position_error}, {"max_orientation_error", m.max_orientation_error},
+          {"rms_orientation_error", m.rms_orientation_error}, {"overshoot", m.overshoot},
+          {"settling_time", m.settling_time},             {"rise_time", m.rise_time},
+          {"min_tank_energy", m.min_tank_energy},         {"final_tank_energy", m.final_tank_energy},
+          {"passivity_margin", m.passivity_margin},       {"max_motor_torque", m.max_motor_torque},
+          {"max_link_torque", m.max_link_torque},         {"max_torque_jump", m.max_torque_jump},
+          {"base_attitude_drift", m.base_attitude_drift}, {"base_position_drift", m.base_position_drift},
+          {"max_contact_force", m.max_contact_force},     {"simulated_time", m.simulated_time},
+          {"trajectory_stretch", r.trajectory_stretch}};
+}
+
+const fs::path kGolden = fs::path(ORBITANK_SOURCE_DIR) / "tests" / "data" / "golden_metrics.txt";
+
+std::map<std::string, double> ReadGolden() {
+  std::map<std::string, double> out;
+  std::ifstream in(kGolden);
+  std::string key, value;
+  while (in >> key >> value) out[key] = std::strtod(value.c_str(), nullptr);
+  return out;
+}
+
+void CheckOrWriteGolden(const RunResult& r) {
+  const bool write = std::getenv("ORBITANK_WRITE_GOLDEN") != nullptr;
+  static const std::map<std::string, double> golden = write ? std::map<std::string, double>() : ReadGolden();
+  for (const auto& [metric, value] : PinnedValues(r)) {
+    const std::string key = r.scenario.full_name() + ":" + metric;
+    if (write) {
+      std::ofstream(kGolden, std::ios::app) << key << " " << std::setprecision(17) << value << "\n";
+      continue;
+    }
+    const auto it = golden.find(key);
+    ASSERT_NE(it, golden.end()) << key << " is not in " << kGolden;
+    if (std::isnan(it->second)) {
+      EXPECT_TRUE(std::isnan(value)) << key;
+    } else {
+      EXPECT_NEAR(value, it->second, 1e-9 * std::max(1e-12, std::abs(it->second))) << key;
+    }
+  }
+}
+
 TEST_P(BuiltinScenario, RunsAndMeetsItsThresholds) {
   for (const Scenario& s : LoadBuiltinScenario(GetParam())) {
     const RunResult r = RunScenario(s);  // no output folder: metrics only
+    CheckOrWriteGolden(r);
     EXPECT_EQ(r.status, RunStatus::kCompleted) << Describe(r);
     EXPECT_NEAR(r.metrics.simulated_time, s.duration, 1e-9) << Describe(r);
     EXPECT_TRUE(r.all_checks_pass()) << Describe(r);
