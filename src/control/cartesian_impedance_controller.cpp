@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "orbitank/common/error.hpp"
-#include "orbitank/control/controller.hpp"
+#include "orbitank/interface/controller.hpp"
 #include "orbitank/dynamics/algorithms.hpp"
 
 namespace orbitank {

@@ -5,7 +5,7 @@
 #include <random>
 #include <vector>
 
-#include "orbitank/control/measurement.hpp"
+#include "orbitank/interface/measurement.hpp"
 #include "orbitank/plant/plant_options.hpp"
 
 namespace orbitank::plant {

@@ -27,7 +27,7 @@
 
 #include "orbitank/common/eigen_types.hpp"
 #include "orbitank/control/cartesian_impedance_controller.hpp"
-#include "orbitank/control/controller.hpp"
+#include "orbitank/interface/controller.hpp"
 #include "orbitank/control/friction_observer.hpp"
 #include "orbitank/control/inverse_kinematics.hpp"
 #include "orbitank/control/joint_position_controller.hpp"

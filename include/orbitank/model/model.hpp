@@ -16,18 +16,11 @@
 #include <vector>
 
 #include "orbitank/common/eigen_types.hpp"
+#include "orbitank/spatial/body_inertia.hpp"
 
 namespace orbitank {
 
-enum class JointType { kRevolute, kPrismatic };
 enum class BaseType { kFloating, kFixed };
-
-/// Mass properties of one body, in its own body frame.
-struct BodyInertia {
-  double mass = 0.0;
-  Vector3 com = Vector3::Zero();               ///< centre of mass in the body frame [m]
-  Matrix3 inertia_com = Matrix3::Zero();       ///< rotational inertia about the COM, body axes [kg m^2]
-};
 
 /// A named frame rigidly attached to a body (TCP, sensor, contact point ...).
 struct Frame {

@@ -15,8 +15,8 @@
 #include <string_view>
 
 #include "orbitank/common/eigen_types.hpp"
-#include "orbitank/control/controller.hpp"
-#include "orbitank/control/measurement.hpp"
+#include "orbitank/interface/controller.hpp"
+#include "orbitank/interface/measurement.hpp"
 #include "orbitank/model/data.hpp"
 #include "orbitank/plant/energy_ledger.hpp"
 #include "orbitank/plant/plant_options.hpp"

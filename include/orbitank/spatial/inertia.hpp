@@ -4,7 +4,7 @@
 // I_o about the frame origin (not the COM). 10 numbers instead of a dense 6x6.
 //  Applied to a motion (v, w) it gives the momentum  (m v - h x w,  I_o w + h x v).
 #include "orbitank/common/eigen_types.hpp"
-#include "orbitank/model/model.hpp"
+#include "orbitank/spatial/body_inertia.hpp"
 #include "orbitank/spatial/pose.hpp"
 
 namespace orbitank::spatial {

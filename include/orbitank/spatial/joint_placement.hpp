@@ -7,7 +7,7 @@
 #include <cmath>
 
 #include "orbitank/common/eigen_types.hpp"
-#include "orbitank/model/model.hpp"
+#include "orbitank/spatial/body_inertia.hpp"
 #include "orbitank/spatial/pose.hpp"
 
 namespace orbitank::spatial {

@@ -3,7 +3,7 @@
 // (ConfigError); Activate and Update are real-time safe: no allocation, no exception.
 #include <cstdint>
 
-#include "orbitank/control/measurement.hpp"
+#include "orbitank/interface/measurement.hpp"
 
 namespace orbitank {
 
