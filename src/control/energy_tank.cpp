@@ -13,16 +13,16 @@ constexpr double kPi = 3.14159265358979323846;
 
 EnergyTank::EnergyTank(const EnergyTankParams& p) : params_(p) {
   const bool finite = std::isfinite(p.initial_energy) && std::isfinite(p.max_energy) &&
-                      std::isfinite(p.min_energy) && std::isfinite(p.band) && std::isfinite(p.delta);
+                      std::isfinite(p.epsilon) && std::isfinite(p.band) && std::isfinite(p.delta);
   ORBITANK_THROW_UNLESS(finite, "energy tank: parameters must be finite");
-  ORBITANK_THROW_UNLESS(p.min_energy > 0.0, "energy tank: epsilon (min_energy) = ", p.min_energy,
+  ORBITANK_THROW_UNLESS(p.epsilon > 0.0, "energy tank: epsilon = ", p.epsilon,
                         " must be > 0");
   ORBITANK_THROW_UNLESS(p.band > 0.0, "energy tank: band = ", p.band, " must be > 0");
-  ORBITANK_THROW_UNLESS(p.initial_energy > p.min_energy, "energy tank: T(0) = ", p.initial_energy,
-                        " must exceed epsilon = ", p.min_energy);
+  ORBITANK_THROW_UNLESS(p.initial_energy > p.epsilon, "energy tank: T(0) = ", p.initial_energy,
+                        " must exceed epsilon = ", p.epsilon);
   ORBITANK_THROW_UNLESS(p.max_energy >= p.initial_energy, "energy tank: T_max = ", p.max_energy,
                         " must be >= T(0) = ", p.initial_energy);
-  ORBITANK_THROW_UNLESS(p.max_energy - p.band > p.min_energy + p.band,
+  ORBITANK_THROW_UNLESS(p.max_energy - p.band > p.epsilon + p.band,
                         "energy tank: T_max - band must exceed epsilon + band");
   ORBITANK_THROW_UNLESS(p.delta > 0.0 && p.delta <= 1.0, "energy tank: delta = ", p.delta,
                         " must be in (0, 1]");
@@ -47,20 +47,19 @@ double EnergyTank::Sigma() const {
 
 double EnergyTank::Gamma(double p_var, double dt, double p_other) const {
   if (!params_.enabled) return 1.0;
-  const double eps = params_.min_energy;
   double g;
-  if (T_ <= eps) {
+  if (T_ <= params_.epsilon) {
     g = 0.0;  // (35): w = 0 below epsilon
-  } else if (T_ >= eps + params_.band) {
+  } else if (T_ >= params_.epsilon + params_.band) {
     g = 1.0;
   } else {
-    g = 0.5 * (1.0 - std::cos(kPi * (T_ - eps) / params_.band));
+    g = 0.5 * (1.0 - std::cos(kPi * (T_ - params_.epsilon) / params_.band));
   }
   // Discrete guard: one tick must not take T below epsilon, with the outflow the valve cannot
   // stop held in reserve.
   if (p_var > 0.0 && dt > 0.0) {
     const double reserve = std::isfinite(p_other) ? std::max(p_other, 0.0) * dt : 0.0;
-    const double avail = std::max(T_ - eps - reserve, 0.0);
+    const double avail = std::max(T_ - params_.epsilon - reserve, 0.0);
     g = std::min(g, avail / (p_var * dt));
   }
   return std::max(0.0, std::min(1.0, g));

@@ -154,7 +154,7 @@ CascadeParams MakeCascadeParams(const Scenario& s, int n) {
   imp.tank.enabled = c.tank.enabled;
   imp.tank.initial_energy = c.tank.initial_energy;
   imp.tank.max_energy = c.tank.max_energy;
-  imp.tank.min_energy = c.tank.epsilon;
+  imp.tank.epsilon = c.tank.epsilon;
   imp.tank.band = c.tank.band;
   imp.tank.delta = c.tank.delta;
   imp.lambda_inv_floor = c.lambda_inv_floor;

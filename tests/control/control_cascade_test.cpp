@@ -114,7 +114,7 @@ TEST(ControlCascade, ConstantForceGivesStaticDisplacementKcInverseF) {
   EXPECT_LT((e_true - e_pred.head<3>()).norm(), 0.02 * e_pred.head<3>().norm())
       << "true " << e_true.transpose() << " predicted " << e_pred.head<3>().transpose();
   EXPECT_LT((d.e_x.tail<3>() - e_pred.tail<3>()).norm(), 0.02 * e_pred.tail<3>().norm() + 1e-6);
-  EXPECT_GT(d.tank_energy, EnergyTankParams().min_energy);
+  EXPECT_GT(d.tank_energy, EnergyTankParams().epsilon);
 }
 
 // Passivity on the plant (with and without the tank): passivity_plant_test.cpp.
@@ -280,7 +280,7 @@ TEST(ControlCascade, UnreachableReferenceComesToRestAtTheBoundaryWithoutRinging)
     std::printf("unreachable reference %.2f m along +x: max joint speed in the last second %.2e rad/s, "
                 "min T %.3f J\n", L, speed, min_T);
     EXPECT_LT(speed, 1e-3) << "L = " << L;
-    EXPECT_GE(min_T, EnergyTankParams().min_energy - 1e-9) << "L = " << L;
+    EXPECT_GE(min_T, EnergyTankParams().epsilon - 1e-9) << "L = " << L;
   }
 }
 
@@ -353,7 +353,7 @@ TEST(ControlCascade, RejectsInvalidConfiguration) {
   cp.tcp_frame = "no_such_frame";
   EXPECT_THROW(ControlCascade(robot, cp), ConfigError);
   cp = CascadeParams();
-  cp.impedance.tank.min_energy = -1.0;
+  cp.impedance.tank.epsilon = -1.0;
   EXPECT_THROW(ControlCascade(robot, cp), ConfigError);
   ControlCascade ok(robot, CascadeParams());
   EXPECT_THROW(ok.SetJointReference(VectorX::Zero(3)), ConfigError);

@@ -26,9 +26,9 @@ TEST(EnergyTank, ValvesAreSmoothAndBounded) {
     EXPECT_LE(std::abs(g - prev_gamma), 2e-3) << "gamma jump at T = " << tank.energy();
     prev_gamma = g;
     tank.Integrate(0.0, g * 1.0, 1e-4);
-    EXPECT_GE(tank.energy(), p.min_energy - 1e-12);
+    EXPECT_GE(tank.energy(), p.epsilon - 1e-12);
   }
-  EXPECT_NEAR(tank.energy(), p.min_energy, 2e-3);
+  EXPECT_NEAR(tank.energy(), p.epsilon, 2e-3);
   EXPECT_LT(tank.Gamma(1.0, 1e-4), 0.05);
   // Fill: sigma closes smoothly at T_max.
   EnergyTank t2(p);
@@ -64,7 +64,7 @@ TEST(EnergyTank, ValveKeepsTheUnstoppableOutflowInReserve) {
 
 TEST(EnergyTank, RejectsInvalidParameters) {
   EnergyTankParams p;
-  p.min_energy = 0.0;
+  p.epsilon = 0.0;
   EXPECT_THROW(EnergyTank{p}, ConfigError);
   p = EnergyTankParams();
   p.initial_energy = 0.05;
@@ -160,7 +160,7 @@ TEST(EnergyTank, PassiveWithTankOverSeededRandomForceProfiles) {
     const RunResult r = RunMass(seed, true);
     // Exact bookkeeping of the held forces: only the plant integration error remains.
     EXPECT_GE(r.worst_margin_tank, -1e-6) << "seed " << seed;
-    EXPECT_GE(r.min_T, EnergyTankParams().min_energy - 1e-9) << "seed " << seed;
+    EXPECT_GE(r.min_T, EnergyTankParams().epsilon - 1e-9) << "seed " << seed;
   }
 }
 
@@ -170,7 +170,7 @@ TEST(EnergyTank, PassiveAndAboveEpsilonWhenTheTankRunsDry) {
   for (unsigned seed = 1; seed <= 8; ++seed) {
     const RunResult r = RunMass(seed, true, 0.15, 0.02);
     EXPECT_GE(r.worst_margin_tank, -1e-6) << "seed " << seed;
-    EXPECT_GE(r.min_T, EnergyTankParams().min_energy - 1e-6) << "seed " << seed;
+    EXPECT_GE(r.min_T, EnergyTankParams().epsilon - 1e-6) << "seed " << seed;
     if (r.min_T < 0.11) ++depleted;
   }
   EXPECT_GT(depleted, 0);  // the profiles do reach the lower bound

@@ -257,7 +257,7 @@ TEST(PlantPassivity, WithTankOverSeededRandomForces) {
     const PlantPassivityResult r = RunPlantPassivity(c);
     EXPECT_GE(r.margin, -0.05) << "seed " << seed;
     EXPECT_GE(r.margin_loop, -0.01) << "seed " << seed;
-    EXPECT_GE(r.min_T, EnergyTankParams().min_energy - 1e-9) << "seed " << seed;
+    EXPECT_GE(r.min_T, EnergyTankParams().epsilon - 1e-9) << "seed " << seed;
     EXPECT_GT(r.max_kc_change, 0.3) << "the profile must vary K_c(q) substantially";
   }
 }
@@ -277,10 +277,10 @@ TEST(PlantPassivity, WithTankTheSamePumpingProfileIsPassive) {
   const PlantPassivityCase c = PumpingCase(true);
   const PlantPassivityResult r = RunPlantPassivity(c);
   EXPECT_GE(r.margin, -0.05);
-  EXPECT_GE(r.min_T, EnergyTankParams().min_energy - 1e-9);
+  EXPECT_GE(r.min_T, EnergyTankParams().epsilon - 1e-9);
   // The tank, not a switched-off stiffness, paid for it: the variable part stayed on (the tank
   // never ran low) and delivered at least the pumped energy.
-  EXPECT_GT(r.min_T, EnergyTankParams().min_energy + EnergyTankParams().band);
+  EXPECT_GT(r.min_T, EnergyTankParams().epsilon + EnergyTankParams().band);
   EXPECT_GT(r.tank_out, 0.8 * std::abs(QuasiStaticPumpingMargin(c, r)));
 }
 
@@ -293,10 +293,10 @@ TEST(PlantPassivity, WithTankRunningDryThePumpingProfileStaysPassive) {
   const PlantPassivityResult r = RunPlantPassivity(c);
   // Measured: margin -2e-5 J (delta = 0.02 leaves most of the dissipation as slack), min T 0.109 J.
   EXPECT_GE(r.margin, -0.05);
-  EXPECT_GE(r.min_T, EnergyTankParams().min_energy - 1e-6);
+  EXPECT_GE(r.min_T, EnergyTankParams().epsilon - 1e-6);
   // The case exercises the valve: T reached the switching band and the tank paid less than the
   // free variable stiffness would have drawn.
-  EXPECT_LT(r.min_T, EnergyTankParams().min_energy + EnergyTankParams().band);
+  EXPECT_LT(r.min_T, EnergyTankParams().epsilon + EnergyTankParams().band);
   EXPECT_LT(r.tank_out, 0.6 * std::abs(QuasiStaticPumpingMargin(c, r)));
 }
 
@@ -380,7 +380,7 @@ TEST(PlantPassivity, DISABLED_OutwardTowardsTheStretchedArm) {
     std::printf("%-27s: margin %+.4f  min T %.4f  max |K_c - K_c(0)| / |K_c(0)| %.1f  min eig(J M^-1 J^T) %.2e\n",
                 names[variant], r.margin, r.min_T, r.max_kc_change, r.min_lambda_inv);
     if (tank) {
-      EXPECT_GE(r.min_T, EnergyTankParams().min_energy - 1e-9) << names[variant];
+      EXPECT_GE(r.min_T, EnergyTankParams().epsilon - 1e-9) << names[variant];
     }
   }
 }

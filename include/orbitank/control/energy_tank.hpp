@@ -26,7 +26,7 @@ struct EnergyTankParams {
   bool enabled = true;          ///< false: the variable stiffness is applied unconditionally (no passivity)
   double initial_energy = 2.0;  ///< T(0) [J], > epsilon
   double max_energy = 10.0;     ///< T_max [J]
-  double min_energy = 0.1;      ///< epsilon [J], > 0
+  double epsilon = 0.1;      ///< epsilon [J], > 0
   double band = 0.1;            ///< width of the smooth valves [J]
   double delta = 1.0;           ///< 0 < delta <= 1, share of the dissipation stored
 };
