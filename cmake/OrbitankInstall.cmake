@@ -1,8 +1,9 @@
-# Install rules and the exported orbitank::orbitank target for find_package(orbitank).
+# Install rules and the exported targets orbitank::orbitank (core) and orbitank::orbitank_report
+# (plots and report) for find_package(orbitank).
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
-install(TARGETS orbitank EXPORT orbitankTargets
+install(TARGETS orbitank orbitank_report EXPORT orbitankTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -1,6 +1,8 @@
-# The orbitank library: one target, sources grouped by module folder (common, model,
+# The orbitank core library: one target, sources grouped by module folder (common, model,
 # dynamics, robot, plant, control, scenario, log). New .cpp files are picked up automatically.
+# report/ is its own library (orbitank_report: gnuplot, HTML), built below.
 file(GLOB_RECURSE ORBITANK_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
+list(FILTER ORBITANK_SOURCES EXCLUDE REGEX "/src/report/")
 
 # Built-in robot (models/) embedded in the binary so nothing needs a path at run time.
 set(ORBITANK_EMBED_DIR "${CMAKE_CURRENT_BINARY_DIR}/embedded")
@@ -23,3 +25,5 @@ target_link_libraries(orbitank PUBLIC Eigen3::Eigen
                                PRIVATE yaml-cpp urdfdom::urdfdom_model Threads::Threads)
 orbitank_set_warnings(orbitank)
 set_target_properties(orbitank PROPERTIES EXPORT_NAME orbitank)
+
+add_subdirectory(report)

@@ -13,7 +13,7 @@ if(TARGET orbitank_mujoco)
 endif()
 orbitank_set_warnings(orbitank_testing)
 
-foreach(module common dynamics robot plant control scenario)
+foreach(module common dynamics robot plant control scenario report)
   file(GLOB srcs CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${module}/*_test.cpp")
   if(srcs)
     add_executable(orbitank_${module}_tests ${srcs})
@@ -25,6 +25,8 @@ foreach(module common dynamics robot plant control scenario)
       DISCOVERY_TIMEOUT 60)
   endif()
 endforeach()
+
+target_link_libraries(orbitank_report_tests PRIVATE orbitank_report)
 
 # The install tree is usable from another CMake project: install into a scratch prefix,
 # then configure and build examples/consumer against it.

@@ -29,7 +29,8 @@
 
 #include "orbitank/common/embedded_files.hpp"
 #include "orbitank/common/error.hpp"
-#include "orbitank/scenario/report.hpp"
+#include "orbitank/report/report.hpp"
+#include "orbitank/scenario/run_summary.hpp"
 #include "orbitank/scenario/runner.hpp"
 #include "orbitank/scenario/scenario_yaml.hpp"
 
@@ -164,7 +165,7 @@ int CmdRun(const std::vector<std::string>& args, const std::string& out, const s
       plot_jobs.push_back(std::async(std::launch::async, [&r] { return WriteRunPlots(&r); }));
       if (!quiet) {
         std::fprintf(stderr, "%s%-44s %-11s %5.1f s  %s\n", tty ? "\r\033[K" : "", label.c_str(),
-                     r.passed() ? "PASS" : (r.status == RunStatus::kCompleted ? "FAIL" : ToString(r.status)),
+                     Verdict(r).c_str(),
                      r.wall_time, MetricsLine(r).c_str());
         if (!r.message.empty()) std::fprintf(stderr, "    stopped: %s; %s holds the %ld rows up to there\n",
                                              r.message.c_str(), r.csv_path.c_str(), r.csv_rows);

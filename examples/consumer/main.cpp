@@ -1,7 +1,9 @@
-// Downstream use of an installed orbitank: load the built-in robot and compute its mass matrix.
+// Downstream use of an installed orbitank: load the built-in robot and compute its mass matrix;
+// the report library links too.
 #include <cstdio>
 
 #include <orbitank/dynamics/algorithms.hpp>
+#include <orbitank/report/report.hpp>
 #include <orbitank/robot/robot_loader.hpp>
 
 int main() {
@@ -11,5 +13,6 @@ int main() {
   const auto& M = orbitank::Crba(robot.model, data, q);
   std::printf("%s: nq=%d nv=%d, total mass %.3f kg\n", robot.name.c_str(), robot.model.nq,
               robot.model.nv, M(0, 0));
+  std::printf("gnuplot for the report: %s\n", orbitank::GnuplotAvailable() ? "yes" : "no");
   return M(0, 0) > 0.0 ? 0 : 1;
 }

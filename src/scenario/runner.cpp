@@ -17,6 +17,7 @@
 #include "orbitank/log/csv_recorder.hpp"
 #include "orbitank/plant/plant.hpp"
 #include "orbitank/robot/robot_loader.hpp"
+#include "orbitank/scenario/run_summary.hpp"
 #include "orbitank/scenario/scenario_yaml.hpp"
 #include "orbitank/scenario/trajectory.hpp"
 #include "scenario_build.hpp"
@@ -92,34 +93,6 @@ Vector3 RotationVector(const Quaternion& q) {
     a -= 2.0 * M_PI;
   }
   return axis * a;
-}
-
-std::string Json(double v) {
-  if (!std::isfinite(v)) return "null";
-  char buf[40];
-  std::snprintf(buf, sizeof(buf), "%.9g", v);
-  return buf;
-}
-
-std::string JsonString(const std::string& s) {
-  std::string o = "\"";
-  for (char c : s) {
-    switch (c) {
-      case '"': o += "\\\""; break;
-      case '\\': o += "\\\\"; break;
-      case '\n': o += "\\n"; break;
-      case '\t': o += "\\t"; break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20) {
-          char b[8];
-          std::snprintf(b, sizeof(b), "\\u%04x", c);
-          o += b;
-        } else {
-          o += c;
-        }
-    }
-  }
-  return o + "\"";
 }
 
 void WriteText(const std::string& path, const std::string& text) {
@@ -396,62 +369,6 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
     }
   }
   return result;
-}
-
-std::string SummaryJson(const RunResult& r) {
-  const Metrics& m = r.metrics;
-  std::ostringstream o;
-  o << "{\n";
-  o << "  \"scenario\": " << JsonString(r.scenario.name) << ",\n";
-  o << "  \"variant\": " << JsonString(r.scenario.variant) << ",\n";
-  o << "  \"description\": " << JsonString(r.scenario.description) << ",\n";
-  o << "  \"figure\": " << JsonString(r.scenario.figure) << ",\n";
-  o << "  \"status\": " << JsonString(ToString(r.status)) << ",\n";
-  o << "  \"truncated\": " << (r.status == RunStatus::kCompleted ? "false" : "true") << ",\n";
-  o << "  \"message\": " << JsonString(r.message) << ",\n";
-  o << "  \"passed\": " << (r.passed() ? "true" : "false") << ",\n";
-  o << "  \"duration\": " << Json(r.scenario.duration) << ",\n";
-  o << "  \"wall_time\": " << Json(r.wall_time) << ",\n";
-  o << "  \"trajectory_stretch\": " << Json(r.trajectory_stretch) << ",\n";
-  o << "  \"csv_rows\": " << r.csv_rows << ",\n";
-  o << "  \"metrics\": {\n";
-  const std::pair<const char*, double> rows[] = {
-      {"simulated_time", m.simulated_time},
-      {"max_position_error", m.max_position_error},
-      {"rms_position_error", m.rms_position_error},
-      {"final_position_error", m.final_position_error},
-      {"max_orientation_error", m.max_orientation_error},
-      {"rms_orientation_error", m.rms_orientation_error},
-      {"overshoot", m.overshoot},
-      {"settling_time", m.settling_time},
-      {"rise_time", m.rise_time},
-      {"min_tank_energy", m.min_tank_energy},
-      {"final_tank_energy", m.final_tank_energy},
-      {"passivity_margin", m.passivity_margin},
-      {"max_motor_torque", m.max_motor_torque},
-      {"max_link_torque", m.max_link_torque},
-      {"max_torque_jump", m.max_torque_jump},
-      {"base_attitude_drift", m.base_attitude_drift},
-      {"base_position_drift", m.base_position_drift},
-      {"max_contact_force", m.max_contact_force},
-      {"compute_time_mean", m.compute_time_mean},
-      {"compute_time_max", m.compute_time_max},
-  };
-  for (std::size_t i = 0; i < std::size(rows); ++i)
-    o << "    " << JsonString(rows[i].first) << ": " << Json(rows[i].second)
-      << (i + 1 < std::size(rows) ? ",\n" : "\n");
-  o << "  },\n  \"checks\": [";
-  for (std::size_t i = 0; i < r.checks.size(); ++i) {
-    const auto& c = r.checks[i];
-    o << (i ? ",\n" : "\n") << "    {\"metric\": " << JsonString(c.metric) << ", \"op\": "
-      << JsonString(c.op) << ", \"value\": " << Json(c.value) << ", \"limit\": " << Json(c.limit)
-      << ", \"pass\": " << (c.pass ? "true" : "false") << "}";
-  }
-  o << (r.checks.empty() ? "],\n" : "\n  ],\n");
-  o << "  \"files\": {\"csv\": " << JsonString(fs::path(r.csv_path).filename().string())
-    << ", \"scenario\": " << JsonString(fs::path(r.scenario_path).filename().string()) << "}\n";
-  o << "}\n";
-  return o.str();
 }
 
 }  // namespace orbitank

@@ -1,6 +1,6 @@
 // Every built-in scenario (every variant) runs to completion and meets its own thresholds;
 // interrupted and diverged runs stop cleanly and leave a valid truncated CSV; the resolved
-// scenario reproduces a run exactly; the report is written (plots only if gnuplot exists).
+// scenario reproduces a run exactly. (The report: tests/report/report_test.cpp.)
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -14,7 +14,7 @@
 #include <string>
 
 #include "orbitank/common/error.hpp"
-#include "orbitank/scenario/report.hpp"
+#include "orbitank/scenario/run_summary.hpp"
 #include "orbitank/scenario/runner.hpp"
 #include "orbitank/scenario/scenario_yaml.hpp"
 
@@ -183,35 +183,6 @@ TEST(Runner, ConfigurationErrorsNameTheKey) {
     ADD_FAILURE();
   } catch (const ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("model.q_init"), std::string::npos) << e.what();
-  }
-}
-
-TEST(Report, WritesIndexReportAndSummary) {
-  const fs::path root = fs::temp_directory_path() / "orbitank_runner_test" / "report";
-  fs::remove_all(root);
-  std::vector<RunResult> runs;
-  for (const char* v : {"a", "b"}) {
-    Scenario s = Short({std::string("seed=") + (v[0] == 'a' ? "1" : "2")});
-    s.variant = v;
-    RunOptions opt;
-    opt.out_dir = (root / "short" / v).string();
-    runs.push_back(RunScenario(s, opt));
-    WriteRunPlots(&runs.back());
-  }
-  std::vector<std::string> warnings;
-  WriteReport(runs, ReportInfo{root.string(), "orbitank run test", 1.0}, &warnings);
-  for (const char* f : {"index.html", "report.md", "summary.json"}) EXPECT_TRUE(fs::exists(root / f)) << f;
-  std::ifstream md(root / "report.md");
-  std::stringstream ss;
-  ss << md.rdbuf();
-  EXPECT_NE(ss.str().find("| short/a |"), std::string::npos);
-  if (GnuplotAvailable()) {
-    EXPECT_TRUE(fs::exists(root / "short" / "a" / "fig5_translation_errors.png"));
-    EXPECT_TRUE(fs::exists(root / "short" / "a" / "tank_energy.png"));
-    EXPECT_TRUE(fs::exists(root / "short" / "compare_position_error.png"));
-    EXPECT_GE(runs[0].plots.size(), 8u);
-  } else {
-    EXPECT_TRUE(runs[0].plots.empty());
   }
 }
 

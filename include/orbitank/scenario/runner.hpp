@@ -45,7 +45,7 @@ struct RunResult {
   std::string out_dir, csv_path, summary_path, scenario_path;
   long csv_rows = 0;
   int njoints = 0;                  ///< joints of the robot (CSV columns _1.._n)
-  std::vector<std::string> plots;   ///< PNG files written for this run (paths), see report.hpp
+  std::vector<std::string> plots;   ///< PNG files written for this run (paths), see report/plots.hpp
 
   bool all_checks_pass() const;
   /// Completed and every threshold met.
@@ -59,8 +59,5 @@ Robot BuildRobot(const Scenario& scenario);
 /// Runs the scenario. Throws ConfigError for a configuration that cannot be run (sizes that do
 /// not match the robot, unknown frames, rejected gains); never throws once the loop started.
 RunResult RunScenario(const Scenario& scenario, const RunOptions& options = RunOptions());
-
-/// The summary of a run as JSON text (written by hand, no JSON library).
-std::string SummaryJson(const RunResult& result);
 
 }  // namespace orbitank

@@ -1,0 +1,22 @@
+#pragma once
+// Text summaries of a run: the summary.json the runner writes, the one-line metrics text of the
+// console and the report, and the verdict word.
+#include <string>
+
+#include "orbitank/scenario/runner.hpp"
+
+namespace orbitank {
+
+/// The summary of a run as JSON text (written by hand, no JSON library).
+std::string SummaryJson(const RunResult& result);
+
+/// One-line text summary of a run's metrics (for the console).
+std::string MetricsLine(const RunResult& r);
+
+/// "PASS", "FAIL" (completed, a threshold missed) or the status ("diverged", "interrupted").
+std::string Verdict(const RunResult& r);
+
+/// v * scale with precision decimals; "-" if not finite.
+std::string FormatFixed(double v, double scale, int precision);
+
+}  // namespace orbitank

@@ -1,0 +1,138 @@
+#include "gnuplot.hpp"
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "orbitank/report/plots.hpp"
+
+namespace orbitank {
+
+namespace fs = std::filesystem;
+
+bool GnuplotAvailable() {
+  static const bool ok = std::system("gnuplot --version >/dev/null 2>&1") == 0;
+  return ok;
+}
+
+namespace report {
+namespace {
+
+/// A gnuplot string literal.
+std::string Quote(const std::string& path) {
+  std::string o = "'";
+  for (char c : path) o += (c == '\'') ? std::string("''") : std::string(1, c);
+  return o + "'";
+}
+
+std::string ShellQuote(const std::string& s) {
+  std::string o = "'";
+  for (char c : s) o += (c == '\'') ? std::string("'\\''") : std::string(1, c);
+  return o + "'";
+}
+
+std::string Terminal() {
+  static const std::string t = [] {
+    const int rc = std::system("gnuplot -e 'set terminal pngcairo' >/dev/null 2>&1");
+    return std::string(rc == 0 ? "pngcairo size 960,540 font 'sans,11' noenhanced"
+                               : "png size 960,540 noenhanced");
+  }();
+  return t;
+}
+
+const char* kHeader =
+    "set datafile separator comma\nset grid\nset key outside right top\n"
+    "set border lw 1\nset style data lines\n";
+
+std::string Col(const std::string& name, double scale) {
+  std::ostringstream o;
+  if (scale == 1.0)
+    o << "(column(\"" << name << "\"))";
+  else
+    o << "(column(\"" << name << "\")*" << scale << ")";
+  return o.str();
+}
+
+void EmitPlot(std::ostream& gp, const std::string& dir, const PlotSpec& p) {
+  gp << "set output " << Quote((fs::path(dir) / p.png).string()) << "\n";
+  gp << "set title " << Quote(p.title) << "\n";
+  gp << "set xlabel " << Quote(p.xlabel) << "\nset ylabel " << Quote(p.ylabel) << "\n";
+  gp << "unset arrow\n" << p.extra;
+  gp << "plot ";
+  for (std::size_t i = 0; i < p.series.size(); ++i) {
+    const Series& s = p.series[i];
+    gp << (i ? ", \\\n     " : "") << Quote(s.file);
+    gp << " using " << s.using_ << " with " << s.style << " title " << Quote(s.title);
+  }
+  gp << "\n";
+}
+
+/// Runs the script; returns "" or a warning.
+std::string RunGnuplot(const std::string& script_path) {
+  const std::string log = script_path + ".log";
+  const std::string cmd = "gnuplot " + ShellQuote(script_path) + " >" + ShellQuote(log) + " 2>&1";
+  const int rc = std::system(cmd.c_str());
+  if (rc != 0) return "gnuplot failed on " + script_path + " (see " + log + ")";
+  std::error_code ec;
+  fs::remove(log, ec);
+  return "";
+}
+
+/// The plots read a decimated copy of the log (at most ~kPlotRows rows): gnuplot parses the file
+/// once per curve, which for the full log costs more than the simulation.
+constexpr long kPlotRows = 700;
+
+}  // namespace
+
+std::string TimeSeries(const std::string& y, double scale) {
+  return Col("t", 1.0) + ":" + Col(y, scale);
+}
+
+void AddSeries(PlotSpec* plot, const std::string& csv, const std::string& prefix,
+               const std::vector<std::string>& suffixes, double scale,
+               const std::string& title_prefix) {
+  for (const auto& s : suffixes)
+    plot->series.push_back({csv, TimeSeries(prefix + s, scale), title_prefix + s});
+}
+
+std::string RenderPlots(const std::string& dir, const std::string& script_name,
+                        const std::vector<PlotSpec>& plots, std::vector<std::string>* pngs) {
+  const std::string script = (fs::path(dir) / script_name).string();
+  {
+    std::ofstream gp(script);
+    if (!gp) return "cannot write " + script;
+    gp << "set terminal " << Terminal() << "\n" << kHeader;
+    for (const auto& p : plots) EmitPlot(gp, dir, p);
+  }
+  const std::string warn = RunGnuplot(script);
+  for (const auto& p : plots) {
+    const std::string path = (fs::path(dir) / p.png).string();
+    if (fs::exists(path)) pngs->push_back(path);
+  }
+  return warn;
+}
+
+std::string PlotDataPath(const RunResult& r) {
+  return (fs::path(r.out_dir) / "plot_data.csv").string();
+}
+
+bool WritePlotData(const RunResult& r) {
+  std::ifstream in(r.csv_path);
+  std::ofstream out(PlotDataPath(r));
+  if (!in || !out) return false;
+  const long every = std::max(1L, r.csv_rows / kPlotRows);
+  std::string line, last;
+  long i = -1;
+  while (std::getline(in, line)) {
+    if (i < 0 || i % every == 0) out << line << "\n";
+    last = (i >= 0 && i % every != 0) ? line : std::string();
+    ++i;
+  }
+  if (!last.empty()) out << last << "\n";
+  return static_cast<bool>(out);
+}
+
+}  // namespace report
+}  // namespace orbitank

@@ -1,0 +1,95 @@
+// index.html: the metrics table with links, then every run's plots.
+#include <filesystem>
+#include <sstream>
+
+#include "orbitank/scenario/run_summary.hpp"
+#include "report_table.hpp"
+
+namespace orbitank::report {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string HtmlEscape(const std::string& s) {
+  std::string o;
+  for (char c : s) {
+    if (c == '<')
+      o += "&lt;";
+    else if (c == '>')
+      o += "&gt;";
+    else if (c == '&')
+      o += "&amp;";
+    else
+      o += c;
+  }
+  return o;
+}
+
+const char* kHead =
+    "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>orbitank report</title>\n"
+    "<style>body{font-family:sans-serif;margin:1.5em;max-width:1400px}table{border-collapse:"
+    "collapse;font-size:90%}td,th{border:1px solid #bbb;padding:3px 6px;text-align:right}"
+    "td:first-child{text-align:left}.pass{color:#070}.fail{color:#b00;font-weight:bold}"
+    "img{width:620px;margin:4px;border:1px solid #ddd}</style></head><body>\n";
+
+std::string Anchor(const RunResult& r) { return r.scenario.name + "_" + r.scenario.variant; }
+
+void Table(const std::vector<RunResult>& runs, std::ostream& h) {
+  h << "<table><tr><th>run</th><th>status</th>";
+  for (const auto& c : MetricColumns()) h << "<th>" << HtmlEscape(c.header) << "</th>";
+  h << "</tr>\n";
+  for (const auto& r : runs) {
+    h << "<tr><td><a href=\"#" << Anchor(r) << "\">" << HtmlEscape(r.scenario.full_name())
+      << "</a></td><td class=\"" << (r.passed() ? "pass" : "fail") << "\">" << Verdict(r)
+      << "</td>";
+    for (const auto& c : MetricColumns()) h << "<td>" << HtmlEscape(c.value(r)) << "</td>";
+    h << "</tr>\n";
+  }
+  h << "</table>\n";
+}
+
+void Run(const RunResult& r, const std::string& root, std::ostream& h) {
+  h << "<h3 id=\"" << Anchor(r) << "\">" << HtmlEscape(r.scenario.full_name()) << " - "
+    << Verdict(r) << "</h3>\n";
+  h << "<p>" << HtmlEscape(r.scenario.description) << "<br>" << HtmlEscape(MetricsLine(r));
+  const std::string failed = FailedChecks(r);
+  if (!failed.empty()) h << "<br><span class=\"fail\">failed: " << HtmlEscape(failed) << "</span>";
+  if (!r.message.empty()) h << "<br><span class=\"fail\">" << HtmlEscape(r.message) << "</span>";
+  h << "<br><a href=\"" << RelPath(r.csv_path, root) << "\">CSV</a> | <a href=\""
+    << RelPath(r.summary_path, root) << "\">summary.json</a> | <a href=\""
+    << RelPath(r.scenario_path, root) << "\">scenario.yaml</a></p>\n";
+  for (const auto& p : r.plots)
+    h << "<a href=\"" << RelPath(p, root) << "\"><img src=\"" << RelPath(p, root) << "\" alt=\""
+      << fs::path(p).filename().string() << "\"></a>\n";
+}
+
+}  // namespace
+
+void WriteHtml(const std::vector<RunResult>& runs, const ReportLayout& layout,
+               const std::string& command, const std::string& root) {
+  int passed = 0;
+  for (const auto& r : runs) passed += r.passed() ? 1 : 0;
+  std::ostringstream h;
+  h << kHead << "<h1>orbitank report</h1>\n<p>Produced by <code>" << HtmlEscape(command)
+    << "</code>: " << runs.size() << " runs, " << passed
+    << " passed. See also <a href=\"report.md\">report.md</a> and "
+    << "<a href=\"summary.json\">summary.json</a>.</p>\n";
+  Table(runs, h);
+  for (const auto& name : layout.order) {
+    h << "<h2>" << HtmlEscape(name) << "</h2>\n";
+    for (const auto& r : runs)
+      if (r.scenario.name == name) Run(r, root, h);
+    const auto it = layout.compare.find(name);
+    if (it != layout.compare.end()) {
+      h << "<h3>" << HtmlEscape(name) << ": variants side by side</h3>\n";
+      for (const auto& p : it->second)
+        h << "<a href=\"" << RelPath(p, root) << "\"><img src=\"" << RelPath(p, root)
+          << "\"></a>\n";
+    }
+  }
+  h << "</body></html>\n";
+  WriteFile((fs::path(root) / "index.html").string(), h.str());
+}
+
+}  // namespace orbitank::report

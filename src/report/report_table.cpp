@@ -1,0 +1,78 @@
+#include "report_table.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "orbitank/common/error.hpp"
+#include "orbitank/scenario/run_summary.hpp"
+
+namespace orbitank::report {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr double kDeg = 180.0 / M_PI;
+
+std::string Fmt(double v, double scale, int prec) { return FormatFixed(v, scale, prec); }
+
+}  // namespace
+
+const std::vector<Column>& MetricColumns() {
+  using R = const RunResult&;
+  static const std::vector<Column> columns = {
+      {"max pos. err [mm]", [](R r) { return Fmt(r.metrics.max_position_error, 1e3, 2); }},
+      {"RMS pos. err [mm]", [](R r) { return Fmt(r.metrics.rms_position_error, 1e3, 2); }},
+      {"max orient. err [deg]", [](R r) { return Fmt(r.metrics.max_orientation_error, kDeg, 3); }},
+      {"overshoot [%]", [](R r) { return Fmt(r.metrics.overshoot, 100.0, 1); }},
+      {"settling 2% [s]", [](R r) { return Fmt(r.metrics.settling_time, 1.0, 2); }},
+      {"min T [J]", [](R r) { return Fmt(r.metrics.min_tank_energy, 1.0, 3); }},
+      {"passivity margin [J]", [](R r) { return Fmt(r.metrics.passivity_margin, 1.0, 4); }},
+      {"max abs(u) [Nm]", [](R r) { return Fmt(r.metrics.max_motor_torque, 1.0, 1); }},
+      {"max abs(tau) [Nm]", [](R r) { return Fmt(r.metrics.max_link_torque, 1.0, 1); }},
+      {"max du/tick [Nm]", [](R r) { return Fmt(r.metrics.max_torque_jump, 1.0, 3); }},
+      {"base drift [deg]", [](R r) { return Fmt(r.metrics.base_attitude_drift, kDeg, 3); }},
+      {"max contact force [N]", [](R r) { return Fmt(r.metrics.max_contact_force, 1.0, 1); }},
+      {"ctrl time mean/max [us]",
+       [](R r) {
+         return Fmt(r.metrics.compute_time_mean, 1e6, 1) + " / " +
+                Fmt(r.metrics.compute_time_max, 1e6, 0);
+       }},
+  };
+  return columns;
+}
+
+std::string FailedChecks(const RunResult& r) {
+  std::string o;
+  for (const auto& c : r.checks) {
+    if (c.pass) continue;
+    o += (o.empty() ? "" : "; ") + c.metric + " = " + Fmt(c.value, 1.0, 6) + " (limit " + c.op +
+         " " + Fmt(c.limit, 1.0, 6) + ")";
+  }
+  return o;
+}
+
+std::string PaperStatement(const Scenario& s) {
+  if (s.figure.find('3') != std::string::npos)
+    return "Fig. 3: step response, 'the proposed controller can damp oscillations of the "
+           "Cartesian position quite well' (D_xi = 0.7: a 2nd-order mode gives 4.6 % overshoot)";
+  if (s.figure.find('4') != std::string::npos || s.figure.find('5') != std::string::npos)
+    return "Figs. 4/5: point-to-point trajectory, 'position errors in the order of magnitude of "
+           "1cm'";
+  return "";
+}
+
+std::string RelPath(const std::string& path, const std::string& root) {
+  std::error_code ec;
+  const fs::path r = fs::relative(path, root, ec);
+  return ec ? path : r.string();
+}
+
+void WriteFile(const std::string& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  ORBITANK_THROW_UNLESS(static_cast<bool>(out), path, ": cannot write");
+  out << text;
+}
+
+}  // namespace orbitank::report

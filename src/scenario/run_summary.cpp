@@ -1,0 +1,140 @@
+#include "orbitank/scenario/run_summary.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+
+namespace orbitank {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string Json(double v) {
+  if (!std::isfinite(v)) return "null";
+  char buf[40];
+  std::snprintf(buf, sizeof(buf), "%.9g", v);
+  return buf;
+}
+
+std::string JsonString(const std::string& s) {
+  std::string o = "\"";
+  for (char c : s) {
+    switch (c) {
+      case '"':
+        o += "\\\"";
+        break;
+      case '\\':
+        o += "\\\\";
+        break;
+      case '\n':
+        o += "\\n";
+        break;
+      case '\t':
+        o += "\\t";
+        break;
+      default:
+        if (static_cast<unsigned char>(c) < 0x20) {
+          char b[8];
+          std::snprintf(b, sizeof(b), "\\u%04x", c);
+          o += b;
+        } else {
+          o += c;
+        }
+    }
+  }
+  return o + "\"";
+}
+
+}  // namespace
+
+std::string FormatFixed(double v, double scale, int precision) {
+  if (!std::isfinite(v)) return "-";
+  char b[48];
+  std::snprintf(b, sizeof(b), "%.*f", precision, v * scale);
+  return b;
+}
+
+std::string Verdict(const RunResult& r) {
+  if (r.passed()) return "PASS";
+  return r.status == RunStatus::kCompleted ? "FAIL" : ToString(r.status);
+}
+
+std::string MetricsLine(const RunResult& r) {
+  const Metrics& m = r.metrics;
+  constexpr double kDeg = 180.0 / M_PI;
+  std::ostringstream o;
+  o << "max|e_p| " << FormatFixed(m.max_position_error, 1e3, 2) << " mm, rms "
+    << FormatFixed(m.rms_position_error, 1e3, 2) << " mm, max|e_o| "
+    << FormatFixed(m.max_orientation_error, kDeg, 3) << " deg";
+  if (std::isfinite(m.overshoot))
+    o << ", overshoot " << FormatFixed(m.overshoot, 100.0, 1) << " %, settling "
+      << FormatFixed(m.settling_time, 1.0, 2) << " s";
+  if (std::isfinite(m.min_tank_energy))
+    o << ", min T " << FormatFixed(m.min_tank_energy, 1.0, 3) << " J";
+  if (std::isfinite(m.passivity_margin))
+    o << ", margin " << FormatFixed(m.passivity_margin, 1.0, 4) << " J";
+  o << ", max|u| " << FormatFixed(m.max_motor_torque, 1.0, 1) << " Nm, base "
+    << FormatFixed(m.base_attitude_drift, kDeg, 3) << " deg, "
+    << FormatFixed(m.compute_time_mean, 1e6, 1) << " us/step";
+  return o.str();
+}
+
+std::string SummaryJson(const RunResult& r) {
+  const Metrics& m = r.metrics;
+  std::ostringstream o;
+  o << "{\n";
+  o << "  \"scenario\": " << JsonString(r.scenario.name) << ",\n";
+  o << "  \"variant\": " << JsonString(r.scenario.variant) << ",\n";
+  o << "  \"description\": " << JsonString(r.scenario.description) << ",\n";
+  o << "  \"figure\": " << JsonString(r.scenario.figure) << ",\n";
+  o << "  \"status\": " << JsonString(ToString(r.status)) << ",\n";
+  o << "  \"truncated\": " << (r.status == RunStatus::kCompleted ? "false" : "true") << ",\n";
+  o << "  \"message\": " << JsonString(r.message) << ",\n";
+  o << "  \"passed\": " << (r.passed() ? "true" : "false") << ",\n";
+  o << "  \"duration\": " << Json(r.scenario.duration) << ",\n";
+  o << "  \"wall_time\": " << Json(r.wall_time) << ",\n";
+  o << "  \"trajectory_stretch\": " << Json(r.trajectory_stretch) << ",\n";
+  o << "  \"csv_rows\": " << r.csv_rows << ",\n";
+  o << "  \"metrics\": {\n";
+  const std::pair<const char*, double> rows[] = {
+      {"simulated_time", m.simulated_time},
+      {"max_position_error", m.max_position_error},
+      {"rms_position_error", m.rms_position_error},
+      {"final_position_error", m.final_position_error},
+      {"max_orientation_error", m.max_orientation_error},
+      {"rms_orientation_error", m.rms_orientation_error},
+      {"overshoot", m.overshoot},
+      {"settling_time", m.settling_time},
+      {"rise_time", m.rise_time},
+      {"min_tank_energy", m.min_tank_energy},
+      {"final_tank_energy", m.final_tank_energy},
+      {"passivity_margin", m.passivity_margin},
+      {"max_motor_torque", m.max_motor_torque},
+      {"max_link_torque", m.max_link_torque},
+      {"max_torque_jump", m.max_torque_jump},
+      {"base_attitude_drift", m.base_attitude_drift},
+      {"base_position_drift", m.base_position_drift},
+      {"max_contact_force", m.max_contact_force},
+      {"compute_time_mean", m.compute_time_mean},
+      {"compute_time_max", m.compute_time_max},
+  };
+  for (std::size_t i = 0; i < std::size(rows); ++i)
+    o << "    " << JsonString(rows[i].first) << ": " << Json(rows[i].second)
+      << (i + 1 < std::size(rows) ? ",\n" : "\n");
+  o << "  },\n  \"checks\": [";
+  for (std::size_t i = 0; i < r.checks.size(); ++i) {
+    const auto& c = r.checks[i];
+    o << (i ? ",\n" : "\n") << "    {\"metric\": " << JsonString(c.metric)
+      << ", \"op\": " << JsonString(c.op) << ", \"value\": " << Json(c.value)
+      << ", \"limit\": " << Json(c.limit) << ", \"pass\": " << (c.pass ? "true" : "false") << "}";
+  }
+  o << (r.checks.empty() ? "],\n" : "\n  ],\n");
+  o << "  \"files\": {\"csv\": " << JsonString(fs::path(r.csv_path).filename().string())
+    << ", \"scenario\": " << JsonString(fs::path(r.scenario_path).filename().string()) << "}\n";
+  o << "}\n";
+  return o.str();
+}
+
+}  // namespace orbitank
