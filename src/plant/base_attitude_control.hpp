@@ -18,7 +18,8 @@ class BaseAttitudeControl {
   bool enabled() const { return options_.enabled; }
   /// Sets the reference from the options, or to R_WB when use_initial_attitude.
   void Reset(const Matrix3& R_WB);
-  /// Torque for the current attitude and base angular velocity (base axes); *saturated set if clipped.
+  /// Torque for the current attitude and base angular velocity (base axes); *saturated set if
+  /// clipped.
   Vector3 Torque(const Matrix3& R_WB, const Vector3& omega_B, bool* saturated) const;
   const Matrix3& reference() const { return R_ref_; }
 

@@ -13,7 +13,8 @@ ContactForce EvaluateContact(const ContactLaw& law, double penetration, const Ve
   out.penetration = penetration;
   const double d_dot = -normal_W.dot(v_rel_W);
   const double spring = law.stiffness * penetration;
-  const double ramp = law.damping_depth > 0.0 ? std::min(1.0, penetration / law.damping_depth) : 1.0;
+  const double ramp =
+      law.damping_depth > 0.0 ? std::min(1.0, penetration / law.damping_depth) : 1.0;
   const double f_n = std::max(0.0, spring + law.damping * ramp * d_dot);
   const Vector3 v_t = v_rel_W + d_dot * normal_W;  // tangential part of v_rel
   Vector3 f_t = Vector3::Zero();

@@ -26,8 +26,8 @@ struct ContactForce {
   bool active = false;
   Vector3 force_W = Vector3::Zero();  ///< on the robot point, world axes
   double penetration = 0.0;
-  double potential = 0.0;             ///< 1/2 k d^2
-  double dissipation = 0.0;           ///< power dissipated [W], >= 0
+  double potential = 0.0;    ///< 1/2 k d^2
+  double dissipation = 0.0;  ///< power dissipated [W], >= 0
 };
 
 /// The law above for a given penetration d (> 0 means touching), normal n and relative velocity.

@@ -7,10 +7,7 @@ FlexibleJoint::FlexibleJoint(const VectorX& stiffness, const VectorX& damping)
 
 void FlexibleJoint::Torque(ConstRefVectorX theta, ConstRefVectorX q, ConstRefVectorX dtheta,
                            ConstRefVectorX dq, RefVectorX tau) const {
-  // (3) tau = K (theta - q) + D_j (dtheta - dq)
-  for (int j = 0; j < size(); ++j) {
-    tau[j] = stiffness_[j] * (theta[j] - q[j]) + damping_[j] * (dtheta[j] - dq[j]);
-  }
+  for (int j = 0; j < size(); ++j) tau[j] = Torque(j, theta[j], q[j], dtheta[j], dq[j]);
 }
 
 double FlexibleJoint::Potential(ConstRefVectorX theta, ConstRefVectorX q) const {

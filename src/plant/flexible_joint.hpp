@@ -17,6 +17,14 @@ class FlexibleJoint {
   const VectorX& stiffness() const { return stiffness_; }
   const VectorX& damping() const { return damping_; }
 
+  /// tau_j of (3) for joint j: the one place where the formula is written.
+  double Torque(int j, double theta, double q, double dtheta, double dq) const {
+    return stiffness_[j] * (theta - q) + damping_[j] * (dtheta - dq);
+  }
+  /// d/dt of (3) for joint j: K (dtheta - dq) + D_j (ddtheta - ddq).
+  double TorqueRate(int j, double dtheta, double dq, double ddtheta, double ddq) const {
+    return Torque(j, dtheta, dq, ddtheta, ddq);
+  }
   /// tau of (3). q, dq are the link joint coordinates (size n). No allocation.
   void Torque(ConstRefVectorX theta, ConstRefVectorX q, ConstRefVectorX dtheta, ConstRefVectorX dq,
               RefVectorX tau) const;

@@ -58,7 +58,8 @@ void PoseExp(PoseChart chart, const Vector6& xi, Matrix3* dR, Vector3* dp) {
 
 Vector6 LocalRate(PoseChart chart, const Vector6& xi, const Vector6& V) {
   if (chart == PoseChart::kSe3) {
-    // dexp^-1_{-xi} V = sum_k B_k / k! (-ad_{-xi})^k ... = V + 1/2 ad V + 1/12 ad^2 V - 1/720 ad^4 V.
+    // dexp^-1_{-xi} V = sum_k B_k / k! (-ad_{-xi})^k ... = V + 1/2 ad V + 1/12 ad^2 V - 1/720 ad^4
+    // V.
     const Vector6 a1 = AdSe3(xi, V);
     const Vector6 a2 = AdSe3(xi, a1);
     const Vector6 a3 = AdSe3(xi, a2);

@@ -31,11 +31,18 @@ MotorFriction::MotorFriction(const std::vector<JointDrive>& drives, const PlantO
     }
     switch (options.friction_model) {
       case FrictionModel::kFromRobot:
-        p.law = f.kind == FrictionParams::Kind::kLuGre ? FrictionLaw::kLuGre : FrictionLaw::kStickSlip;
+        p.law =
+            f.kind == FrictionParams::Kind::kLuGre ? FrictionLaw::kLuGre : FrictionLaw::kStickSlip;
         break;
-      case FrictionModel::kStickSlip: p.law = FrictionLaw::kStickSlip; break;
-      case FrictionModel::kLuGre: p.law = FrictionLaw::kLuGre; break;
-      case FrictionModel::kSmooth: p.law = FrictionLaw::kSmooth; break;
+      case FrictionModel::kStickSlip:
+        p.law = FrictionLaw::kStickSlip;
+        break;
+      case FrictionModel::kLuGre:
+        p.law = FrictionLaw::kLuGre;
+        break;
+      case FrictionModel::kSmooth:
+        p.law = FrictionLaw::kSmooth;
+        break;
     }
     // Without any Coulomb/stiction level there is nothing to stick: plain viscous drag.
     if (p.stiction == 0.0 && p.law != FrictionLaw::kSmooth) {

@@ -1,7 +1,7 @@
 #pragma once
 // Motor friction tau_f of eq. (1), link-side units (docs/plant.md, "Friction"):
 //   Stribeck curve    g(w) = tau_c + (tau_s - tau_c) exp(-(w / v_s)^2)
-//   sliding friction  tau_f = g(w) sign(w) + d_v w                            (model-and-control.md §3.2)
+//   sliding friction  tau_f = g(w) sign(w) + d_v w
 // Three formulations share the curve:
 //  - kStickSlip: a hybrid stick/slip switch. A stuck motor is held (dtheta = 0, theta_dd = 0) by
 //    the static friction tau_f = u - tau as long as |u - tau| <= tau_s; above it breaks away in the

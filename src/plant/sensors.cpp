@@ -61,7 +61,8 @@ void SensorModel::Corrupt(const Measurement& ideal, Measurement* m) {
     for (int k = 0; k < 3; ++k) dphi[k] = options_.base_attitude.noise_stddev * normal_(rng_);
     const double angle = dphi.norm();
     if (angle > 0.0) {
-      const Matrix3 R = ideal.X_WB.linear() * Eigen::AngleAxisd(angle, dphi / angle).toRotationMatrix();
+      const Matrix3 R =
+          ideal.X_WB.linear() * Eigen::AngleAxisd(angle, dphi / angle).toRotationMatrix();
       m->X_WB.linear() = R;
     }
   }

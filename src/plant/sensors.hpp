@@ -1,5 +1,5 @@
 #pragma once
-// Sensor model (D6): what a controller may see. The plant computes the ideal readings from the
+// Sensor model (docs/plant.md, "Sensors"): what a controller may see. The plant computes the ideal readings from the
 // ground truth; this class adds white Gaussian noise (seeded), quantization and a delay of a
 // whole number of control ticks, per channel (PlantOptions::sensors). Ideal by default.
 #include <random>

@@ -63,8 +63,8 @@ TEST(BaseAttitudeControl, TorqueLawAndSaturation) {
   EXPECT_NEAR(tau.x(), -10.0 * 0.01, 1e-12);
   EXPECT_NEAR(tau.y(), -5.0 * 0.002, 1e-12);
   EXPECT_FALSE(sat);
-  const Vector3 big = c.Torque(Eigen::AngleAxisd(0.5, Vector3::UnitZ()).toRotationMatrix(),
-                               Vector3::Zero(), &sat);
+  const Vector3 big =
+      c.Torque(Eigen::AngleAxisd(0.5, Vector3::UnitZ()).toRotationMatrix(), Vector3::Zero(), &sat);
   EXPECT_TRUE(sat);
   EXPECT_DOUBLE_EQ(big.z(), -0.1);
 }

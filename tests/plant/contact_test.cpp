@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "orbitank/dynamics/algorithms.hpp"
 #include "orbitank/common/error.hpp"
+#include "orbitank/dynamics/algorithms.hpp"
 #include "orbitank/plant/plant.hpp"
 #include "orbitank/robot/robot_loader.hpp"
 #include "plant_test_robots.hpp"
@@ -92,7 +92,8 @@ TEST(Contact, FloatingTargetConservesTotalMomentum) {
   }
   EXPECT_TRUE(touched);
   // The collision exchanged momentum: the target's own momentum changed a lot.
-  const Vector3 p_target = t.mass * (plant.state().target_attitude * plant.state().target_twist.head<3>());
+  const Vector3 p_target =
+      t.mass * (plant.state().target_attitude * plant.state().target_twist.head<3>());
   EXPECT_GT((p_target - p_target0).norm(), 0.2 * p_target0.norm());
   EXPECT_LE(max_dh / h0.norm(), 1e-8);
   EXPECT_GT(plant.energy().contact_dissipation, 0.0);

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "../../src/plant/integrator.hpp"
+#include "../../src/plant/plant_model.hpp"
 #include "orbitank/dynamics/algorithms.hpp"
 #include "orbitank/plant/plant.hpp"
 #include "orbitank/robot/robot_loader.hpp"
@@ -90,7 +91,7 @@ TEST(Integrator, RigidBodyRotationIsFourthOrder) {
 }
 
 TEST(Integrator, WithoutDexpCorrectionOnlySecondOrder) {
-  // Shows what the correction buys: the naive Lie-group update xi = h sum b_i V_i drops to 2nd order.
+  // What the correction buys: the naive Lie-group update xi = h sum b_i V_i is 2nd order.
   const double T = 2.0;
   const Pose6 ref = Simulate(true, 1.0 / 6400.0, T);
   const double e1 = PoseError(Simulate(false, 1.0 / 100.0, T), ref);
@@ -167,6 +168,32 @@ TEST(Integrator, PlantConvergesAtFourthOrder) {
   EXPECT_LT(e4 / e8, 20.0);
   EXPECT_GT(e8 / e16, 12.0);
   EXPECT_LT(e8 / e16, 20.0);
+}
+
+// The plant composes its floating base's stages with Integrate and its pose block with
+// kBaseChart: both must be the same exponential, else the dexp^-1 correction is wrong.
+TEST(Integrator, BaseChartIsTheChartOfIntegrate) {
+  const Robot robot = LoadBuiltinRobot();
+  const Model& model = robot.model;
+  ASSERT_TRUE(model.floating());
+  VectorX q = model.Neutral();
+  q.head<3>() << 0.5, -1.0, 2.0;
+  const Quaternion quat0(Eigen::AngleAxisd(0.7, Vector3(1.0, 2.0, -0.5).normalized()));
+  q.segment<4>(3) = quat0.coeffs();
+  VectorX dv = VectorX::Zero(model.nv);
+  dv.head<6>() << 0.3, -0.2, 0.1, 0.4, 0.5, -0.6;
+  VectorX q1(model.nq);
+  Integrate(model, q, dv, q1);
+  Matrix3 dR;
+  Vector3 dp;
+  plant::PoseExp(plant::kBaseChart, dv.head<6>(), &dR, &dp);
+  const Matrix3 R0 = quat0.toRotationMatrix();
+  const Matrix3 R1 = Quaternion(q1[6], q1[3], q1[4], q1[5]).toRotationMatrix();
+  EXPECT_LT((R1 - R0 * dR).norm(), 1e-12);
+  EXPECT_LT((q1.head<3>() - (q.head<3>() + R0 * dp)).norm(), 1e-12);
+  // The other chart differs at this twist, so the test can tell them apart.
+  plant::PoseExp(PoseChart::kSo3R3, dv.head<6>(), &dR, &dp);
+  EXPECT_GT((q1.head<3>() - (q.head<3>() + R0 * dp)).norm(), 1e-3);
 }
 
 }  // namespace

@@ -68,8 +68,12 @@ void RunAllocationFree(FrictionModel friction) {
   EXPECT_TRUE(plant.step_info().contact);
 }
 
-TEST(PlantAllocation, SenseAndStepAllocateNothingStickSlip) { RunAllocationFree(FrictionModel::kStickSlip); }
-TEST(PlantAllocation, SenseAndStepAllocateNothingLuGre) { RunAllocationFree(FrictionModel::kLuGre); }
+TEST(PlantAllocation, SenseAndStepAllocateNothingStickSlip) {
+  RunAllocationFree(FrictionModel::kStickSlip);
+}
+TEST(PlantAllocation, SenseAndStepAllocateNothingLuGre) {
+  RunAllocationFree(FrictionModel::kLuGre);
+}
 
 }  // namespace
 }  // namespace orbitank

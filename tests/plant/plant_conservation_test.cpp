@@ -159,7 +159,8 @@ TEST(PlantConservation, FixedBaseWithGravityConservesEnergy) {
     ASSERT_EQ(plant.Step(zero), PlantStatus::kOk) << plant.last_error();
     max_dE = std::max(max_dE, std::abs(plant.energy().Total() - E0));
   }
-  const double scale = std::abs(plant.energy().kinetic_links) + std::abs(plant.energy().gravity_potential);
+  const double scale =
+      std::abs(plant.energy().kinetic_links) + std::abs(plant.energy().gravity_potential);
   EXPECT_LE(max_dE / scale, 1e-8);
 }
 

@@ -21,12 +21,13 @@ struct EnergyLedger {
   double initial_energy = 0.0;      ///< Total() at the last Reset
 
   // --- cumulative since Reset [J] --------------------------------------------------------------
-  double actuator_work = 0.0;         ///< integral of u^T dtheta
-  double base_control_work = 0.0;     ///< integral of tau_B^T omega_B (base attitude control)
-  double external_work = 0.0;         ///< integral of F^T V_F over the scripted wrenches
-  double friction_dissipation = 0.0;  ///< integral of tau_f^T dtheta (+ kinetic energy removed at sticking)
-  double damping_dissipation = 0.0;   ///< integral of (dtheta - dq)^T D_j (dtheta - dq)
-  double contact_dissipation = 0.0;   ///< contact damping and friction (>= 0)
+  double actuator_work = 0.0;      ///< integral of u^T dtheta
+  double base_control_work = 0.0;  ///< integral of tau_B^T omega_B (base attitude control)
+  double external_work = 0.0;      ///< integral of F^T V_F over the scripted wrenches
+  /// integral of tau_f^T dtheta (+ kinetic energy removed at sticking)
+  double friction_dissipation = 0.0;
+  double damping_dissipation = 0.0;  ///< integral of (dtheta - dq)^T D_j (dtheta - dq)
+  double contact_dissipation = 0.0;  ///< contact damping and friction (>= 0)
 
   /// Sum of the stored energies.
   double Total() const;

@@ -9,7 +9,6 @@
 //   plant.Sense(&m);  controller.Update(m, plant.control_dt(), &cmd);  plant.Step(cmd);
 // (RunTick does the three.) Construction validates and allocates; Sense and Step never allocate
 // and never throw. Details: docs/plant.md.
-#include <array>
 #include <cstdint>
 #include <memory>
 #include <string_view>
@@ -25,6 +24,11 @@
 
 namespace orbitank {
 
+namespace plant {
+struct PlantModel;
+struct PlantData;
+}  // namespace plant
+
 enum class PlantStatus {
   kOk = 0,
   kBadCommand,  ///< command of the wrong size or non-finite: rejected, state not advanced
@@ -38,14 +42,14 @@ const char* ToString(PlantStatus status);
 
 /// What happened during the last Step (for logging).
 struct PlantStepInfo {
-  bool torque_saturated = false;   ///< some |u| was clipped to max_motor_torque
-  bool rate_limited = false;       ///< some du was clipped to max_torque_rate * dt
+  bool torque_saturated = false;       ///< some |u| was clipped to max_motor_torque
+  bool rate_limited = false;           ///< some du was clipped to max_torque_rate * dt
   bool base_torque_saturated = false;  ///< attitude control torque clipped
-  bool contact = false;            ///< some wall or target contact was active at the end of the step
-  int stick_events = 0;            ///< motors that came to rest (stuck) during the step
-  int slip_events = 0;             ///< motors that broke away during the step
-  bool lugre_stiff = false;        ///< a LuGre bristle rate sigma0 |w| h / g(w) exceeded 2: the
-                                   ///< step is too coarse for LuGre (raise substeps, docs/plant.md)
+  bool contact = false;      ///< some wall or target contact was active at the end of the step
+  int stick_events = 0;      ///< motors that came to rest (stuck) during the step
+  int slip_events = 0;       ///< motors that broke away during the step
+  bool lugre_stiff = false;  ///< a LuGre bristle rate sigma0 |w| h / g(w) exceeded 2: the
+                             ///< step is too coarse for LuGre (raise substeps, docs/plant.md)
 };
 
 class Plant {
@@ -72,27 +76,28 @@ class Plant {
   /// saturation and rate limiting). On failure the state stays at the last finite value and
   /// last_error() explains; later calls return kStopped until Reset.
   PlantStatus Step(const Command& cmd);
-  /// Sense -> controller.Update -> Step. *control_status receives the controller's bits (may be null).
+  /// Sense -> controller.Update -> Step. *control_status receives the controller's bits (may be
+  /// null).
   PlantStatus RunTick(Controller& controller, Measurement* m, Command* cmd,
                       std::uint32_t* control_status = nullptr);
 
-  const PlantState& state() const { return state_; }
-  double time() const { return state_.t; }
-  double control_dt() const { return control_dt_; }
-  int substeps() const { return options_.substeps; }
-  const EnergyLedger& energy() const { return ledger_; }
-  PlantStatus status() const { return status_; }
+  const PlantState& state() const;
+  double time() const;
+  double control_dt() const;
+  int substeps() const;
+  const EnergyLedger& energy() const;
+  PlantStatus status() const;
   /// Message of the last failure ("" when none).
-  std::string_view last_error() const { return std::string_view(error_.data()); }
-  const PlantStepInfo& step_info() const { return info_; }
+  std::string_view last_error() const;
+  const PlantStepInfo& step_info() const;
 
   /// Ground-truth kinematics at the current state (ForwardKinematics(q, v) and
   /// ComputeMomentumAndEnergy done): body and frame poses, incl. the TCP X_WF[model.tcp_frame].
-  const Data& data() const { return *data_; }
+  const Data& data() const;
   /// The plant's own robot (perturbation applied). Controllers should use the nominal one.
-  const Robot& robot() const { return robot_; }
-  const Model& model() const { return robot_.model; }
-  const PlantOptions& options() const { return options_; }
+  const Robot& robot() const;
+  const Model& model() const;
+  const PlantOptions& options() const;
 
   /// F_ext [force; torque about the TCP origin] in world axes acting on the robot TCP at the
   /// current state: scripted wrenches on the TCP frame plus contact forces on the TCP.
@@ -100,33 +105,19 @@ class Plant {
   /// The same for any frame index (0 if nothing acts on it).
   Vector6 ExternalWrenchOnFrame(int frame) const;
   /// Link torques tau of eq. (3) at the current state (n), incl. joint damping.
-  const VectorX& joint_torque() const { return tau_; }
+  const VectorX& joint_torque() const;
   /// Motor friction torques tau_f of eq. (1) at the current state (n) (for observer checks).
-  const VectorX& friction_torque() const { return tau_f_; }
+  const VectorX& friction_torque() const;
   /// Motor torque applied during the last step (after saturation) (n).
-  const VectorX& applied_torque() const { return state_.u; }
+  const VectorX& applied_torque() const;
   /// Total [linear; angular about the world origin] momentum of robot + target, world axes.
   Vector6 TotalMomentum() const;
   /// Pose of the target body (identity if disabled).
   Isometry3 TargetPose() const;
 
  private:
-  struct Impl;
-  void UpdateOutputs();  // kinematics, torques, ledger stored energies at the current state
-  void FillIdealMeasurement();  // ground-truth sensor readings at the current state
-
-  Robot robot_;
-  PlantOptions options_;
-  double control_dt_ = 0.0;
-  std::unique_ptr<Data> data_;
-  std::unique_ptr<Impl> impl_;
-  PlantState state_;
-  EnergyLedger ledger_;
-  PlantStatus status_ = PlantStatus::kOk;
-  PlantStepInfo info_;
-  std::array<char, 512> error_{};
-  VectorX tau_;
-  VectorX tau_f_;
+  std::unique_ptr<const plant::PlantModel> model_;  // immutable after construction
+  std::unique_ptr<plant::PlantData> data_;          // state and scratch
 };
 
 }  // namespace orbitank

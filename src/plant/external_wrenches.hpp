@@ -1,0 +1,28 @@
+#pragma once
+// External-wrench stage: the F_ext of eq. (2) at one state. Scripted wrenches (time profiles
+// of PlantOptions::wrenches) and compliant contacts (walls, and the spheres of the free bodies,
+// contact.hpp) act on the robot's wrench sites; a sphere contact's reaction acts on its body.
+#include <vector>
+
+#include "free_body.hpp"
+#include "orbitank/model/data.hpp"
+#include "plant_data.hpp"
+#include "plant_model.hpp"
+
+namespace orbitank::plant {
+
+/// Factor in [0, 1] of a scripted wrench at time t.
+double ProfileScale(const ExternalWrenchScript& w, double t);
+
+struct WrenchPowers {
+  double external = 0.0;             ///< F^T V_F of the scripted wrenches [W]
+  double contact_dissipation = 0.0;  ///< [W], >= 0
+};
+
+/// Fills d->sites (J, F), d->body_wrench, d->contact_potential and d->contact_active at the
+/// robot kinematics `kin` (frame placements of q done), velocity v and free-body states
+/// `bodies`, at time t. No allocation.
+WrenchPowers ExternalWrenches(const PlantModel& m, const Data& kin, double t, const VectorX& v,
+                              const std::vector<BodyState>& bodies, PlantData* d);
+
+}  // namespace orbitank::plant
