@@ -15,6 +15,7 @@ include(OrbitankOptions)
 include(OrbitankDependencies)
 
 add_subdirectory(src)
+add_subdirectory(web)
 if(ORBITANK_BUILD_APPS)
   add_subdirectory(apps)
 endif()

@@ -28,6 +28,8 @@ endforeach()
 
 target_link_libraries(orbitank_report_tests PRIVATE orbitank_report)
 
+add_subdirectory(replay)
+
 # The install tree is usable from another CMake project: install into a scratch prefix,
 # then configure and build examples/consumer against it.
 add_test(NAME install_and_consume

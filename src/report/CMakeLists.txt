@@ -6,3 +6,7 @@ add_library(orbitank::orbitank_report ALIAS orbitank_report)
 target_link_libraries(orbitank_report PUBLIC orbitank)
 orbitank_set_warnings(orbitank_report)
 set_target_properties(orbitank_report PROPERTIES EXPORT_NAME orbitank_report)
+
+# The replay pages copy the page bundle (built by web/CMakeLists.txt) from here at run time.
+set_source_files_properties(replay_page.cpp PROPERTIES COMPILE_DEFINITIONS
+                            "ORBITANK_REPLAY_BUNDLE_DIR=\"${PROJECT_BINARY_DIR}/web\"")

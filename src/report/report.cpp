@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <map>
 
+#include "orbitank/report/replay_page.hpp"
 #include "orbitank/scenario/run_summary.hpp"
 #include "report_table.hpp"
 
@@ -49,6 +50,8 @@ void WriteReport(std::vector<RunResult>& runs, const ReportInfo& info,
   const report::ReportLayout layout = Layout(runs, warnings);
   WriteSummaries(runs, info);
   report::WriteMarkdown(runs, layout, info.command, info.total_wall_time, info.out_dir);
+  for (const auto& w : WriteReplayPages(runs, info.out_dir))  // before the HTML that links them
+    if (warnings != nullptr) warnings->push_back(w);
   report::WriteHtml(runs, layout, info.command, info.out_dir);
 }
 

@@ -2,6 +2,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "orbitank/report/replay_page.hpp"
 #include "orbitank/scenario/run_summary.hpp"
 #include "report_table.hpp"
 
@@ -10,21 +11,6 @@ namespace orbitank::report {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string HtmlEscape(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    if (c == '<')
-      o += "&lt;";
-    else if (c == '>')
-      o += "&gt;";
-    else if (c == '&')
-      o += "&amp;";
-    else
-      o += c;
-  }
-  return o;
-}
 
 const char* kHead =
     "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>orbitank report</title>\n"
@@ -58,7 +44,10 @@ void Run(const RunResult& r, const std::string& root, std::ostream& h) {
   if (!r.message.empty()) h << "<br><span class=\"fail\">" << HtmlEscape(r.message) << "</span>";
   h << "<br><a href=\"" << RelPath(r.csv_path, root) << "\">CSV</a> | <a href=\""
     << RelPath(r.summary_path, root) << "\">summary.json</a> | <a href=\""
-    << RelPath(r.scenario_path, root) << "\">scenario.yaml</a></p>\n";
+    << RelPath(r.scenario_path, root) << "\">scenario.yaml</a>";
+  if (fs::exists(ReplayPagePath(r)))
+    h << " | <a href=\"" << RelPath(ReplayPagePath(r), root) << "\"><b>3D replay</b></a>";
+  h << "</p>\n";
   for (const auto& p : r.plots)
     h << "<a href=\"" << RelPath(p, root) << "\"><img src=\"" << RelPath(p, root) << "\" alt=\""
       << fs::path(p).filename().string() << "\"></a>\n";

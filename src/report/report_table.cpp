@@ -63,6 +63,23 @@ std::string PaperStatement(const Scenario& s) {
   return "";
 }
 
+std::string HtmlEscape(const std::string& s) {
+  std::string o;
+  for (char c : s) {
+    if (c == '<')
+      o += "&lt;";
+    else if (c == '>')
+      o += "&gt;";
+    else if (c == '&')
+      o += "&amp;";
+    else if (c == '"')
+      o += "&quot;";
+    else
+      o += c;
+  }
+  return o;
+}
+
 std::string RelPath(const std::string& path, const std::string& root) {
   std::error_code ec;
   const fs::path r = fs::relative(path, root, ec);

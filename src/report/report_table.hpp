@@ -21,6 +21,9 @@ std::string FailedChecks(const RunResult& r);
 /// What the paper reports for a scenario's figure ("" if it has none).
 std::string PaperStatement(const Scenario& s);
 
+/// s with <, >, & and " escaped for HTML text and attribute values.
+std::string HtmlEscape(const std::string& s);
+
 /// path relative to root (path itself if it cannot be made relative).
 std::string RelPath(const std::string& path, const std::string& root);
 

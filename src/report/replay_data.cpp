@@ -1,0 +1,234 @@
+// Replay data of a run: the geometry once, the logged samples decimated (replay_data.hpp).
+#include "orbitank/report/replay_data.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <vector>
+
+#include "orbitank/common/error.hpp"
+#include "orbitank/common/json_text.hpp"
+
+namespace orbitank {
+namespace {
+
+std::string Num(double v, int digits = 9) { return JsonNumber(v, digits); }
+
+/// "[item(0)<sep>item(1)...]"
+template <class Item>
+std::string JsonList(std::size_t n, const char* sep, Item item) {
+  std::string o = "[";
+  for (std::size_t i = 0; i < n; ++i) {
+    if (i > 0) o += sep;
+    o += item(i);
+  }
+  o += "]";
+  return o;
+}
+
+std::string Vec(const Vector3& v) {
+  return JsonList(3, ",", [&](std::size_t i) { return Num(v[static_cast<Eigen::Index>(i)]); });
+}
+
+std::string PoseJson(const Isometry3& X) {
+  const Quaternion q(X.rotation());
+  return "\"xyz\":" + Vec(X.translation()) + ",\"quat\":[" + Num(q.x()) + "," + Num(q.y()) + "," +
+         Num(q.z()) + "," + Num(q.w()) + "]";
+}
+
+/// The decimated log: one vector per CSV column that the page uses.
+struct Samples {
+  std::map<std::string, std::vector<double>> columns;
+  const std::vector<double>& operator[](const std::string& name) const { return columns.at(name); }
+  std::size_t size() const { return columns.at("t").size(); }
+};
+
+std::vector<std::string> SplitComma(const std::string& line) {
+  std::vector<std::string> out;
+  std::stringstream ss(line);
+  std::string cell;
+  while (std::getline(ss, cell, ',')) out.push_back(cell);
+  return out;
+}
+
+/// Reads the columns `wanted` of the CSV, keeping rows at most 1/kReplayMaxRateHz apart
+/// (and the last row, where a run ended or stopped).
+Samples ReadSamples(const std::string& csv, const std::vector<std::string>& wanted) {
+  std::ifstream in(csv);
+  ORBITANK_THROW_UNLESS(static_cast<bool>(in), csv, ": cannot read the run's log");
+  std::string line;
+  ORBITANK_THROW_UNLESS(static_cast<bool>(std::getline(in, line)), csv, ": empty log");
+  const std::vector<std::string> header = SplitComma(line);
+  std::vector<std::pair<std::size_t, std::vector<double>*>> picks;
+  Samples s;
+  for (const auto& name : wanted) {
+    std::size_t i = 0;
+    while (i < header.size() && header[i] != name) ++i;
+    ORBITANK_THROW_UNLESS(i < header.size(), csv, ": no column '", name, "'");
+    picks.emplace_back(i, &s.columns[name]);
+  }
+  const double min_dt = 1.0 / kReplayMaxRateHz - 1e-9;
+  double t_kept = -1e300;
+  std::vector<double> row, last;
+  while (std::getline(in, line)) {
+    row.clear();
+    const char* p = line.c_str();
+    while (*p != '\0') {
+      char* end = nullptr;
+      row.push_back(std::strtod(p, &end));
+      p = (*end == ',') ? end + 1 : end;
+      if (end == p && *p != '\0') break;  // malformed cell: stop the row
+    }
+    if (row.size() < header.size()) continue;
+    if (row[picks.front().first] - t_kept >= min_dt) {
+      t_kept = row[picks.front().first];
+      for (auto& [i, col] : picks) col->push_back(row[i]);
+      last.clear();
+    } else {
+      last = row;
+    }
+  }
+  if (!last.empty())
+    for (auto& [i, col] : picks) col->push_back(last[i]);
+  ORBITANK_THROW_UNLESS(s.size() >= 1, csv, ": the log holds no sample");
+  return s;
+}
+
+std::vector<std::string> ColumnNames(int njoints) {
+  std::vector<std::string> c = {"t"};
+  auto add = [&](const std::string& prefix, std::initializer_list<const char*> suffixes) {
+    for (const char* x : suffixes) c.push_back(prefix + "_" + x);
+  };
+  for (int i = 1; i <= njoints; ++i) c.push_back("q_" + std::to_string(i));
+  add("base_p", {"x", "y", "z"});
+  add("base_quat", {"x", "y", "z", "w"});
+  add("p", {"x", "y", "z"});
+  add("p_des", {"x", "y", "z"});
+  add("F_ext", {"fx", "fy", "fz"});
+  c.insert(c.end(), {"e_p_norm", "tank_T", "passivity_margin"});
+  return c;
+}
+
+std::string SeriesJson(const Samples& s, const std::string& name, int digits) {
+  const auto& v = s[name];
+  return JsonList(v.size(), ",", [&](std::size_t i) { return Num(v[i], digits); });
+}
+
+std::string GroupJson(const Samples& s, const std::vector<std::string>& names, int digits) {
+  return JsonList(names.size(), ",\n", [&](std::size_t i) { return SeriesJson(s, names[i], digits); });
+}
+
+std::string Names(const std::vector<std::string>& names) {
+  return JsonList(names.size(), ",", [&](std::size_t i) { return JsonString(names[i]); });
+}
+
+std::string RobotJson(const Robot& robot, const std::string& urdf) {
+  const Model& m = robot.model;
+  std::string o = "{\"name\":" + JsonString(robot.name) + ",\"floating\":" +
+                  (m.floating() ? "true" : "false") + ",\n\"joints\":";
+  o += Names(m.joint_names) + ",\n\"bodies\":" + Names(m.body_names);
+  // Every named frame on its body: the URDF link frames place the loaded URDF on the model.
+  o += ",\n\"frames\":" + JsonList(m.frames.size(), ",\n", [&](std::size_t f) {
+    const Frame& fr = m.frames[f];
+    return "{\"name\":" + JsonString(fr.name) + ",\"body\":" + std::to_string(fr.body) + "," +
+           PoseJson(fr.X_BF) + "}";
+  });
+  o += ",\n\"tcp_frame\":" + std::to_string(m.tcp_frame) + ",\n\"urdf\":" + JsonString(urdf) + "}";
+  return o;
+}
+
+std::string SceneJson(const Scenario& sc, const Samples& s) {
+  const Vector3 p0(s["p_x"][0], s["p_y"][0], s["p_z"][0]);
+  std::string o = "{\"contacts\":" + JsonList(sc.contacts.size(), ",", [&](std::size_t i) {
+    const ContactConfig& c = sc.contacts[i];
+    const Vector3 n = c.normal.norm() > 0 ? Vector3(c.normal.normalized()) : Vector3(-1, 0, 0);
+    return "{\"kind\":" + JsonString(EnumName(c.kind)) + ",\"point\":" + Vec(p0 + c.offset) +
+           ",\"normal\":" + Vec(n) + ",\"radius\":" + Num(c.target_radius) + "}";
+  });
+  const bool tank = sc.controller.mode == ControlMode::kImpedance && sc.controller.tank.enabled;
+  o += ",\n\"tank\":{\"enabled\":" + std::string(tank ? "true" : "false") +
+       ",\"epsilon\":" + Num(sc.controller.tank.epsilon) +
+       ",\"max\":" + Num(sc.controller.tank.max_energy) + "}}";
+  return o;
+}
+
+struct Event {
+  double t;
+  std::string label;
+};
+
+/// Onsets and ends of contact: where |F_ext| crosses 0.5 N (at most 20 marks).
+void ContactEvents(const Samples& s, std::vector<Event>* events) {
+  bool on = false;
+  int marks = 0;
+  for (std::size_t i = 0; i < s.size() && marks < 20; ++i) {
+    const double f = std::hypot(s["F_ext_fx"][i], s["F_ext_fy"][i], s["F_ext_fz"][i]);
+    if (std::isfinite(f) && (f > 0.5) != on) {
+      on = !on;
+      events->push_back({s["t"][i], on ? "contact force on" : "contact force off"});
+      ++marks;
+    }
+  }
+}
+
+std::string EventsJson(const RunResult& r, const Samples& s) {
+  const Scenario& sc = r.scenario;
+  std::vector<Event> ev;
+  if (sc.trajectory.kind != TrajectoryKind::kHold) {
+    ev.push_back({sc.trajectory.start, "trajectory start"});
+    if (r.trajectory_end > sc.trajectory.start) ev.push_back({r.trajectory_end, "trajectory end"});
+  }
+  for (const WrenchConfig& w : sc.wrenches) {
+    ev.push_back({w.start, std::string("wrench ") + EnumName(w.profile) + " on"});
+    if (w.profile == WrenchProfile::kPulse) ev.push_back({w.start + w.duration, "wrench off"});
+  }
+  ContactEvents(s, &ev);
+  if (sc.controller.mode == ControlMode::kImpedance && sc.controller.tank.enabled) {
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      if (s["tank_T"][i] <= sc.controller.tank.epsilon) {
+        ev.push_back({s["t"][i], "tank at epsilon"});
+        break;
+      }
+    }
+  }
+  if (!r.message.empty()) ev.push_back({s["t"].back(), "stopped: " + r.message});
+  return JsonList(ev.size(), ",\n", [&](std::size_t i) {
+    return "{\"t\":" + Num(ev[i].t) + ",\"label\":" + JsonString(ev[i].label) + "}";
+  });
+}
+
+}  // namespace
+
+std::string ReplayDataScript(const RunResult& run, const Robot& robot, const std::string& urdf) {
+  const int n = robot.model.njoints;
+  const Samples s = ReadSamples(run.csv_path, ColumnNames(n));
+  std::vector<std::string> q;
+  for (int i = 1; i <= n; ++i) q.push_back("q_" + std::to_string(i));
+  auto xyz = [](const std::string& p) { return std::vector<std::string>{p + "_x", p + "_y", p + "_z"}; };
+  const Scenario& sc = run.scenario;
+  std::ostringstream o;
+  o << "// orbitank replay data (docs/replay.md); generated, do not edit.\n"
+    << "window.ORBITANK_REPLAY = {\"format\":1,\n\"run\":{\"name\":" << JsonString(sc.full_name())
+    << ",\"description\":" << JsonString(sc.description) << ",\"status\":"
+    << JsonString(run.passed() ? "PASS" : (run.status == RunStatus::kCompleted ? "FAIL" : ToString(run.status)))
+    << ",\"duration\":" << Num(sc.duration) << ",\"max_rate_hz\":" << Num(kReplayMaxRateHz) << "},\n"
+    << "\"robot\":" << RobotJson(robot, urdf) << ",\n"
+    << "\"scene\":" << SceneJson(sc, s) << ",\n"
+    << "\"events\":" << EventsJson(run, s) << ",\n"
+    << "\"series\":{\n\"t\":" << SeriesJson(s, "t", 9)
+    << ",\n\"q\":" << GroupJson(s, q, 9)
+    << ",\n\"base_p\":" << GroupJson(s, xyz("base_p"), 9)
+    << ",\n\"base_quat\":" << GroupJson(s, {"base_quat_x", "base_quat_y", "base_quat_z", "base_quat_w"}, 9)
+    << ",\n\"p\":" << GroupJson(s, xyz("p"), 9)
+    << ",\n\"p_des\":" << GroupJson(s, xyz("p_des"), 9)
+    << ",\n\"F_ext\":" << GroupJson(s, {"F_ext_fx", "F_ext_fy", "F_ext_fz"}, 6)
+    << ",\n\"e_p_norm\":" << SeriesJson(s, "e_p_norm", 6)
+    << ",\n\"tank_T\":" << SeriesJson(s, "tank_T", 6)
+    << ",\n\"passivity_margin\":" << SeriesJson(s, "passivity_margin", 6) << "}};\n";
+  return o.str();
+}
+
+}  // namespace orbitank

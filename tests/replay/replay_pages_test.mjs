@@ -1,0 +1,189 @@
+// Drives headless Chromium (puppeteer-core) over every replay page of a report:
+//   node replay_pages_test.mjs REPORT_DIR CHROMIUM [SHOT_DIR]
+// For each run: the page loads from file:// with no console error; at three logged times the
+// joint angles and base pose the scene shows equal the run's CSV, and the TCP in the scene is
+// within 1 mm of the CSV's; a screenshot of the 3D view is not blank and the robot alone covers
+// a plausible share of it. Ends with "N passed, N failed".
+import fs from 'node:fs';
+import path from 'node:path';
+import { createRequire } from 'node:module';
+
+const require = createRequire(path.resolve(process.env.ORBITANK_WEB_DIR || '.', 'package.json'));
+const puppeteer = require('puppeteer-core');
+
+const [reportDir, chromium, shotDir] = process.argv.slice(2);
+const TCP_TOL = 1e-3; // [m], the issue's bound
+const ANGLE_TOL = 1e-8; // [rad] the page shows the logged value (9 significant digits)
+const POS_TOL = 1e-8; // [m]
+const BACKGROUND = [0x0b, 0x10, 0x20];
+
+function findPages(dir) {
+  const out = [];
+  for (const e of fs.readdirSync(dir, { withFileTypes: true })) {
+    const p = path.join(dir, e.name);
+    if (e.isDirectory()) out.push(...findPages(p));
+    else if (e.name === 'replay.html') out.push(p);
+  }
+  return out.sort();
+}
+
+/** The run's CSV: header names and rows of numbers. */
+function readCsv(file) {
+  const lines = fs.readFileSync(file, 'utf8').trim().split('\n');
+  const header = lines[0].split(',');
+  const rows = lines.slice(1).map((l) => l.split(',').map(Number));
+  const col = (name) => {
+    const i = header.indexOf(name);
+    if (i < 0) throw new Error(`${file}: no column ${name}`);
+    return i;
+  };
+  return { header, rows, col };
+}
+
+function rowAt(csv, t) {
+  const it = csv.col('t');
+  let best = null;
+  for (const r of csv.rows) if (!best || Math.abs(r[it] - t) < Math.abs(best[it] - t)) best = r;
+  if (Math.abs(best[it] - t) > 1e-9) throw new Error(`no CSV row at t = ${t}`);
+  return best;
+}
+
+/** Fraction of pixels of a PNG that differ from the background (decoded in a blank page). */
+async function coverage(browser, png) {
+  const page = await browser.newPage();
+  const b64 = png.toString('base64');
+  const share = await page.evaluate(async (data, bg) => {
+    const img = new Image();
+    img.src = `data:image/png;base64,${data}`;
+    await img.decode();
+    const c = document.createElement('canvas');
+    c.width = img.width;
+    c.height = img.height;
+    const ctx = c.getContext('2d');
+    ctx.drawImage(img, 0, 0);
+    const px = ctx.getImageData(0, 0, c.width, c.height).data;
+    let fg = 0;
+    const colors = new Set();
+    for (let i = 0; i < px.length; i += 4) {
+      const d = Math.abs(px[i] - bg[0]) + Math.abs(px[i + 1] - bg[1]) + Math.abs(px[i + 2] - bg[2]);
+      if (d > 30) ++fg;
+      colors.add((px[i] >> 3) * 1024 + (px[i + 1] >> 3) * 32 + (px[i + 2] >> 3));
+    }
+    return { share: fg / (px.length / 4), colors: colors.size };
+  }, b64, BACKGROUND);
+  await page.close();
+  return share;
+}
+
+function check(failures, cond, msg) {
+  if (!cond) failures.push(msg);
+}
+
+function compareState(failures, csv, s, nq) {
+  const row = rowAt(csv, s.t);
+  for (let j = 0; j < nq; ++j) {
+    const logged = row[csv.col(`q_${j + 1}`)];
+    check(failures, Math.abs(s.q[j] - logged) <= ANGLE_TOL,
+      `t=${s.t}: q_${j + 1} shown ${s.q[j]}, logged ${logged}`);
+  }
+  ['x', 'y', 'z'].forEach((a, k) => {
+    const logged = row[csv.col(`base_p_${a}`)];
+    check(failures, Math.abs(s.base_p[k] - logged) <= POS_TOL,
+      `t=${s.t}: base_p_${a} shown ${s.base_p[k]}, logged ${logged}`);
+  });
+  const lq = ['x', 'y', 'z', 'w'].map((a) => row[csv.col(`base_quat_${a}`)]);
+  const dot = lq.reduce((acc, v, k) => acc + v * s.base_quat[k], 0);
+  const sign = dot < 0 ? -1 : 1;
+  const dq = Math.max(...lq.map((v, k) => Math.abs(sign * v - s.base_quat[k])));
+  check(failures, dq <= POS_TOL, `t=${s.t}: base attitude shown ${s.base_quat}, logged ${lq}`);
+  const p = ['x', 'y', 'z'].map((a) => row[csv.col(`p_${a}`)]);
+  const err = Math.hypot(...p.map((v, k) => v - s.tcp[k]));
+  check(failures, err <= TCP_TOL, `t=${s.t}: TCP in the scene ${s.tcp} is ${err} m from the CSV ${p}`);
+  return err;
+}
+
+async function testPage(browser, file, shoot) {
+  const failures = [];
+  const page = await browser.newPage();
+  await page.setViewport({ width: 1280, height: 900 });
+  page.on('console', (m) => {
+    if (m.type() === 'error') failures.push(`console error: ${m.text()}`);
+  });
+  page.on('pageerror', (e) => failures.push(`page error: ${e.message}`));
+  page.on('requestfailed', (r) => failures.push(`request failed: ${r.url()}`));
+  const t0 = Date.now();
+  await page.goto(`file://${file}`, { waitUntil: 'load' });
+  const ready = await page
+    .waitForFunction('window.orbitankReplay && window.orbitankReplay.ready', { timeout: 20000 })
+    .then(() => true, () => false);
+  const loadMs = Date.now() - t0;
+  if (!ready) {
+    failures.push('window.orbitankReplay never became ready');
+    await page.close();
+    return { failures, loadMs };
+  }
+  const csv = readCsv(path.join(path.dirname(file), 'timeseries.csv'));
+  const times = await page.evaluate(() => window.orbitankReplay.times);
+  const nq = csv.header.filter((h) => /^q_\d+$/.test(h)).length;
+  let worst = 0;
+  for (const t of [times[0], times[Math.floor(times.length / 2)], times[times.length - 1]]) {
+    const s = await page.evaluate((tt) => window.orbitankReplay.state(tt), t);
+    // The built-in robot has visual geometry for every link: none may fall back to capsules.
+    check(failures, s.fallback_links.length === 0, `links shown as capsules: ${s.fallback_links}`);
+    worst = Math.max(worst, compareState(failures, csv, s, nq));
+  }
+  const view = await page.$('.orbitank-view canvas');
+  const full = await coverage(browser, await view.screenshot());
+  check(failures, full.share > 0.03 && full.colors > 40,
+    `screenshot looks blank: ${(100 * full.share).toFixed(1)} % drawn, ${full.colors} colours`);
+  await page.evaluate(() => window.orbitankReplay.robotOnly(true));
+  const robotShot = await view.screenshot();
+  const robot = await coverage(browser, robotShot);
+  check(failures, robot.share > 0.03 && robot.share < 0.8,
+    `the robot covers ${(100 * robot.share).toFixed(1)} % of the view`);
+  if (shoot) {
+    await page.evaluate(() => window.orbitankReplay.robotOnly(false));
+    await page.screenshot({ path: shoot });
+  }
+  await page.close();
+  return { failures, loadMs, worst, robotShare: robot.share };
+}
+
+async function main() {
+  const pages = findPages(reportDir);
+  if (pages.length === 0) {
+    console.log(`no replay.html under ${reportDir}`);
+    console.log('0 passed, 1 failed');
+    process.exit(1);
+  }
+  const browser = await puppeteer.launch({
+    executablePath: chromium,
+    headless: true,
+    args: ['--no-sandbox', '--use-angle=swiftshader', '--enable-unsafe-swiftshader'],
+  });
+  let passed = 0;
+  let failed = 0;
+  for (const file of pages) {
+    const name = path.relative(reportDir, path.dirname(file));
+    const shoot = shotDir ? path.join(shotDir, `${name.replaceAll('/', '_')}.png`) : null;
+    const r = await testPage(browser, file, shoot);
+    const info = `load ${r.loadMs} ms, TCP error ${(r.worst ?? NaN).toExponential(2)} m, robot ` +
+      `${(100 * (r.robotShare ?? NaN)).toFixed(1)} % of the view`;
+    if (r.failures.length === 0) {
+      ++passed;
+      console.log(`PASS ${name} (${info})`);
+    } else {
+      ++failed;
+      console.log(`FAIL ${name} (${info})\n  ${r.failures.join('\n  ')}`);
+    }
+  }
+  await browser.close();
+  console.log(`${passed} passed, ${failed} failed`);
+  process.exit(failed === 0 ? 0 : 1);
+}
+
+main().catch((e) => {
+  console.log(`error: ${e.stack || e}`);
+  console.log('0 passed, 1 failed');
+  process.exit(1);
+});
