@@ -16,6 +16,7 @@ CartesianImpedanceController::CartesianImpedanceController(const Model& model, i
       frame_(frame),
       n_(model.njoints),
       params_(params),
+      law_(MakeCartesianLaw(params.law, model)),
       data_(model),
       b_theta_(shaped_motor_inertia),
       gains_(params.gains),
@@ -25,7 +26,8 @@ CartesianImpedanceController::CartesianImpedanceController(const Model& model, i
   ORBITANK_THROW_UNLESS(frame >= 0 && frame < static_cast<int>(model.frames.size()),
                         "Cartesian impedance: TCP frame index ", frame, " out of range (model '",
                         model.name, "' has ", model.frames.size(), " frames)");
-  ORBITANK_THROW_UNLESS(shaped_motor_inertia.size() == n_, "Cartesian impedance: shaped motor inertia has size ",
+  ORBITANK_THROW_UNLESS(shaped_motor_inertia.size() == n_,
+                        "Cartesian impedance: shaped motor inertia has size ",
                         shaped_motor_inertia.size(), ", expected ", n_);
   ORBITANK_THROW_UNLESS(std::isfinite(params.lambda_inv_floor) && params.lambda_inv_floor > 0.0,
                         "Cartesian impedance: lambda_inv_floor must be > 0");
@@ -36,18 +38,14 @@ CartesianImpedanceController::CartesianImpedanceController(const Model& model, i
   J_full_.setZero(6, model.nv);
   J_.setZero(6, n_);
   JMinv_.setZero(6, n_);
+  scratch_.setZero(6, n_);
   M_ = MatrixX::Identity(n_, n_);
-  MinvJt_.setZero(n_, 6);
   N_ = MatrixX::Identity(n_, n_);
+  MinvJt_.setZero(n_, 6);
   llt_.compute(M_);  // sizes the factor (copying a default-sized LLT would read its unset info)
-  Lambda_.setIdentity();
-  Lambda_sqrt_.setIdentity();
-  Lambda_prev_.setIdentity();
   q_ = model.Neutral();
   v_.setZero(model.nv);
   tau_n_.setZero(n_);
-  tmp_n_.setZero(n_);
-  scratch_.setZero(6, n_);
 }
 
 void CartesianImpedanceController::UpdateKinematics(ConstRefVectorX q, ConstRefVectorX v) {
@@ -61,18 +59,7 @@ void CartesianImpedanceController::UpdateKinematics(ConstRefVectorX q, ConstRefV
 
 bool CartesianImpedanceController::UpdateModel() {
   Crba(model_, data_, q_);
-  if (model_.floating() && params_.law == CartesianLaw::kFloatingBase27) {
-    // (22) M_sigma with the shaped motor inertia, generalized Jacobian (zero momentum); (24) is
-    // formed below with the singularity floor, so the reduction skips its own Lambda_sigma.
-    ComputeReducedDynamics(model_, data_, J_full_, b_theta_, /*compute_lambda=*/false);
-    M_ = data_.M_sigma;
-    J_ = data_.J_gen;
-  } else {
-    // P.4 (29)/(30): base treated as fixed -> arm block of M plus (I+K_T)^-1 B (13).
-    M_ = data_.M.bottomRightCorner(n_, n_);
-    M_.diagonal() += b_theta_;
-    J_ = J_full_.rightCols(n_);
-  }
+  law_->TaskModel(model_, data_, J_full_, b_theta_, M_, J_);  // (22)/(27) or (30)/(36)
   if (!M_.allFinite() || !J_.allFinite()) return ModelFailed();
   llt_.compute(M_);
   if (llt_.info() != Eigen::Success) return ModelFailed();
@@ -85,22 +72,11 @@ bool CartesianImpedanceController::UpdateModel() {
     drift_.Compute(data_, v_, J_full_, JMinv_);
     if (!drift_.ok()) return ModelFailed();
   }
-  // (24) Lambda = (J M^-1 J^T)^-1, singularity robust: eigenvalues of J M^-1 J^T >= floor.
-  Matrix6 Linv;
-  Linv.noalias() = J_.lazyProduct(MinvJt_);
-  if (!eig_.Compute(Linv)) return ModelFailed();
-  state_.eigen_sweeps = eig_.last_sweeps();
-  Vector6 mu = eig_.eigenvalues();
-  state_.lambda_inv_min = mu.minCoeff();
-  state_.singular = state_.lambda_inv_min < params_.lambda_inv_floor;
-  mu = mu.cwiseMax(params_.lambda_inv_floor);
-  const Matrix6& V = eig_.eigenvectors();
-  Lambda_prev_ = Lambda_;
-  Lambda_.noalias() = V * mu.cwiseInverse().asDiagonal() * V.transpose();
-  Lambda_sqrt_.noalias() = V * mu.cwiseSqrt().cwiseInverse().asDiagonal() * V.transpose();
-  state_.Lambda = Lambda_;
-  if (params_.coriolis_feedforward) Phi_.noalias() = -(Lambda_ * drift_.drift());
-  lambda_updated_ = true;
+  if (!UpdateTaskInertia()) return ModelFailed();
+  if (params_.coriolis_feedforward) {
+    Phi_.noalias() = -(Lambda_ * drift_.drift());
+    tank_.InertiaUpdated(Lambda_);  // (34): the port books 1/2 e_d^T Lambda_dot e_d
+  }
   // (23) dynamically consistent null-space projector.
   ComputeNullspaceProjector(J_, JMinv_, Lambda_, N_, scratch_);
   // (7) gains at the model rate.
@@ -114,6 +90,23 @@ bool CartesianImpedanceController::UpdateModel() {
   return true;
 }
 
+bool CartesianImpedanceController::UpdateTaskInertia() {
+  // (24) Lambda = (J M^-1 J^T)^-1, singularity robust: eigenvalues of J M^-1 J^T >= floor.
+  Matrix6 Linv;
+  Linv.noalias() = J_.lazyProduct(MinvJt_);
+  if (!eig_.Compute(Linv)) return false;
+  state_.eigen_sweeps = eig_.last_sweeps();
+  Vector6 mu = eig_.eigenvalues();
+  state_.lambda_inv_min = mu.minCoeff();
+  state_.singular = state_.lambda_inv_min < params_.lambda_inv_floor;
+  mu = mu.cwiseMax(params_.lambda_inv_floor);
+  const Matrix6& V = eig_.eigenvectors();
+  Lambda_.noalias() = V * mu.cwiseInverse().asDiagonal() * V.transpose();
+  Lambda_sqrt_.noalias() = V * mu.cwiseSqrt().cwiseInverse().asDiagonal() * V.transpose();
+  state_.Lambda = Lambda_;
+  return true;
+}
+
 bool CartesianImpedanceController::ModelFailed() {
   state_.model_ok = false;
   eig_.Reset();
@@ -124,14 +117,28 @@ bool CartesianImpedanceController::Activate() {
   if (!UpdateModel()) return false;
   if (!gains_.Activate(Lambda_)) return false;
   UpdateModel();  // gains with the fixed R / K_c_const
-  tank_.Reset();
-  have_prev_ = false;
-  p_other_prev_ = 0.0;
-  Lambda_prev_ = Lambda_;
-  lambda_updated_ = false;
+  tank_.Reset(Lambda_);
   nullspace_.Reset(q_.tail(n_));
   state_.F_c.setZero();
   return true;
+}
+
+Vector6 CartesianImpedanceController::FeedForward(const CartesianReference& ref) const {
+  Vector6 F_ff = Vector6::Zero();
+  if (params_.acceleration_feedforward) F_ff.noalias() = Lambda_ * ref.A_D;  // Lambda x_dd_d
+  if (params_.coriolis_feedforward) F_ff += Phi_;  // + Phi of (27)/(36), held at the model rate
+  return F_ff;
+}
+
+Vector6 CartesianImpedanceController::OutputScale(const Vector6& F) {
+  // Bounded output: scale force and moment parts (direction preserving).
+  const double fn = F.head<3>().norm(), mn = F.tail<3>().norm();
+  const double sf = fn > params_.max_force ? params_.max_force / fn : 1.0;
+  const double sm = mn > params_.max_moment ? params_.max_moment / mn : 1.0;
+  state_.wrench_clamped = sf < 1.0 || sm < 1.0;
+  Vector6 scale;
+  scale << sf, sf, sf, sm, sm, sm;
+  return scale;
 }
 
 std::uint32_t CartesianImpedanceController::Compute(const CartesianReference& ref,
@@ -139,90 +146,28 @@ std::uint32_t CartesianImpedanceController::Compute(const CartesianReference& re
                                                     double dt, RefVectorX tau_d) {
   std::uint32_t status = kControlOk;
   CartesianImpedanceState& s = state_;
-  s.error = ComputePoseError(s.X_WT, ref.X_WD);         // (5) e_x
-  s.e_dot = s.V_T - ref.V_D;                            // e_dot (twist error)
+  s.error = ComputePoseError(s.X_WT, ref.X_WD);  // (5) e_x
+  s.e_dot = s.V_T - ref.V_D;                     // e_dot (twist error)
   const ImpedanceGains& g = gains_.gains();
   const Matrix6& K_const = gains_.K_c_const();
   const Vector6& e = s.error.e;
 
   // Forces of the law (36)/(27), twist-space wrenches.
-  const Vector6 F_spring = -PoseErrorWrench(s.error, K_const * e);        // -A^T K_c_const e_x
-  s.F_var = -PoseErrorWrench(s.error, (g.K_c - K_const) * e);             // w x_t of (35)
-  const Vector6 F_damp = -g.D_c * s.e_dot;                                // -D_c e_dot
-  Vector6 F_ff = Vector6::Zero();
-  if (params_.acceleration_feedforward) F_ff.noalias() = Lambda_ * ref.A_D;  // Lambda x_dd_d
-  if (params_.coriolis_feedforward) F_ff += Phi_;  // + Phi of (27)/(36), held at the model rate
-
-  // Tank bookkeeping of the last tick: the work of the forces held over it, evaluated with the
-  // measured displacement (exact for a zero-order hold), incl. the sampled-spring leak of the
-  // K_c_const spring (section 5.4: "with the actually applied force").
-  // A jump of the reference (a step command) is not motion through the port: the energy it puts
-  // into the spring belongs to the reference, not to the controller, so the bookkeeping is
-  // re-based at the new reference instead of charging that jump to the tank. A jump is reference
-  // displacement that the reference's own twist does not explain (smooth trajectories differ
-  // from it by O(a dt^2), nanometres at 4 kHz).
-  bool reference_jump = false;
-  if (have_prev_) {
-    Vector6 dXd;
-    dXd.head<3>() = ref.X_WD.translation() - Xd_prev_.translation();
-    const Eigen::AngleAxisd ad_ref(Matrix3(ref.X_WD.linear() * Xd_prev_.linear().transpose()));
-    dXd.tail<3>() = ad_ref.angle() * ad_ref.axis();
-    reference_jump = (dXd - 0.5 * dt * (ref.V_D + Vd_prev_)).norm() > kReferenceJumpTolerance;
-  }
-  if (have_prev_ && !reference_jump && params_.tank.enabled) {
-    Vector6 dX;
-    dX.head<3>() = (s.X_WT.translation() - X_prev_.translation()) -
-                   (ref.X_WD.translation() - Xd_prev_.translation());
-    const Eigen::AngleAxisd aa(Matrix3(s.X_WT.linear() * X_prev_.linear().transpose()));
-    const Eigen::AngleAxisd ad(Matrix3(ref.X_WD.linear() * Xd_prev_.linear().transpose()));
-    dX.tail<3>() = aa.angle() * aa.axis() - ad.angle() * ad.axis();
-    const double U_now = 0.5 * e.dot(K_const * e);
-    s.p_diss = -F_damp_prev_.dot(dX) / dt;
-    s.p_out = ((F_var_prev_ + F_const_prev_).dot(dX) + (U_now - U_prev_)) / dt;
-    if (params_.coriolis_feedforward && lambda_updated_) {
-      // With Phi cancelled, V1's kinetic term 1/2 e_d^T Lambda e_d is no longer balanced by the
-      // plant's own Coriolis power: its change through Lambda is the 1/2 e_d^T Lambda_dot e_d of
-      // (34) (D_var = D_c - Lambda_dot/2). Lambda is held between model updates, so that change
-      // is the jump at the update, booked exactly here.
-      s.p_out += 0.5 * s.e_dot.dot((Lambda_ - Lambda_prev_) * s.e_dot) / dt;
-    }
-    // Reserve for the next valve decision: what was booked beyond the variable force's work.
-    p_other_prev_ = s.p_out - F_var_prev_.dot(dX) / dt;
-    const double deficit_before = tank_.deficit();
-    tank_.Integrate(s.p_diss, s.p_out, dt);
-    if (tank_.deficit() > deficit_before) status |= kControlTankDeficit;
-  }
-
-  const double p_var = s.e_dot.dot(s.F_var);
-  const double gamma = tank_.Gamma(p_var, dt, p_other_prev_);  // valve (1 without tank)
+  const Vector6 F_spring = -PoseErrorWrench(s.error, K_const * e);  // -A^T K_c_const e_x
+  s.F_var = -PoseErrorWrench(s.error, (g.K_c - K_const) * e);       // w x_t of (35)
+  const Vector6 F_damp = -g.D_c * s.e_dot;                          // -D_c e_dot
+  const Vector6 F_ff = FeedForward(ref);
+  const double U = 0.5 * e.dot(K_const * e);
+  const TankPortSample port{s.X_WT, ref.X_WD, ref.V_D, s.e_dot, U};
+  const double gamma = tank_.Gamma(port, s.F_var, dt, &status);  // valve (1 without tank)
   Vector6 F = F_ff + F_damp + F_spring + gamma * s.F_var;
-
-  // Bounded output: scale force and moment parts (direction preserving).
-  const double fn = F.head<3>().norm(), mn = F.tail<3>().norm();
-  const double sf = fn > params_.max_force ? params_.max_force / fn : 1.0;
-  const double sm = mn > params_.max_moment ? params_.max_moment / mn : 1.0;
-  s.wrench_clamped = sf < 1.0 || sm < 1.0;
+  const Vector6 scale = OutputScale(F);
   if (s.wrench_clamped) status |= kControlSaturated;
-  Vector6 scale;
-  scale << sf, sf, sf, sm, sm, sm;
   F = F.cwiseProduct(scale);
   s.F_c = F;
-  if (params_.tank.enabled) {
-    tank_.set_last_gamma(gamma);
-    if (gamma < 1.0) status |= kControlTankEmpty;
-  }
-  // Held until the next tick: the applied parts (the feed-forward Lambda x_dd_d is not counted).
-  F_damp_prev_ = scale.cwiseProduct(F_damp);
-  F_var_prev_ = scale.cwiseProduct(gamma * s.F_var);
-  F_const_prev_ = scale.cwiseProduct(F_spring);
-  U_prev_ = 0.5 * e.dot(K_const * e);
-  X_prev_ = s.X_WT;
-  Xd_prev_ = ref.X_WD;
-  Vd_prev_ = ref.V_D;
-  have_prev_ = true;
-  lambda_updated_ = false;
+  tank_.Report(port, F_damp, s.F_var, F_spring, gamma, scale);
   s.V1_kinetic = 0.5 * s.e_dot.dot(Lambda_ * s.e_dot);
-  s.V1_potential = 0.5 * e.dot(K_const * e);
+  s.V1_potential = U;
   s.power_applied = s.e_dot.dot(F);
   if (s.singular) status |= kControlSingular;
 

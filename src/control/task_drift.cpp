@@ -24,7 +24,8 @@ TaskDrift::TaskDrift(const Model& model, int frame, ConstRefVectorX shaped_motor
       frame_(frame),
       n_(model.njoints),
       law_(law),
-      locked_base_(model.floating() && law == CartesianLaw::kFixedBaseP4_36),
+      law_model_(MakeCartesianLaw(law, model)),
+      held_(law_model_->held_dofs()),
       data_(model_),
       b_theta_(shaped_motor_inertia) {
   ORBITANK_THROW_UNLESS(frame >= 0 && frame < static_cast<int>(model.frames.size()),
@@ -36,7 +37,7 @@ TaskDrift::TaskDrift(const Model& model, int frame, ConstRefVectorX shaped_motor
                         "task drift: shaped motor inertia must be finite and >= 0 (model '",
                         model.name, "')");
   const int nv = model_.nv;
-  const int nm = locked_base_ ? n_ : nv;  // size of the inertia that is inverted
+  const int nm = nv - held_;  // size of the inertia that is inverted
   v_eff_.setZero(nv);
   J_.setZero(6, nv);
   M_eff_ = MatrixX::Identity(nm, nm);
@@ -58,7 +59,7 @@ const Vector6& TaskDrift::Compute(ConstRefVectorX q, ConstRefVectorX v, const Ma
 Vector6 TaskDrift::BiasAndJdotV(Data& data, ConstRefVectorX v) {
   // P.4 (29): x_b const, base twist and acceleration zero -> the arm on a held base.
   v_eff_ = v;
-  if (locked_base_) v_eff_.head<6>().setZero();
+  v_eff_.head(held_).setZero();
   // C_s(q, v) v of (16), gravity left out, at the placements of the caller's last kinematics
   // pass; this pass also leaves the body twists that J_dot v (18) needs (frame axes -> world).
   VelocityProductsAtLastPose(model_, data, v_eff_);
@@ -75,30 +76,21 @@ const Vector6& TaskDrift::Finish(ConstRefVectorX q, ConstRefVectorX v, const Mat
   FrameJacobian(model_, data_, frame_, ReferenceFrame::kWorld, J_);
   const Vector6 jdot_v = BiasAndJdotV(data_, v);
   const VectorX& b = data_.nle;
-  // M' = M_s + diag(0_6, B_theta) (22), or M + B_theta under P.4 (30).
-  if (locked_base_) {
-    M_eff_ = M_s.bottomRightCorner(n_, n_);
-    M_eff_.diagonal() += b_theta_;
-    rhs_ = -b.tail(n_);
-  } else {
-    M_eff_ = M_s;
-    M_eff_.diagonal().tail(n_) += b_theta_;
-    rhs_ = -b;
-  }
+  // M' = M_s + diag(0_6, B_theta) (22), or M + B_theta under P.4 (30): the rows the law does
+  // not hold.
+  const int nm = model_.nv - held_;
+  M_eff_ = M_s.bottomRightCorner(nm, nm);
+  M_eff_.diagonal().tail(n_) += b_theta_;
+  rhs_ = -b.tail(nm);
   llt_.compute(M_eff_);
   ok_ = llt_.info() == Eigen::Success;
   if (ok_) {
-    // v_dot0 = -(M')^-1 C v: the acceleration at tau = 0.
+    // v_dot0 = -(M')^-1 C v: the acceleration at tau = 0 (held base rows zero).
     llt_.solveInPlace(rhs_);
-    if (locked_base_) {
-      vdot0_.head<6>().setZero();
-      vdot0_.tail(n_) = rhs_;
-      // x_dd0 = J_m q_dd0 + J_dot q_dot (P.4: x_dd0 = J_dot q_dot - J M^-1 C q_dot, (20))
-      xdd0_.noalias() = J_.rightCols(n_) * vdot0_.tail(n_);
-    } else {
-      vdot0_ = rhs_;
-      xdd0_.noalias() = J_ * vdot0_;  // (18) at tau = 0
-    }
+    vdot0_.head(held_).setZero();
+    vdot0_.tail(nm) = rhs_;
+    // (18) at tau = 0; under P.4 x_dd0 = J_dot q_dot - J M^-1 C q_dot (20).
+    xdd0_.noalias() = J_.rightCols(nm) * vdot0_.tail(nm);
     xdd0_ += jdot_v;
     ok_ = xdd0_.allFinite();
   }
@@ -114,19 +106,7 @@ const Vector6& TaskDrift::Compute(Data& data, ConstRefVectorX v, const Matrix6X&
   // C_s v and J_dot v on the caller's Data at its last pose (no second placement pass).
   const Vector6 jdot_v = BiasAndJdotV(data, v);
   const VectorX& b = data.nle;
-  if (model_.floating() && !locked_base_) {
-    // Block inverse of M' = [M_b M_c; M_c^T M + B_theta] (22):
-    // J (M')^-1 = [J_b M_b^-1 - J_gen M_sigma^-1 M_c^T M_b^-1,  J_gen M_sigma^-1].
-    Vector6 y = b.head<6>();
-    data.llt_Mb.solveInPlace(y);                              // M_b^-1 b_b
-    tmp_n_ = b.tail(n_);
-    tmp_n_.noalias() -= data.Mbinv_Mc.transpose() * b.head<6>();  // b_m - M_c^T M_b^-1 b_b
-    xdd0_.noalias() = -(J_full.leftCols<6>() * y);
-    xdd0_.noalias() -= JMinv * tmp_n_;
-  } else {
-    // Held or fixed base: x_dd0 = -J_m (M + B_theta)^-1 C q_dot + J_dot q_dot (20)
-    xdd0_.noalias() = -(JMinv * b.tail(n_));
-  }
+  law_model_->BiasDrift(data, b, J_full, JMinv, tmp_n_, xdd0_);  // (27) or (20)
   xdd0_ += jdot_v;
   ok_ = xdd0_.allFinite();
   vdot0_.setZero();  // not formed on this path

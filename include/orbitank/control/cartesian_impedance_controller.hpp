@@ -2,41 +2,43 @@
 // Cartesian impedance law on the floating base (Sec. 4.2/4.3 of the paper), outer loop of Fig. 2.
 // Output: the desired link torque tau_d for the torque controller (11).
 //
-// Two selectable laws (D5):
-//  kFloatingBase27 - the full floating-base law (27): reduced (zero-momentum) model with the shaped
-//    motor inertia, M_sigma (22), generalized Jacobian J_gen, Lambda_sigma (24), projector N (23):
-//      F_c = Lambda_sigma x_dd_d + Phi - D_c(q) e_d - A^T K_c(q) e_x                (27)
-//    The paper's Psi (below (26)) is garbled; in the zero-momentum reduction the null-space
-//    coupling term -Lambda_c^T Lambda_b^-1 M_b^-1 M_c M_sigma^-1 N tau_n vanishes because
-//    J_gen M_sigma^-1 N = 0, and the Phi terms -Lambda_c^T Lambda_b^-1 Phi_s1 + Phi_s2 are
-//    -Lambda_sigma x_dd0 (task_drift.hpp). With the tank enabled the stiffness is split as in
-//    (33)/(36); with it disabled K_c(q) is applied directly (the paper's "cannot ensure
-//    passivity" case).
-//  kFixedBaseP4_36 (default) - the tank law (36) under assumption P.4 (base treated as fixed,
-//    x_b const), fixed-base arm Jacobian J, M + (I+K_T)^-1 B, Lambda (30). The applied law,
-//    derived from the target closed loop (33) and the model (30) (D4, docs/controllers.md):
-//      F_c = Lambda x_dd_d + Phi_s2 - D_c e_d - A^T K_c_const e_x + gamma F_var,
-//      F_var = -A^T (K_c - K_c_const) e_x   (= w x_t of (35)),   gamma = tank valve,
-//      Phi_s2 = -Lambda x_dd0 (20),
-//    which gives (33) exactly: Lambda e_dd + D_c e_d + A^T K_c_const e_x - gamma F_var = F_ext.
-//    The kinetic storage then changes by 1/2 e_d^T Lambda_dot e_d, which (34) moves into the
-//    damping (D_var = D_c - Lambda_dot/2); the tank books it. coriolis_feedforward = false keeps
-//    the plant's Coriolis term in the loop instead (docs/controllers.md).
+// The applied wrench, the same for both laws (docs/controllers.md, docs/interpretation.md):
+//   F_c = Lambda x_dd_d + Phi - D_c e_d - A^T K_c_const e_x + gamma F_var,
+//   F_var = -A^T (K_c - K_c_const) e_x   (= w x_t of (35)),   gamma = tank valve,
+//   Phi = -Lambda x_dd0 (20)/(26) (task_drift.hpp),
+// which gives (33) exactly: Lambda e_dd + D_c e_d + A^T K_c_const e_x - gamma F_var = F_ext.
+// The kinetic storage then changes by 1/2 e_d^T Lambda_dot e_d, which (34) moves into the
+// damping (D_var = D_c - Lambda_dot/2); the tank port books it. coriolis_feedforward = false
+// keeps the plant's Coriolis term in the loop instead (docs/controllers.md). With the tank
+// disabled gamma = 1: K_c(q) is applied directly (the paper's "cannot ensure passivity" case).
+//
+// The law decides the task model (M, J, Lambda, the drift's base coupling), chosen once in the
+// constructor (cartesian_law.hpp):
+//  kFloatingBase27 - the full floating-base law (27) (floating_base_law.hpp): M_sigma (22),
+//    J_gen, Lambda_sigma (24), projector N (23). The paper's Psi (below (26)) is garbled; in the
+//    zero-momentum reduction the null-space coupling term vanishes because J_gen M_sigma^-1 N = 0,
+//    and its Phi terms are -Lambda_sigma x_dd0 (task_drift.hpp).
+//  kFixedBaseP4_36 (default) - the tank law (36) under assumption P.4 (fixed_base_law.hpp): base
+//    treated as fixed, arm Jacobian J, M + (I+K_T)^-1 B, Lambda (30).
+// The tank (32)-(35) with all its bookings is the port energy_tank_port.hpp: the law asks it for
+// gamma and reports the applied wrenches, once per tick.
 //
 // Both: tau_d = J^T F_c + N tau_n (13a), tau_n by (14). e_x, A: orientation_error.hpp;
 // e_d = V - V_d, V = J_full v the TCP twist from the full measured state (base twist from
 // navigation). Singularity robustness: Lambda^-1 = J M^-1 J^T is eigen-decomposed and its
 // eigenvalues clamped to >= lambda_inv_floor (bounded Lambda, P, Q, N); the wrench is clamped to
 // max_force / max_moment. Model terms (M, J, Lambda, P/Q, K_c, D_c, N) are updated by
-// UpdateModel (every 3rd tick by default, D6) and held in between; the pose and twist every tick.
+// UpdateModel (every 3rd tick by default, docs/interpretation.md) and held in between; the pose
+// and twist every tick.
 #include <cstdint>
+#include <memory>
 
 #include <Eigen/Cholesky>
 
 #include "orbitank/common/eigen_types.hpp"
 #include "orbitank/common/jacobi_eigen.hpp"
 #include "orbitank/control/cartesian_law.hpp"
-#include "orbitank/control/energy_tank.hpp"
+#include "orbitank/control/energy_tank_port.hpp"
 #include "orbitank/control/impedance_gains.hpp"
 #include "orbitank/control/nullspace.hpp"
 #include "orbitank/control/orientation_error.hpp"
@@ -81,7 +83,6 @@ struct CartesianImpedanceState {
   double lambda_inv_min = 0.0;              ///< smallest eigenvalue of J M^-1 J^T before the clamp
   int eigen_sweeps = 0;                     ///< Jacobi sweeps of the last model update (warm start)
   bool kconst_below_kc = true;              ///< K_c - K_c_const is positive definite (bound holds)
-  double p_diss = 0.0, p_out = 0.0;         ///< tank flows booked this tick (last interval) [W]
   double V1_kinetic = 0.0, V1_potential = 0.0;  ///< 1/2 e_d^T Lambda e_d, 1/2 e_x^T K_c_const e_x
   double power_applied = 0.0;               ///< e_d^T F_c [W]
   bool singular = false;                    ///< the clamp of Lambda^-1 was active
@@ -112,7 +113,9 @@ class CartesianImpedanceController {
 
   const CartesianImpedanceState& state() const { return state_; }
   const ImpedanceGainScheduler& gains() const { return gains_; }
-  const EnergyTank& tank() const { return tank_; }
+  const EnergyTank& tank() const { return tank_.tank(); }
+  const EnergyTankPort& tank_port() const { return tank_; }
+  const CartesianLawModel& law() const { return *law_; }
   NullspaceTask& nullspace() { return nullspace_; }
   const Matrix6X& task_jacobian() const { return J_; }       ///< J_gen (27) or J (36), 6 x n
   const MatrixX& task_inertia() const { return M_; }         ///< M_sigma (22) or M + B_theta
@@ -123,15 +126,19 @@ class CartesianImpedanceController {
 
  private:
   bool ModelFailed();  // marks the model unusable and drops the eigen warm start
+  bool UpdateTaskInertia();  // (24) Lambda, Lambda^1/2 with the singularity floor
+  Vector6 FeedForward(const CartesianReference& ref) const;  // Lambda x_dd_d + Phi
+  Vector6 OutputScale(const Vector6& F);  // per-axis factor of the wrench clamp
 
   const Model& model_;
   int frame_;
   int n_;
   CartesianImpedanceParams params_;
+  std::unique_ptr<const CartesianLawModel> law_;  // (27) or (36), chosen in the constructor
   Data data_;
   VectorX b_theta_;
   ImpedanceGainScheduler gains_;
-  EnergyTank tank_;
+  EnergyTankPort tank_;
   NullspaceTask nullspace_;
   TaskDrift drift_;
   CartesianImpedanceState state_;
@@ -142,20 +149,10 @@ class CartesianImpedanceController {
   Eigen::LLT<MatrixX> llt_;
   Eigen::LLT<Matrix6> kconst_llt_;
   JacobiEigen6 eig_;  // of J M^-1 J^T, warm-started from the previous model update
-  Matrix6 Lambda_, Lambda_sqrt_, Lambda_prev_;
+  Matrix6 Lambda_ = Matrix6::Identity(), Lambda_sqrt_ = Matrix6::Identity();
   Vector6 Phi_ = Vector6::Zero();  // -Lambda x_dd0, held
-  bool lambda_updated_ = false;    // a model update since the last Compute
-  // Tank bookkeeping: forces held over the last tick and the poses at its start.
-  bool have_prev_ = false;
-  /// Reference displacement per tick [m, rad] beyond its own twist that counts as a jump (step).
-  static constexpr double kReferenceJumpTolerance = 1e-6;
-  Vector6 Vd_prev_ = Vector6::Zero();
-  Isometry3 X_prev_ = Isometry3::Identity(), Xd_prev_ = Isometry3::Identity();
-  Vector6 F_damp_prev_ = Vector6::Zero(), F_var_prev_ = Vector6::Zero(), F_const_prev_ = Vector6::Zero();
-  double U_prev_ = 0.0;
-  double p_other_prev_ = 0.0;  // booked outflow of the last tick beyond the variable force [W]
   // Scratch.
-  VectorX q_, v_, tau_n_, tmp_n_;
+  VectorX q_, v_, tau_n_;
   Matrix6X scratch_;
 };
 

@@ -31,6 +31,8 @@
 //
 // Convention of the result: world-aligned [p_dd of the frame origin; omega_dot] (classical
 // acceleration), the same as FrameJacobian(..., kWorld) * v_dot + FrameJdotV(..., kWorld).
+#include <memory>
+
 #include <Eigen/Cholesky>
 
 #include "orbitank/common/eigen_types.hpp"
@@ -98,7 +100,8 @@ class TaskDrift {
   int frame_;
   int n_;
   CartesianLaw law_;
-  bool locked_base_;   ///< P.4 on a floating model: base twist/acceleration zero
+  std::unique_ptr<const CartesianLawModel> law_model_;  ///< the law's reduction (cartesian_law.hpp)
+  int held_;           ///< velocity rows the law holds at zero (the base under P.4)
   Data data_;
   VectorX b_theta_;
   VectorX v_eff_;      ///< v with the base twist zeroed under P.4

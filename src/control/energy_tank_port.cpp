@@ -1,0 +1,79 @@
+// Bookings of the energy tank port (32)-(35); see energy_tank_port.hpp.
+#include "orbitank/control/energy_tank_port.hpp"
+
+#include "orbitank/interface/controller.hpp"
+
+namespace orbitank {
+
+EnergyTankPort::EnergyTankPort(const EnergyTankParams& params) : tank_(params) {}
+
+void EnergyTankPort::Reset(const Matrix6& Lambda) {
+  tank_.Reset();
+  have_prev_ = false;
+  p_other_prev_ = 0.0;
+  Lambda_ = Lambda_prev_ = Lambda;
+  lambda_updated_ = false;
+}
+
+void EnergyTankPort::InertiaUpdated(const Matrix6& Lambda) {
+  Lambda_prev_ = Lambda_;
+  Lambda_ = Lambda;
+  lambda_updated_ = true;
+}
+
+bool EnergyTankPort::ReferenceJumped(const TankPortSample& x, double dt) const {
+  Vector6 dXd;
+  dXd.head<3>() = x.X_WD.translation() - Xd_prev_.translation();
+  const Eigen::AngleAxisd ad_ref(Matrix3(x.X_WD.linear() * Xd_prev_.linear().transpose()));
+  dXd.tail<3>() = ad_ref.angle() * ad_ref.axis();
+  return (dXd - 0.5 * dt * (x.V_D + Vd_prev_)).norm() > kReferenceJumpTolerance;
+}
+
+void EnergyTankPort::Book(const TankPortSample& x, double dt, std::uint32_t* status) {
+  Vector6 dX;
+  dX.head<3>() = (x.X_WT.translation() - X_prev_.translation()) -
+                 (x.X_WD.translation() - Xd_prev_.translation());
+  const Eigen::AngleAxisd aa(Matrix3(x.X_WT.linear() * X_prev_.linear().transpose()));
+  const Eigen::AngleAxisd ad(Matrix3(x.X_WD.linear() * Xd_prev_.linear().transpose()));
+  dX.tail<3>() = aa.angle() * aa.axis() - ad.angle() * ad.axis();
+  p_diss_ = -F_damp_prev_.dot(dX) / dt;
+  p_out_ = ((F_var_prev_ + F_const_prev_).dot(dX) + (x.U - U_prev_)) / dt;
+  if (lambda_updated_) {
+    // (34): Lambda is held between model updates, so the change of 1/2 e_d^T Lambda e_d through
+    // Lambda is the jump at the update, booked exactly here.
+    p_out_ += 0.5 * x.e_dot.dot((Lambda_ - Lambda_prev_) * x.e_dot) / dt;
+  }
+  // Reserve for the next valve decision: what was booked beyond the variable force's work.
+  p_other_prev_ = p_out_ - F_var_prev_.dot(dX) / dt;
+  const double deficit_before = tank_.deficit();
+  tank_.Integrate(p_diss_, p_out_, dt);
+  if (tank_.deficit() > deficit_before) *status |= kControlTankDeficit;
+}
+
+double EnergyTankPort::Gamma(const TankPortSample& x, const Vector6& F_var, double dt,
+                             std::uint32_t* status) {
+  const bool reference_jump = have_prev_ && ReferenceJumped(x, dt);
+  if (have_prev_ && !reference_jump && enabled()) Book(x, dt, status);
+  const double gamma = tank_.Gamma(x.e_dot.dot(F_var), dt, p_other_prev_);  // (35)
+  if (enabled()) {
+    tank_.set_last_gamma(gamma);
+    if (gamma < 1.0) *status |= kControlTankEmpty;
+  }
+  return gamma;
+}
+
+void EnergyTankPort::Report(const TankPortSample& x, const Vector6& F_damp, const Vector6& F_var,
+                            const Vector6& F_const, double gamma, const Vector6& scale) {
+  // The applied parts (the feed-forward Lambda x_dd_d is not counted).
+  F_damp_prev_ = scale.cwiseProduct(F_damp);
+  F_var_prev_ = scale.cwiseProduct(gamma * F_var);
+  F_const_prev_ = scale.cwiseProduct(F_const);
+  U_prev_ = x.U;
+  X_prev_ = x.X_WT;
+  Xd_prev_ = x.X_WD;
+  Vd_prev_ = x.V_D;
+  have_prev_ = true;
+  lambda_updated_ = false;
+}
+
+}  // namespace orbitank
