@@ -2,7 +2,7 @@
 //   ORBITANK_WEB_DIR=web node benchmarks/replay/replay_page_benchmark.mjs PAGE.html [CHROMIUM]
 // load: navigation start to the page's ready (data parsed, scene built, first frame drawn),
 // median of 5 fresh tabs; fps: frames the player drew per second while playing at 1x for 5 s;
-// frame cost: mean time of one seek + render (CPU, SwiftShader GL).
+// frame cost: mean time of one seek + render, drawn to the end (CPU; SwiftShader GL headless).
 import path from 'node:path';
 import { createRequire } from 'node:module';
 
@@ -13,12 +13,15 @@ const [page, chromium = '/usr/bin/chromium'] = process.argv.slice(2);
 const browser = await puppeteer.launch({
   executablePath: chromium,
   headless: true,
-  args: ['--no-sandbox', '--use-angle=swiftshader', '--enable-unsafe-swiftshader'],
+  args: ['--no-sandbox', '--use-angle=swiftshader', '--enable-unsafe-swiftshader',
+    ...(process.env.CHROMIUM_FLAGS || '').split(' ').filter(Boolean)],
 });
 const loads = [];
 let fps = 0;
 let frameMs = 0;
 let size = '';
+let ratio = 1;
+let software = false;
 for (let k = 0; k < 5; ++k) {
   const tab = await browser.newPage();
   await tab.setViewport({ width: 1280, height: 900 });
@@ -30,7 +33,6 @@ for (let k = 0; k < 5; ++k) {
       const c = document.querySelector('.orbitank-view canvas');
       return `${c.width}x${c.height}, ${window.orbitankReplay.times.length} samples`;
     });
-    frameMs = await tab.evaluate(() => window.orbitankReplay.renderMs(200));
     const f0 = await tab.evaluate(() => {
       window.orbitankReplay.seek(0);
       window.orbitankReplay.play();
@@ -39,6 +41,9 @@ for (let k = 0; k < 5; ++k) {
     await new Promise((r) => setTimeout(r, 5000));
     const f1 = await tab.evaluate(() => [window.orbitankReplay.frames(), performance.now()]);
     fps = ((f1[0] - f0[0]) * 1000) / (f1[1] - f0[1]);
+    ratio = await tab.evaluate(() => window.orbitankReplay.pixelRatio());
+    software = await tab.evaluate(() => window.orbitankReplay.softwareGl);
+    frameMs = await tab.evaluate(() => window.orbitankReplay.renderMs(100));
   }
   await tab.close();
 }
@@ -47,4 +52,5 @@ loads.sort((a, b) => a - b);
 console.log(`page ${page} (${size})`);
 console.log(`load to ready [ms]: median ${loads[2].toFixed(0)}, min ${loads[0].toFixed(0)}, ` +
   `max ${loads[4].toFixed(0)}`);
-console.log(`playback: ${fps.toFixed(1)} frames/s; one frame (seek + render) ${frameMs.toFixed(2)} ms`);
+console.log(`playback: ${fps.toFixed(1)} frames/s (pixel ratio then ${ratio.toFixed(2)}, ` +
+  `software GL ${software}); one frame (seek + render + read back) ${frameMs.toFixed(1)} ms`);

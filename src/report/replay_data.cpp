@@ -118,7 +118,8 @@ std::string SeriesJson(const Samples& s, const std::string& name, int digits) {
 }
 
 std::string GroupJson(const Samples& s, const std::vector<std::string>& names, int digits) {
-  return JsonList(names.size(), ",\n", [&](std::size_t i) { return SeriesJson(s, names[i], digits); });
+  return JsonList(names.size(), ",\n",
+                  [&](std::size_t i) { return SeriesJson(s, names[i], digits); });
 }
 
 std::string Names(const std::vector<std::string>& names) {
@@ -127,27 +128,28 @@ std::string Names(const std::vector<std::string>& names) {
 
 std::string RobotJson(const Robot& robot, const std::string& urdf) {
   const Model& m = robot.model;
-  std::string o = "{\"name\":" + JsonString(robot.name) + ",\"floating\":" +
-                  (m.floating() ? "true" : "false") + ",\n\"joints\":";
+  std::string o = "{\"name\":" + JsonString(robot.name) +
+                  ",\"floating\":" + (m.floating() ? "true" : "false") + ",\n\"joints\":";
   o += Names(m.joint_names) + ",\n\"bodies\":" + Names(m.body_names);
   // Every named frame on its body: the URDF link frames place the loaded URDF on the model.
   o += ",\n\"frames\":" + JsonList(m.frames.size(), ",\n", [&](std::size_t f) {
-    const Frame& fr = m.frames[f];
-    return "{\"name\":" + JsonString(fr.name) + ",\"body\":" + std::to_string(fr.body) + "," +
-           PoseJson(fr.X_BF) + "}";
-  });
+         const Frame& fr = m.frames[f];
+         return "{\"name\":" + JsonString(fr.name) + ",\"body\":" + std::to_string(fr.body) + "," +
+                PoseJson(fr.X_BF) + "}";
+       });
   o += ",\n\"tcp_frame\":" + std::to_string(m.tcp_frame) + ",\n\"urdf\":" + JsonString(urdf) + "}";
   return o;
 }
 
 std::string SceneJson(const Scenario& sc, const Samples& s) {
   const Vector3 p0(s["p_x"][0], s["p_y"][0], s["p_z"][0]);
-  std::string o = "{\"contacts\":" + JsonList(sc.contacts.size(), ",", [&](std::size_t i) {
-    const ContactConfig& c = sc.contacts[i];
-    const Vector3 n = c.normal.norm() > 0 ? Vector3(c.normal.normalized()) : Vector3(-1, 0, 0);
-    return "{\"kind\":" + JsonString(EnumName(c.kind)) + ",\"point\":" + Vec(p0 + c.offset) +
-           ",\"normal\":" + Vec(n) + ",\"radius\":" + Num(c.target_radius) + "}";
-  });
+  std::string o =
+      "{\"contacts\":" + JsonList(sc.contacts.size(), ",", [&](std::size_t i) {
+        const ContactConfig& c = sc.contacts[i];
+        const Vector3 n = c.normal.norm() > 0 ? Vector3(c.normal.normalized()) : Vector3(-1, 0, 0);
+        return "{\"kind\":" + JsonString(EnumName(c.kind)) + ",\"point\":" + Vec(p0 + c.offset) +
+               ",\"normal\":" + Vec(n) + ",\"radius\":" + Num(c.target_radius) + "}";
+      });
   const bool tank = sc.controller.mode == ControlMode::kImpedance && sc.controller.tank.enabled;
   o += ",\n\"tank\":{\"enabled\":" + std::string(tank ? "true" : "false") +
        ",\"epsilon\":" + Num(sc.controller.tank.epsilon) +
@@ -207,23 +209,26 @@ std::string ReplayDataScript(const RunResult& run, const Robot& robot, const std
   const Samples s = ReadSamples(run.csv_path, ColumnNames(n));
   std::vector<std::string> q;
   for (int i = 1; i <= n; ++i) q.push_back("q_" + std::to_string(i));
-  auto xyz = [](const std::string& p) { return std::vector<std::string>{p + "_x", p + "_y", p + "_z"}; };
+  auto xyz = [](const std::string& p) {
+    return std::vector<std::string>{p + "_x", p + "_y", p + "_z"};
+  };
   const Scenario& sc = run.scenario;
   std::ostringstream o;
   o << "// orbitank replay data (docs/replay.md); generated, do not edit.\n"
     << "window.ORBITANK_REPLAY = {\"format\":1,\n\"run\":{\"name\":" << JsonString(sc.full_name())
     << ",\"description\":" << JsonString(sc.description) << ",\"status\":"
-    << JsonString(run.passed() ? "PASS" : (run.status == RunStatus::kCompleted ? "FAIL" : ToString(run.status)))
-    << ",\"duration\":" << Num(sc.duration) << ",\"max_rate_hz\":" << Num(kReplayMaxRateHz) << "},\n"
+    << JsonString(run.passed()
+                      ? "PASS"
+                      : (run.status == RunStatus::kCompleted ? "FAIL" : ToString(run.status)))
+    << ",\"duration\":" << Num(sc.duration) << ",\"max_rate_hz\":" << Num(kReplayMaxRateHz)
+    << "},\n"
     << "\"robot\":" << RobotJson(robot, urdf) << ",\n"
     << "\"scene\":" << SceneJson(sc, s) << ",\n"
     << "\"events\":" << EventsJson(run, s) << ",\n"
-    << "\"series\":{\n\"t\":" << SeriesJson(s, "t", 9)
-    << ",\n\"q\":" << GroupJson(s, q, 9)
-    << ",\n\"base_p\":" << GroupJson(s, xyz("base_p"), 9)
-    << ",\n\"base_quat\":" << GroupJson(s, {"base_quat_x", "base_quat_y", "base_quat_z", "base_quat_w"}, 9)
-    << ",\n\"p\":" << GroupJson(s, xyz("p"), 9)
-    << ",\n\"p_des\":" << GroupJson(s, xyz("p_des"), 9)
+    << "\"series\":{\n\"t\":" << SeriesJson(s, "t", 9) << ",\n\"q\":" << GroupJson(s, q, 9)
+    << ",\n\"base_p\":" << GroupJson(s, xyz("base_p"), 9) << ",\n\"base_quat\":"
+    << GroupJson(s, {"base_quat_x", "base_quat_y", "base_quat_z", "base_quat_w"}, 9)
+    << ",\n\"p\":" << GroupJson(s, xyz("p"), 9) << ",\n\"p_des\":" << GroupJson(s, xyz("p_des"), 9)
     << ",\n\"F_ext\":" << GroupJson(s, {"F_ext_fx", "F_ext_fy", "F_ext_fz"}, 6)
     << ",\n\"e_p_norm\":" << SeriesJson(s, "e_p_norm", 6)
     << ",\n\"tank_T\":" << SeriesJson(s, "tank_T", 6)

@@ -49,8 +49,8 @@ std::string PageHtml(const RunResult& r, const std::string& assets) {
     << "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
     << "<title>replay - " << HtmlEscape(r.scenario.full_name()) << "</title>\n"
     << "<link rel=\"stylesheet\" href=\"" << a << "/orbitank_replay.css\">\n</head><body>\n"
-    << "<div id=\"orbitank-replay\"><p class=\"orbitank-replay-missing\">The replay script "
-    << a << "/orbitank_replay.js did not load. Build it (node and npm needed, see "
+    << "<div id=\"orbitank-replay\"><p class=\"orbitank-replay-missing\">The replay script " << a
+    << "/orbitank_replay.js did not load. Build it (node and npm needed, see "
     << "docs/replay.md), then write the report again.</p></div>\n"
     << "<script src=\"replay_data.js\"></script>\n"
     << "<script src=\"" << a << "/orbitank_replay.js\"></script>\n</body></html>\n";
@@ -82,10 +82,12 @@ std::string ReplayPagePath(const RunResult& run) {
 
 std::string ReplayBundleDir() {
   const char* env = std::getenv("ORBITANK_REPLAY_ASSETS");
-  return (env != nullptr && *env != '\0') ? std::string(env) : std::string(ORBITANK_REPLAY_BUNDLE_DIR);
+  return (env != nullptr && *env != '\0') ? std::string(env)
+                                          : std::string(ORBITANK_REPLAY_BUNDLE_DIR);
 }
 
-std::vector<std::string> WriteReplayPages(const std::vector<RunResult>& runs, const std::string& root) {
+std::vector<std::string> WriteReplayPages(const std::vector<RunResult>& runs,
+                                          const std::string& root) {
   std::vector<std::string> warnings;
   const std::string w = CopyBundle(root);
   if (!w.empty()) warnings.push_back(w);

@@ -19,8 +19,9 @@ namespace {
 namespace fs = std::filesystem;
 
 RunResult ShortRun(const std::string& dir, const std::vector<std::string>& sets = {}) {
-  std::vector<std::string> all = {"duration=0.3", "trajectory.start=0.05", "trajectory.duration=0.2",
-                                  "trajectory.position=[0, 0.01, 0]", "output.plots=false"};
+  std::vector<std::string> all = {"duration=0.3", "trajectory.start=0.05",
+                                  "trajectory.duration=0.2", "trajectory.position=[0, 0.01, 0]",
+                                  "output.plots=false"};
   all.insert(all.end(), sets.begin(), sets.end());
   const Scenario s = LoadScenarioString("name: short\n", "short.yaml", "", all).front();
   fs::remove_all(dir);
@@ -75,7 +76,8 @@ TEST(ReplayData, KeepsEveryRowOfASlowLog) {
   const RunResult r = ShortRun((fs::temp_directory_path() / "orbitank_replay_test" / "b").string(),
                                {"output.log_rate_hz=100"});
   ASSERT_EQ(r.status, RunStatus::kCompleted) << r.message;
-  const std::vector<double> t = ArrayAfter(ReplayDataScript(r, BuildRobot(r.scenario), Urdf()), "t");
+  const std::vector<double> t =
+      ArrayAfter(ReplayDataScript(r, BuildRobot(r.scenario), Urdf()), "t");
   EXPECT_EQ(static_cast<long>(t.size()), r.csv_rows);
 }
 
@@ -111,7 +113,8 @@ TEST(ReplayPage, CopiesTheBundleIntoTheReportAssets) {
   fs::remove_all(root);
   const fs::path bundle = fs::temp_directory_path() / "orbitank_replay_test" / "bundle";
   fs::create_directories(bundle);
-  for (const char* f : {"orbitank_replay.js", "orbitank_replay.css"}) std::ofstream(bundle / f) << "x";
+  for (const char* f : {"orbitank_replay.js", "orbitank_replay.css"})
+    std::ofstream(bundle / f) << "x";
   std::vector<RunResult> runs = {ShortRun((root / "short" / "run").string())};
   ::setenv("ORBITANK_REPLAY_ASSETS", bundle.c_str(), 1);
   const std::vector<std::string> warnings = WriteReplayPages(runs, root.string());

@@ -16,6 +16,8 @@ const TCP_TOL = 1e-3; // [m], the issue's bound
 const ANGLE_TOL = 1e-8; // [rad] the page shows the logged value (9 significant digits)
 const POS_TOL = 1e-8; // [m]
 const BACKGROUND = [0x0b, 0x10, 0x20];
+// ORBITANK_EXPECT_FALLBACK=1: the report's robot has no visual geometry (capsules expected).
+const EXPECT_FALLBACK = process.env.ORBITANK_EXPECT_FALLBACK === '1';
 
 function findPages(dir) {
   const out = [];
@@ -98,7 +100,8 @@ function compareState(failures, csv, s, nq) {
   check(failures, dq <= POS_TOL, `t=${s.t}: base attitude shown ${s.base_quat}, logged ${lq}`);
   const p = ['x', 'y', 'z'].map((a) => row[csv.col(`p_${a}`)]);
   const err = Math.hypot(...p.map((v, k) => v - s.tcp[k]));
-  check(failures, err <= TCP_TOL, `t=${s.t}: TCP in the scene ${s.tcp} is ${err} m from the CSV ${p}`);
+  check(failures, err <= TCP_TOL,
+    `t=${s.t}: TCP in the scene ${s.tcp} is ${err} m from the CSV ${p}`);
   return err;
 }
 
@@ -128,8 +131,13 @@ async function testPage(browser, file, shoot) {
   let worst = 0;
   for (const t of [times[0], times[Math.floor(times.length / 2)], times[times.length - 1]]) {
     const s = await page.evaluate((tt) => window.orbitankReplay.state(tt), t);
-    // The built-in robot has visual geometry for every link: none may fall back to capsules.
-    check(failures, s.fallback_links.length === 0, `links shown as capsules: ${s.fallback_links}`);
+    if (EXPECT_FALLBACK) {
+      // A robot without visual geometry (and a mesh that cannot load): all links as capsules.
+      check(failures, s.fallback_links.length >= nq + 1, `links as capsules: ${s.fallback_links}`);
+    } else {
+      // The built-in robot has visual geometry for every link: none may fall back to capsules.
+      check(failures, s.fallback_links.length === 0, `links as capsules: ${s.fallback_links}`);
+    }
     worst = Math.max(worst, compareState(failures, csv, s, nq));
   }
   const view = await page.$('.orbitank-view canvas');
@@ -139,7 +147,9 @@ async function testPage(browser, file, shoot) {
   await page.evaluate(() => window.orbitankReplay.robotOnly(true));
   const robotShot = await view.screenshot();
   const robot = await coverage(browser, robotShot);
-  check(failures, robot.share > 0.03 && robot.share < 0.8,
+  // The framed arm with its bus covers about a quarter of the view; thin capsules much less.
+  const [lo, hi] = EXPECT_FALLBACK ? [0.01, 0.6] : [0.1, 0.6];
+  check(failures, robot.share > lo && robot.share < hi,
     `the robot covers ${(100 * robot.share).toFixed(1)} % of the view`);
   if (shoot) {
     await page.evaluate(() => window.orbitankReplay.robotOnly(false));

@@ -100,11 +100,16 @@ class Player {
     });
   }
 
-  seek(t) {
+  seek(t, playing = false) {
     this.time = Math.min(this.t1, Math.max(this.t0, t));
     const s = stateAt(this.data.series, this.time);
     this.view.show(s);
     this.view.render();
+    this.plots.setTime(this.time);
+    // While playing, the text and the slider follow at 10 Hz (each update repaints the page).
+    const now = performance.now();
+    if (playing && now - (this.uiAt ?? 0) < 100) return s;
+    this.uiAt = now;
     const ui = this.ui;
     ui.slider.value = String(this.time);
     ui.clock.textContent = `${this.time.toFixed(3)} / ${this.t1.toFixed(3)} s`;
@@ -114,7 +119,6 @@ class Player {
       ui.fill.classList.toggle('low', s.tank_T <= tank.epsilon + 1e-9);
       ui.gaugeText.textContent = `tank ${s.tank_T.toFixed(3)} J`;
     }
-    this.plots.setTime(this.time);
     return s;
   }
 
@@ -123,12 +127,16 @@ class Player {
     this.playing = true;
     this.ui.play.textContent = 'pause';
     this.last = performance.now();
+    let mean = 1000 / 60;
+    let count = 0;
     const step = (now) => {
       if (!this.playing) return;
       const dt = (now - this.last) / 1000;
       this.last = now;
-      this.seek(this.time + dt * this.speed);
+      this.seek(this.time + dt * this.speed, true);
       ++this.frames;
+      mean += (1000 * dt - mean) / 10;
+      if (++count % 30 === 0) this.view.adapt(mean);
       if (this.time >= this.t1) this.pause();
       else requestAnimationFrame(step);
     };
@@ -138,14 +146,23 @@ class Player {
   pause() {
     this.playing = false;
     this.ui.play.textContent = 'play';
+    this.view.sharpen();
+    this.seek(this.time);
   }
 
-  /** Mean time [ms] of one replay frame (seek + render) over n frames spread over the run. */
+  /**
+   * Mean time [ms] of one replay frame (seek + render, drawn to the end: a pixel is read back)
+   * over n frames spread over the run.
+   */
   timeRender(n) {
     this.pause();
+    const gl = this.view.renderer.getContext();
+    const px = new Uint8Array(4);
     const t0 = performance.now();
-    for (let k = 0; k < n; ++k) this.seek(this.t0 + ((this.t1 - this.t0) * k) / n);
-    this.view.renderer.getContext().finish();
+    for (let k = 0; k < n; ++k) {
+      this.seek(this.t0 + ((this.t1 - this.t0) * k) / n);
+      gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, px);
+    }
     return (performance.now() - t0) / n;
   }
 
@@ -191,6 +208,8 @@ function start() {
       player.seek(player.time);
     },
     frames: () => player.frames,
+    pixelRatio: () => player.view.pixelRatio,
+    softwareGl: player.view.software,
     playing: () => player.playing,
   };
 }

@@ -7,7 +7,10 @@ function definitions(data) {
   const s = data.series;
   const fNorm = s.t.map((_, i) => Math.hypot(s.F_ext[0][i], s.F_ext[1][i], s.F_ext[2][i]));
   const defs = [
-    { title: 'TCP position error |p - p_d| [mm]', series: [['|e_p|', s.e_p_norm.map((v) => v * 1e3)]] },
+    {
+      title: 'TCP position error |p - p_d| [mm]',
+      series: [['|e_p|', s.e_p_norm.map((v) => v * 1e3)]],
+    },
   ];
   if (data.scene.tank.enabled) defs.push({ title: 'tank energy T [J]', series: [['T', s.tank_T]] });
   defs.push({ title: 'passivity margin (39) [J]', series: [['margin', s.passivity_margin]] });
@@ -56,7 +59,10 @@ export class Plots {
         legend: { show: false },
         scales: { x: { time: false } },
         axes: [{ label: 't [s]', size: 36 }, { size: 56 }],
-        series: [{}, ...d.series.map(([label], i) => ({ label, stroke: COLORS[(k + i) % 4], width: 1.5 }))],
+        series: [
+          {},
+          ...d.series.map(([label], i) => ({ label, stroke: COLORS[(k + i) % 4], width: 1.5 })),
+        ],
         plugins: [eventsPlugin(data.events)],
       };
       const u = new uPlot(opts, [data.series.t, ...d.series.map(([, v]) => v)], cell);
@@ -74,7 +80,7 @@ export class Plots {
   /** Moves the time line of every plot to t. */
   setTime(t) {
     this.plots.forEach((u, k) => {
-      this.cursors[k].style.left = `${u.valToPos(t, 'x')}px`;
+      this.cursors[k].style.transform = `translateX(${u.valToPos(t, 'x')}px)`;
     });
   }
 }

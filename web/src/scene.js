@@ -61,11 +61,26 @@ function armBox(robot) {
   return box;
 }
 
+/** True where WebGL is rasterized on the CPU (SwiftShader, llvmpipe). */
+function softwareGl() {
+  const gl = document.createElement('canvas').getContext('webgl2');
+  const info = gl && gl.getExtension('WEBGL_debug_renderer_info');
+  const name = info ? String(gl.getParameter(info.UNMASKED_RENDERER_WEBGL)) : '';
+  gl?.getExtension('WEBGL_lose_context')?.loseContext();
+  return /swiftshader|llvmpipe|software/i.test(name);
+}
+
 export class ReplayScene {
   constructor(container, data) {
     this.data = data;
-    this.renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
-    this.renderer.setPixelRatio(window.devicePixelRatio || 1);
+    this.software = softwareGl();
+    // Multisampling costs a software rasterizer (headless Chromium: SwiftShader) most of its time.
+    this.renderer = new THREE.WebGLRenderer({
+      antialias: !this.software,
+      preserveDrawingBuffer: true,
+    });
+    this.pixelRatio = window.devicePixelRatio || 1;
+    this.renderer.setPixelRatio(this.pixelRatio);
     this.renderer.setClearColor(BACKGROUND);
     container.appendChild(this.renderer.domElement);
     this.container = container;
@@ -86,8 +101,13 @@ export class ReplayScene {
     this.trail = pathLine(columns(s.p, s.t), 0xffcc33, false);
     this.extras.add(this.trail);
     for (const c of data.scene.contacts) this.extras.add(contactObject(c));
-    this.arrow = new THREE.ArrowHelper(new THREE.Vector3(1, 0, 0), new THREE.Vector3(), 0.1, 0xff4444);
+    const x = new THREE.Vector3(1, 0, 0);
+    this.arrow = new THREE.ArrowHelper(x, new THREE.Vector3(), 0.1, 0xff4444);
     this.arrow.visible = false;
+    for (const part of [this.arrow.line, this.arrow.cone]) {
+      part.material.depthTest = false; // drawn over the arm that it often points into
+      part.renderOrder = 10;
+    }
     this.extras.add(this.arrow);
     this.extras.add(new THREE.AxesHelper(0.3));
 
@@ -106,6 +126,27 @@ export class ReplayScene {
     this.camera.position.copy(center).addScaledVector(dir, dist);
     this.controls.target.copy(center);
     this.controls.update();
+  }
+
+  /**
+   * Lowers the drawing resolution (down to half) while frames take longer than 1/50 s, so that a
+   * slow (software) renderer still plays smoothly; `frameMs` is the mean interval of recent frames.
+   */
+  adapt(frameMs) {
+    if (frameMs <= 20 || this.pixelRatio <= 0.5) return;
+    this.pixelRatio = Math.max(0.5, this.pixelRatio * 0.8);
+    this.renderer.setPixelRatio(this.pixelRatio);
+    this.resize();
+  }
+
+  /** Back to the full resolution (a paused frame is drawn sharp). */
+  sharpen() {
+    const full = window.devicePixelRatio || 1;
+    if (this.pixelRatio === full) return;
+    this.pixelRatio = full;
+    this.renderer.setPixelRatio(full);
+    this.resize();
+    this.render();
   }
 
   resize() {

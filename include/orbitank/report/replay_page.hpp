@@ -19,6 +19,7 @@ std::string ReplayBundleDir();
 
 /// Writes the replay page and data of every run that has a log, and copies the bundle into
 /// root/assets/. Returns warnings (bundle missing, a log that cannot be read).
-std::vector<std::string> WriteReplayPages(const std::vector<RunResult>& runs, const std::string& root);
+std::vector<std::string> WriteReplayPages(const std::vector<RunResult>& runs,
+                                          const std::string& root);
 
 }  // namespace orbitank
