@@ -140,6 +140,16 @@ async function testPage(browser, file, shoot) {
     }
     worst = Math.max(worst, compareState(failures, csv, s, nq));
   }
+  // Between two replay samples (a CSV row 2 ms after one): the interpolated TCP within 1 mm.
+  const between = times[Math.floor(times.length / 2)] + 0.002;
+  let betweenErr = NaN;
+  if (times.length > 2 && csv.rows.some((r) => Math.abs(r[csv.col('t')] - between) < 1e-9)) {
+    const s = await page.evaluate((tt) => window.orbitankReplay.state(tt), between);
+    const row = rowAt(csv, s.t);
+    const p = ['x', 'y', 'z'].map((a) => row[csv.col(`p_${a}`)]);
+    betweenErr = Math.hypot(...p.map((v, k) => v - s.tcp[k]));
+    check(failures, betweenErr <= TCP_TOL, `t=${s.t} (interpolated): TCP ${betweenErr} m off`);
+  }
   const view = await page.$('.orbitank-view canvas');
   const full = await coverage(browser, await view.screenshot());
   check(failures, full.share > 0.03 && full.colors > 40,
@@ -156,7 +166,7 @@ async function testPage(browser, file, shoot) {
     await page.screenshot({ path: shoot });
   }
   await page.close();
-  return { failures, loadMs, worst, robotShare: robot.share };
+  return { failures, loadMs, worst, betweenErr, robotShare: robot.share };
 }
 
 async function main() {
@@ -177,7 +187,8 @@ async function main() {
     const name = path.relative(reportDir, path.dirname(file));
     const shoot = shotDir ? path.join(shotDir, `${name.replaceAll('/', '_')}.png`) : null;
     const r = await testPage(browser, file, shoot);
-    const info = `load ${r.loadMs} ms, TCP error ${(r.worst ?? NaN).toExponential(2)} m, robot ` +
+    const info = `load ${r.loadMs} ms, TCP error ${(r.worst ?? NaN).toExponential(2)} m ` +
+      `(interpolated ${(r.betweenErr ?? NaN).toExponential(2)} m), robot ` +
       `${(100 * (r.robotShare ?? NaN)).toFixed(1)} % of the view`;
     if (r.failures.length === 0) {
       ++passed;
