@@ -12,6 +12,7 @@ const require = createRequire(path.resolve(process.env.ORBITANK_WEB_DIR || '.', 
 const puppeteer = require('puppeteer-core');
 
 const [reportDir, chromium, shotDir] = process.argv.slice(2);
+if (shotDir) fs.mkdirSync(shotDir, { recursive: true });
 const TCP_TOL = 1e-3; // [m], the bound
 const ANGLE_TOL = 1e-8; // [rad] the page shows the logged value (9 significant digits)
 const POS_TOL = 1e-8; // [m]
