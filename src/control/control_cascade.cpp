@@ -73,7 +73,8 @@ ControlCascade::ControlCascade(const Robot& robot, const CascadeParams& params)
       torque_(n_, params.torque),
       friction_(DriveVector(robot_, &JointDrive::motor_inertia), Stiction(robot_), params.friction),
       position_(n_, robot_.model.effort_limit.size() == n_ ? robot_.model.effort_limit : VectorX::Constant(n_, 100.0),
-                params.position) {
+                params.position),
+      gravity_(robot_.model) {
   ORBITANK_THROW_UNLESS(params.model_update_period >= 1 && params.model_update_period <= 100,
                         "control cascade: model_update_period = ", params.model_update_period,
                         " must be in [1, 100] (3 = 4/3 kHz at 4 kHz, D6)");
@@ -148,6 +149,7 @@ void ControlCascade::Activate(const Measurement& m) {
   }
   ComputeLinkEstimate(m);
   impedance_->UpdateKinematics(q_full_, v_full_);
+  gravity_.Update(q_full_);
   if (!impedance_->Activate()) {
     need_reactivate_ = true;
     return;
@@ -302,6 +304,7 @@ std::uint32_t ControlCascade::Update(const Measurement& m, double dt, Command* c
       SafeHold(m, dt, cmd);
       return diag_.status;
     }
+    gravity_.Update(q_full_);
     if (mode_ == ControlMode::kPosition && cartesian_target_) {
       ik_->Step(m.X_WB, cart_ref_.X_WD, cart_ref_.V_D, dt * params_.model_update_period);
       q_d_ = ik_->q_ref();
@@ -327,6 +330,8 @@ std::uint32_t ControlCascade::Update(const Measurement& m, double dt, Command* c
   }
   if (need_imp) {
     status |= impedance_->Compute(cart_ref_, q_hat_, dq_hat_, dt, tau_d_imp_);
+    // g(q_hat) outside N (gravity_compensation.hpp); the position loop's integrator holds it.
+    if (gravity_.active()) tau_d_imp_ += gravity_.torque();
   } else {
     tau_d_imp_.setZero();
   }

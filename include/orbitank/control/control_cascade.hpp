@@ -29,6 +29,7 @@
 #include "orbitank/control/cartesian_impedance_controller.hpp"
 #include "orbitank/interface/controller.hpp"
 #include "orbitank/control/friction_observer.hpp"
+#include "orbitank/control/gravity_compensation.hpp"
 #include "orbitank/control/inverse_kinematics.hpp"
 #include "orbitank/control/joint_position_controller.hpp"
 #include "orbitank/control/joint_torque_controller.hpp"
@@ -149,6 +150,7 @@ class ControlCascade : public Controller {
   JointPositionController position_;
   std::unique_ptr<InverseKinematics> ik_;
   std::unique_ptr<CartesianImpedanceController> impedance_;
+  GravityCompensation gravity_;  // g(q_hat) of the model (zero in orbit)
   CascadeDiagnostics diag_;
 
   ControlMode mode_ = ControlMode::kImpedance, prev_mode_ = ControlMode::kImpedance;
