@@ -30,6 +30,12 @@ target_link_libraries(orbitank_report_tests PRIVATE orbitank_report)
 
 add_subdirectory(replay)
 
+# The worked example of docs/adding_a_controller.md: compiled into the scenario tests, which
+# register it (its one registration line) and run it from a scenario.
+target_sources(orbitank_scenario_tests PRIVATE
+  "${PROJECT_SOURCE_DIR}/examples/joint_pd/joint_pd_controller.cpp")
+target_include_directories(orbitank_scenario_tests PRIVATE "${PROJECT_SOURCE_DIR}/examples/joint_pd")
+
 # The install tree is usable from another CMake project: install into a scratch prefix,
 # then configure and build examples/consumer against it.
 add_test(NAME install_and_consume

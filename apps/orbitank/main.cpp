@@ -95,7 +95,7 @@ int CmdCheck(const std::vector<std::string>& files, const std::vector<std::strin
     try {
       const auto runs = LoadScenario(f, sets);
       for (const auto& s : runs) {
-        BuildRobot(s);  // sizes against the robot (q_init, ...)
+        CheckScenario(s);  // against the robot, as run does before its loop
         if (print) std::cout << ScenarioToYaml(s) << "---\n";
       }
       std::cout << f << ": ok (" << runs.size() << (runs.size() == 1 ? " run" : " runs") << ")\n";

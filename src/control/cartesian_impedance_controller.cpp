@@ -29,12 +29,7 @@ CartesianImpedanceController::CartesianImpedanceController(const Model& model, i
   ORBITANK_THROW_UNLESS(shaped_motor_inertia.size() == n_,
                         "Cartesian impedance: shaped motor inertia has size ",
                         shaped_motor_inertia.size(), ", expected ", n_);
-  ORBITANK_THROW_UNLESS(std::isfinite(params.lambda_inv_floor) && params.lambda_inv_floor > 0.0,
-                        "Cartesian impedance: lambda_inv_floor must be > 0");
-  ORBITANK_THROW_UNLESS(std::isfinite(params.max_force) && params.max_force > 0.0,
-                        "Cartesian impedance: max_force must be > 0");
-  ORBITANK_THROW_UNLESS(std::isfinite(params.max_moment) && params.max_moment > 0.0,
-                        "Cartesian impedance: max_moment must be > 0");
+  params.Validate(ParamPath("Cartesian impedance"), {n_});
   J_full_.setZero(6, model.nv);
   J_.setZero(6, n_);
   JMinv_.setZero(6, n_);

@@ -75,13 +75,7 @@ ControlCascade::ControlCascade(const Robot& robot, const CascadeParams& params)
       position_(n_, robot_.model.effort_limit.size() == n_ ? robot_.model.effort_limit : VectorX::Constant(n_, 100.0),
                 params.position),
       gravity_(robot_.model) {
-  ORBITANK_THROW_UNLESS(params.model_update_period >= 1 && params.model_update_period <= 100,
-                        "control cascade: model_update_period = ", params.model_update_period,
-                        " must be in [1, 100] (3 = 4/3 kHz at 4 kHz, D6)");
-  ORBITANK_THROW_UNLESS(std::isfinite(params.mode_blend_time) && params.mode_blend_time >= 0.0,
-                        "control cascade: mode_blend_time must be >= 0");
-  ORBITANK_THROW_UNLESS(std::isfinite(params.hold_damping) && params.hold_damping >= 0.0,
-                        "control cascade: hold_damping must be >= 0");
+  params.Validate(ParamPath("control cascade"), {n_});
   const int frame = ResolveFrame(robot_, params.tcp_frame);
   K_inv_ = DriveVector(robot_, &JointDrive::stiffness).cwiseInverse();
   b_theta_ = DriveVector(robot_, &JointDrive::motor_inertia).cwiseQuotient(

@@ -12,20 +12,7 @@ constexpr double kPi = 3.14159265358979323846;
 }
 
 EnergyTank::EnergyTank(const EnergyTankParams& p) : params_(p) {
-  const bool finite = std::isfinite(p.initial_energy) && std::isfinite(p.max_energy) &&
-                      std::isfinite(p.epsilon) && std::isfinite(p.band) && std::isfinite(p.delta);
-  ORBITANK_THROW_UNLESS(finite, "energy tank: parameters must be finite");
-  ORBITANK_THROW_UNLESS(p.epsilon > 0.0, "energy tank: epsilon = ", p.epsilon,
-                        " must be > 0");
-  ORBITANK_THROW_UNLESS(p.band > 0.0, "energy tank: band = ", p.band, " must be > 0");
-  ORBITANK_THROW_UNLESS(p.initial_energy > p.epsilon, "energy tank: T(0) = ", p.initial_energy,
-                        " must exceed epsilon = ", p.epsilon);
-  ORBITANK_THROW_UNLESS(p.max_energy >= p.initial_energy, "energy tank: T_max = ", p.max_energy,
-                        " must be >= T(0) = ", p.initial_energy);
-  ORBITANK_THROW_UNLESS(p.max_energy - p.band > p.epsilon + p.band,
-                        "energy tank: T_max - band must exceed epsilon + band");
-  ORBITANK_THROW_UNLESS(p.delta > 0.0 && p.delta <= 1.0, "energy tank: delta = ", p.delta,
-                        " must be in (0, 1]");
+  p.Validate(ParamPath("energy tank"));
   Reset();
 }
 

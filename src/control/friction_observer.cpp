@@ -12,25 +12,21 @@ FrictionObserver::FrictionObserver(ConstRefVectorX B, ConstRefVectorX max_defaul
   const int n = static_cast<int>(B.size());
   B_ = params.motor_inertia.size() ? VectorX(params.motor_inertia) : VectorX(B);
   max_ = params.max_estimate.size() ? VectorX(params.max_estimate) : VectorX(max_default);
-  ORBITANK_THROW_UNLESS(B_.size() == n, "friction observer: motor_inertia has size ", B_.size(),
-                        ", expected ", n);
-  ORBITANK_THROW_UNLESS(max_.size() == n, "friction observer: max_estimate has size ", max_.size(),
-                        ", expected ", n);
+  params.Validate(ParamPath("friction observer"), {n});
+  ORBITANK_THROW_UNLESS(B_.size() == n && max_.size() == n, "friction observer: B and max_estimate ",
+                        "need one value per joint");
   for (int j = 0; j < n; ++j) {
     ORBITANK_THROW_UNLESS(std::isfinite(B_[j]) && B_[j] > 0.0, "friction observer: motor inertia[", j,
                           "] = ", B_[j], " must be > 0");
     ORBITANK_THROW_UNLESS(std::isfinite(max_[j]) && max_[j] >= 0.0, "friction observer: max_estimate[",
                           j, "] = ", max_[j], " must be >= 0");
   }
-  ORBITANK_THROW_UNLESS(std::isfinite(params.omega_o) && params.omega_o > 0.0,
-                        "friction observer: omega_o = ", params.omega_o, " must be > 0");
-  ORBITANK_THROW_UNLESS(std::isfinite(params.zeta_o) && params.zeta_o > 0.0,
-                        "friction observer: zeta_o = ", params.zeta_o, " must be > 0");
+  const double omega_o = params.omega_o();
   if (params.kind == FrictionObserverParams::Kind::kPIType) {
-    L_v_ = 2.0 * params.zeta_o * params.omega_o;
-    L_p_ = params.omega_o * params.omega_o;
+    L_v_ = 2.0 * params.zeta_o * omega_o;
+    L_p_ = omega_o * omega_o;
   } else {
-    L_v_ = params.omega_o;
+    L_v_ = omega_o;
     L_p_ = 0.0;
   }
   theta_n_.setZero(n);

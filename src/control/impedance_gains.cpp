@@ -9,14 +9,12 @@
 
 namespace orbitank {
 
-namespace {
 bool IsSpd(const Matrix6& A) {
   if (!A.allFinite()) return false;
   if (!A.isApprox(A.transpose(), 1e-9)) return false;
   Eigen::LLT<Matrix6> llt(A);
   return llt.info() == Eigen::Success;
 }
-}  // namespace
 
 bool DoubleDiagonalize(const Matrix6& Lambda, const Matrix6& K, Matrix6* Q, Vector6* k_w) {
   // L = chol(Lambda); A = L^-1 K L^-T = U diag(k_w^2) U^T; Q = U^T L^T.
@@ -47,18 +45,7 @@ bool SymmetricSqrtAndInverse(const Matrix6& A, double floor, Matrix6* sqrt_A, Ma
 }
 
 ImpedanceGainScheduler::ImpedanceGainScheduler(const ImpedanceGainParams& p) : params_(p) {
-  for (int i = 0; i < 6; ++i) {
-    ORBITANK_THROW_UNLESS(std::isfinite(p.stiffness[i]) && p.stiffness[i] > 0.0,
-                          "impedance gains: stiffness[", i, "] = ", p.stiffness[i], " must be > 0");
-    ORBITANK_THROW_UNLESS(std::isfinite(p.damping_ratio[i]) && p.damping_ratio[i] > 0.0,
-                          "impedance gains: damping_ratio[", i, "] = ", p.damping_ratio[i],
-                          " must be > 0");
-  }
-  ORBITANK_THROW_UNLESS(std::isfinite(p.k_const_scale) && p.k_const_scale > 0.0,
-                        "impedance gains: k_const_scale = ", p.k_const_scale, " must be > 0");
-  if (p.use_explicit_K_const) {
-    ORBITANK_THROW_UNLESS(IsSpd(p.K_const), "impedance gains: K_const must be symmetric positive definite");
-  }
+  p.Validate(ParamPath("impedance gains"));
   gains_.K_c = p.stiffness.asDiagonal();
   K_c_const_ = p.k_const_scale * gains_.K_c;
 }

@@ -17,14 +17,7 @@ InverseKinematics::InverseKinematics(const Model& model, ConstRefVectorX default
   const int n = model.njoints;
   ORBITANK_THROW_UNLESS(model.tcp_frame >= 0, "inverse kinematics: model '", model.name,
                         "' has no TCP frame");
-  ORBITANK_THROW_UNLESS(std::isfinite(params.damping) && params.damping > 0.0,
-                        "inverse kinematics: damping must be > 0");
-  ORBITANK_THROW_UNLESS(std::isfinite(params.task_gain) && params.task_gain > 0.0,
-                        "inverse kinematics: task_gain must be > 0");
-  ORBITANK_THROW_UNLESS(std::isfinite(params.posture_gain) && params.posture_gain >= 0.0,
-                        "inverse kinematics: posture_gain must be >= 0");
-  ORBITANK_THROW_UNLESS(params.q_posture.size() == 0 || params.q_posture.size() == n,
-                        "inverse kinematics: q_posture has size ", params.q_posture.size(), ", expected ", n);
+  params.Validate(ParamPath("inverse kinematics"), {n});
   max_rate_ = params.max_joint_rate.size() ? VectorX(params.max_joint_rate) : VectorX(default_max_rate);
   ORBITANK_THROW_UNLESS(max_rate_.size() == n, "inverse kinematics: max_joint_rate has size ",
                         max_rate_.size(), ", expected ", n);

@@ -6,36 +6,10 @@
 
 namespace orbitank {
 
-namespace {
-void CheckVector(const VectorX& v, int n, const char* what, bool allow_empty, bool nonnegative) {
-  if (allow_empty && v.size() == 0) return;
-  ORBITANK_THROW_UNLESS(v.size() == n, "joint position controller: ", what, " has size ", v.size(),
-                        ", expected ", n);
-  for (int j = 0; j < n; ++j) {
-    ORBITANK_THROW_UNLESS(std::isfinite(v[j]), "joint position controller: ", what, "[", j,
-                          "] is not finite");
-    if (nonnegative) {
-      ORBITANK_THROW_UNLESS(v[j] >= 0.0, "joint position controller: ", what, "[", j, "] = ", v[j],
-                            " must be >= 0");
-    }
-  }
-}
-}  // namespace
-
 JointPositionController::JointPositionController(int n, ConstRefVectorX effort_limit,
                                                  const JointPositionControllerParams& params)
     : params_(params) {
-  CheckVector(params.k_D, n, "k_D", false, false);
-  CheckVector(params.integral_limit, n, "integral_limit", true, true);
-  CheckVector(params.K_P, n, "K_P", true, true);
-  CheckVector(params.K_I, n, "K_I", true, true);
-  CheckVector(params.D_P, n, "D_P", true, true);
-  ORBITANK_THROW_UNLESS(std::isfinite(params.omega_p) && params.omega_p > 0.0,
-                        "joint position controller: omega_p must be > 0");
-  ORBITANK_THROW_UNLESS(std::isfinite(params.zeta_p) && params.zeta_p > 0.0,
-                        "joint position controller: zeta_p must be > 0");
-  ORBITANK_THROW_UNLESS(std::isfinite(params.omega_i) && params.omega_i >= 0.0,
-                        "joint position controller: omega_i must be >= 0");
+  params.Validate(ParamPath("joint position controller"), {n});
   ORBITANK_THROW_UNLESS(effort_limit.size() == n, "joint position controller: effort limits size");
   limit_ = params.integral_limit.size() ? VectorX(params.integral_limit) : VectorX(0.2 * effort_limit);
   K_P_.setZero(n);
@@ -46,7 +20,7 @@ JointPositionController::JointPositionController(int n, ConstRefVectorX effort_l
 }
 
 void JointPositionController::Design(ConstRefVectorX m) {
-  const double w = params_.omega_p;
+  const double w = params_.omega_p();
   for (int j = 0; j < K_P_.size(); ++j) {
     const double mj = (std::isfinite(m[j]) && m[j] > 0.0) ? m[j] : 1.0;
     K_P_[j] = params_.K_P.size() ? params_.K_P[j] : mj * w * w;

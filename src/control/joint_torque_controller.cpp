@@ -8,19 +8,7 @@ namespace orbitank {
 
 JointTorqueController::JointTorqueController(int n, const JointTorqueControllerParams& params)
     : params_(params) {
-  ORBITANK_THROW_UNLESS(params.k_T.size() == n, "torque controller: k_T has size ", params.k_T.size(),
-                        ", expected ", n, " (one per joint)");
-  ORBITANK_THROW_UNLESS(params.k_S.size() == n, "torque controller: k_S has size ", params.k_S.size(),
-                        ", expected ", n);
-  for (int j = 0; j < n; ++j) {
-    ORBITANK_THROW_UNLESS(std::isfinite(params.k_T[j]) && params.k_T[j] > -1.0,
-                          "torque controller: k_T[", j, "] = ", params.k_T[j],
-                          " must be finite and > -1 (B_theta = B/(1+k_T) > 0)");
-    ORBITANK_THROW_UNLESS(std::isfinite(params.k_S[j]) && params.k_S[j] >= 0.0,
-                          "torque controller: k_S[", j, "] = ", params.k_S[j], " must be >= 0");
-  }
-  ORBITANK_THROW_UNLESS(std::isfinite(params.dtau_filter_cutoff_hz) && params.dtau_filter_cutoff_hz >= 0.0,
-                        "torque controller: dtau_filter_cutoff_hz must be >= 0");
+  params.Validate(ParamPath("torque controller"), {n});
   dtau_.setZero(n);
   tau_prev_.setZero(n);
 }

@@ -16,12 +16,7 @@ void ComputeNullspaceProjector(const Eigen::Ref<const Matrix6X>& J, const Eigen:
 }
 
 NullspaceTask::NullspaceTask(int n, const NullspaceParams& params) : params_(params) {
-  ORBITANK_THROW_UNLESS(std::isfinite(params.stiffness) && params.stiffness >= 0.0,
-                        "null space: stiffness K_n = ", params.stiffness, " must be >= 0");
-  ORBITANK_THROW_UNLESS(std::isfinite(params.damping) && params.damping >= 0.0,
-                        "null space: damping D_n = ", params.damping, " must be >= 0");
-  ORBITANK_THROW_UNLESS(params.q_n.size() == 0 || params.q_n.size() == n, "null space: q_n has size ",
-                        params.q_n.size(), ", expected ", n);
+  params.Validate(ParamPath("null space"), {n});
   fixed_posture_ = params.q_n.size() == n;
   q_n_ = fixed_posture_ ? params.q_n : VectorX::Zero(n);
 }

@@ -11,6 +11,7 @@
 
 #include "orbitank/common/error.hpp"
 #include "orbitank/common/json_text.hpp"
+#include "orbitank/scenario/cascade_scenario.hpp"
 
 namespace orbitank {
 namespace {
@@ -150,10 +151,12 @@ std::string SceneJson(const Scenario& sc, const Samples& s) {
         return "{\"kind\":" + JsonString(EnumName(c.kind)) + ",\"point\":" + Vec(p0 + c.offset) +
                ",\"normal\":" + Vec(n) + ",\"radius\":" + Num(c.target_radius) + "}";
       });
-  const bool tank = sc.controller.mode == ControlMode::kImpedance && sc.controller.tank.enabled;
+  const EnergyTankParams* tank = ActiveTank(sc);
+  const EnergyTankParams shown = tank != nullptr             ? *tank
+                                 : CascadeOf(sc) != nullptr ? CascadeOf(sc)->impedance.tank
+                                                            : EnergyTankParams();
   o += ",\n\"tank\":{\"enabled\":" + std::string(tank ? "true" : "false") +
-       ",\"epsilon\":" + Num(sc.controller.tank.epsilon) +
-       ",\"max\":" + Num(sc.controller.tank.max_energy) + "}}";
+       ",\"epsilon\":" + Num(shown.epsilon) + ",\"max\":" + Num(shown.max_energy) + "}}";
   return o;
 }
 
@@ -188,9 +191,9 @@ std::string EventsJson(const RunResult& r, const Samples& s) {
     if (w.profile == WrenchProfile::kPulse) ev.push_back({w.start + w.duration, "wrench off"});
   }
   ContactEvents(s, &ev);
-  if (sc.controller.mode == ControlMode::kImpedance && sc.controller.tank.enabled) {
+  if (const EnergyTankParams* tank = ActiveTank(sc)) {
     for (std::size_t i = 0; i < s.size(); ++i) {
-      if (s["tank_T"][i] <= sc.controller.tank.epsilon) {
+      if (s["tank_T"][i] <= tank->epsilon) {
         ev.push_back({s["t"][i], "tank at epsilon"});
         break;
       }

@@ -6,6 +6,7 @@
 
 #include "gnuplot.hpp"
 #include "orbitank/report/plots.hpp"
+#include "orbitank/scenario/cascade_scenario.hpp"
 
 namespace orbitank {
 
@@ -21,7 +22,7 @@ constexpr double kMm = 1000.0, kDeg = 180.0 / M_PI;
 
 bool HasEnvironment(const Scenario& s) { return !s.contacts.empty() || !s.wrenches.empty(); }
 
-bool Impedance(const Scenario& s) { return s.controller.mode == ControlMode::kImpedance; }
+bool Impedance(const Scenario& s) { return ImpedanceMode(s); }
 
 PlotSpec Plot(const std::string& png, const std::string& title, const std::string& ylabel) {
   PlotSpec p;
@@ -71,8 +72,9 @@ void AddEnergyPlots(const Scenario& s, const std::string& csv, std::vector<PlotS
   const std::string tag = " - " + s.full_name();
   PlotSpec tank = Plot("tank_energy.png", "Energy tank (32)-(35)" + tag, "tank energy T [J]");
   std::ostringstream line;
-  line << "set arrow from graph 0, first " << s.controller.tank.epsilon << " to graph 1, first "
-       << s.controller.tank.epsilon << " nohead dt 2 lc rgb 'red'\n";
+  const double epsilon = CascadeOf(s)->impedance.tank.epsilon;
+  line << "set arrow from graph 0, first " << epsilon << " to graph 1, first " << epsilon
+       << " nohead dt 2 lc rgb 'red'\n";
   tank.extra = line.str();
   tank.series.push_back({csv, TimeSeries("tank_T"), "T (dashed red: epsilon)"});
   plots->push_back(tank);
@@ -136,7 +138,7 @@ std::vector<std::string> WriteComparisonPlots(const std::vector<const RunResult*
   bool any_tank = false, any_env = false;
   for (const auto* r : variants) {
     if (r->csv_rows < 2) return out;
-    any_tank |= Impedance(r->scenario) && r->scenario.controller.tank.enabled;
+    any_tank |= ActiveTank(r->scenario) != nullptr;
     any_env |= HasEnvironment(r->scenario);
   }
   const std::string name = variants.front()->scenario.name;

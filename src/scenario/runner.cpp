@@ -12,11 +12,11 @@
 #include <sstream>
 
 #include "orbitank/common/error.hpp"
-#include "orbitank/control/control_cascade.hpp"
 #include "orbitank/dynamics/algorithms.hpp"
 #include "orbitank/log/csv_recorder.hpp"
 #include "orbitank/plant/plant.hpp"
 #include "orbitank/robot/robot_loader.hpp"
+#include "orbitank/scenario/cascade_scenario.hpp"
 #include "orbitank/scenario/run_summary.hpp"
 #include "orbitank/scenario/scenario_yaml.hpp"
 #include "orbitank/scenario/trajectory.hpp"
@@ -129,7 +129,11 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
   Plant plant(plant_robot, MakePlantOptions(s, robot, X_tcp0));
   plant.Reset(plant.RestState(robot.q_home));
 
-  ControlCascade cascade(robot, MakeCascadeParams(s, n));
+  // The controller by name (controller.type); the cascade's reference and diagnostics feed the
+  // log, another controller logs empty diagnostics.
+  const std::unique_ptr<Controller> controller = MakeController(s, robot);
+  auto* cascade = dynamic_cast<ControlCascade*>(controller.get());
+  const CascadeDiagnostics no_diagnostics;
 
   const VectorX limit = robot.SoftVelocityLimit() * s.trajectory.joint_velocity_scale;
   const Trajectory traj = Trajectory::Build(
@@ -204,15 +208,15 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
   const long ticks = std::lround(s.duration / dt);
   const long log_every = std::max(1L, std::lround(s.controller.rate_hz / s.output.log_rate_hz));
   const long progress_every = std::max(1L, std::lround(0.25 / dt));
-  const bool impedance = s.controller.mode == ControlMode::kImpedance;
-  const bool tank = s.controller.tank.enabled;
+  const bool impedance = ImpedanceMode(s);
+  const bool tank = ActiveTank(s) != nullptr;
 
   Measurement meas;
   meas.Resize(n);
   Command cmd;
   cmd.Resize(n);
   plant.Sense(&meas);
-  cascade.Activate(meas);
+  controller->Activate(meas);
   PoseReference ref;
   CartesianReference cref;
   MetricSample sample;
@@ -227,13 +231,13 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
     cref.X_WD.translation() = ref.p;
     cref.V_D = ref.v;
     cref.A_D = ref.a;
-    cascade.SetCartesianReference(cref);
+    if (cascade != nullptr) cascade->SetCartesianReference(cref);
 
     plant.Sense(&meas);
     const auto c0 = Clock::now();
-    const std::uint32_t cstat = cascade.Update(meas, dt, &cmd);
+    const std::uint32_t cstat = controller->Update(meas, dt, &cmd);
     const double compute = std::chrono::duration<double>(Clock::now() - c0).count();
-    const CascadeDiagnostics& d = cascade.diagnostics();
+    const CascadeDiagnostics& d = cascade != nullptr ? cascade->diagnostics() : no_diagnostics;
 
     // Ground truth at time t.
     const Data& pd = plant.data();

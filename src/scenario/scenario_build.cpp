@@ -7,6 +7,7 @@
 #include "orbitank/common/error.hpp"
 #include "orbitank/robot/robot_loader.hpp"
 #include "orbitank/scenario/runner.hpp"
+#include "orbitank/scenario/scenario_yaml.hpp"
 
 namespace orbitank {
 
@@ -18,18 +19,6 @@ std::string ResolvePath(const Scenario& s, const std::string& file) {
   fs::path p(file);
   if (p.is_relative() && !s.base_dir.empty()) p = fs::path(s.base_dir) / p;
   return p.string();
-}
-
-VectorX PerJoint(const Scenario& s, const std::string& key, const std::vector<double>& v, int n) {
-  ORBITANK_THROW_UNLESS(static_cast<int>(v.size()) == n, Key(s, key), ": ", v.size(),
-                        " values given, the robot has ", n, " joints");
-  return Eigen::Map<const VectorX>(v.data(), n);
-}
-
-VectorX PerJointOptional(const Scenario& s, const std::string& key, const std::vector<double>& v,
-                         int n) {
-  if (v.empty()) return VectorX();
-  return PerJoint(s, key, v, n);
 }
 
 void ApplyRandomPerturbation(const Scenario& s, Robot* robot) {
@@ -123,51 +112,8 @@ PlantOptions MakePlantOptions(const Scenario& s, const Robot& robot, const Isome
   return o;
 }
 
-CascadeParams MakeCascadeParams(const Scenario& s, int n) {
-  const auto& c = s.controller;
-  CascadeParams p;
-  p.torque.k_T = PerJoint(s, "controller.k_t", c.k_t, n);
-  p.torque.k_S = PerJoint(s, "controller.k_s", c.k_s, n);
-  p.torque.dtau_filter_cutoff_hz = c.dtau_filter_hz;
-  p.friction.enabled = c.friction_observer;
-  p.friction.kind = c.observer_kind;
-  p.friction.omega_o = 2.0 * M_PI * c.observer_frequency_hz;
-  p.friction.zeta_o = c.observer_damping_ratio;
-  p.position.k_D = PerJoint(s, "controller.k_d", c.k_d, n);
-  p.position.omega_p = 2.0 * M_PI * c.position_bandwidth_hz;
-  p.position.zeta_p = c.position_damping_ratio;
-  p.position.omega_i = c.integrator_corner;
-  p.position.K_P = PerJointOptional(s, "controller.k_p", c.k_p, n);
-  p.position.K_I = PerJointOptional(s, "controller.k_i", c.k_i, n);
-  p.position.D_P = PerJointOptional(s, "controller.d_p", c.d_p, n);
-  p.ik.damping = c.ik_damping;
-  p.ik.task_gain = c.ik_gain;
-  p.ik.posture_gain = c.ik_posture_gain;
-  auto& imp = p.impedance;
-  imp.law = c.law;
-  imp.gains.mode = c.stiffness_mode;
-  imp.gains.stiffness = c.stiffness;
-  imp.gains.damping_ratio = c.damping_ratio;
-  imp.gains.k_const_scale = c.k_const_scale;
-  imp.nullspace.stiffness = c.nullspace_stiffness;
-  imp.nullspace.damping = c.nullspace_damping;
-  imp.tank.enabled = c.tank.enabled;
-  imp.tank.initial_energy = c.tank.initial_energy;
-  imp.tank.max_energy = c.tank.max_energy;
-  imp.tank.epsilon = c.tank.epsilon;
-  imp.tank.band = c.tank.band;
-  imp.tank.delta = c.tank.delta;
-  imp.lambda_inv_floor = c.lambda_inv_floor;
-  imp.max_force = c.max_force;
-  imp.max_moment = c.max_moment;
-  imp.acceleration_feedforward = c.acceleration_feedforward;
-  imp.coriolis_feedforward = c.coriolis_feedforward;
-  p.model_update_period = c.model_divider;
-  p.initial_mode = c.mode;
-  p.link_estimate = c.link_estimate;
-  p.mode_blend_time = c.mode_blend_time;
-  p.hold_damping = c.hold_damping;
-  return p;
+std::unique_ptr<Controller> MakeController(const Scenario& s, const Robot& robot) {
+  return ControllerRegistry::Global().Get(s.controller.type).create(robot, s.controller.params());
 }
 
 Robot BuildRobot(const Scenario& s) {
@@ -182,10 +128,8 @@ Robot BuildRobot(const Scenario& s) {
     robot = LoadBuiltinRobot(m.base);
   }
   ORBITANK_THROW_UNLESS(robot.model.tcp_frame >= 0, Key(s, "model"), ": the robot has no TCP frame");
+  ValidateScenario(s, {robot.model.njoints});  // sizes against the robot, as `orbitank check`
   if (!m.q_init.empty()) {
-    ORBITANK_THROW_UNLESS(static_cast<int>(m.q_init.size()) == robot.model.njoints,
-                          Key(s, "model.q_init"), ": ", m.q_init.size(), " values given, the robot has ",
-                          robot.model.njoints, " joints");
     for (int i = 0; i < robot.model.njoints; ++i) {
       const double qi = m.q_init[static_cast<std::size_t>(i)];
       ORBITANK_THROW_UNLESS(qi >= robot.model.q_lower[i] && qi <= robot.model.q_upper[i],
@@ -196,6 +140,11 @@ Robot BuildRobot(const Scenario& s) {
     robot.q_home = Eigen::Map<const VectorX>(m.q_init.data(), robot.model.njoints);
   }
   return robot;
+}
+
+void CheckScenario(const Scenario& s) {
+  const Robot robot = BuildRobot(s);
+  MakeController(s, robot);
 }
 
 }  // namespace orbitank

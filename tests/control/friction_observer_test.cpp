@@ -25,7 +25,7 @@ double MaxDeviationFromFilter(FrictionObserverParams::Kind kind, double* final_v
   th.setZero();
   dth.setZero();
   obs.Reset(th, dth);
-  const double w = p.omega_o;
+  const double w = p.omega_o();
   double max_dev = 0.0;
   for (int k = 0; k < 800; ++k) {
     const double t = k * T;
@@ -81,8 +81,8 @@ TEST(FrictionObserver, PiGainsFromBandwidth) {
   VectorX B = VectorX::Ones(2), m = VectorX::Ones(2);
   FrictionObserverParams p;
   FrictionObserver obs(B, m, p);
-  EXPECT_NEAR(obs.L_v(), 2.0 * p.omega_o, 1e-12);
-  EXPECT_NEAR(obs.L_p(), p.omega_o * p.omega_o, 1e-9);
+  EXPECT_NEAR(obs.L_v(), 2.0 * p.omega_o(), 1e-12);
+  EXPECT_NEAR(obs.L_p(), p.omega_o() * p.omega_o(), 1e-9);
 }
 
 TEST(FrictionObserver, EstimateIsSaturatedAndZeroWhenDisabled) {
@@ -102,7 +102,7 @@ TEST(FrictionObserver, EstimateIsSaturatedAndZeroWhenDisabled) {
 TEST(FrictionObserver, RejectsBadParameters) {
   VectorX B = VectorX::Ones(2), m = VectorX::Ones(2);
   FrictionObserverParams p;
-  p.omega_o = 0.0;
+  p.frequency_hz = 0.0;
   EXPECT_THROW(FrictionObserver(B, m, p), ConfigError);
   p = FrictionObserverParams();
   p.motor_inertia = VectorX::Constant(2, -1.0);

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "orbitank/common/error.hpp"
+#include "orbitank/control/control_cascade.hpp"
 #include "orbitank/scenario/scenario_yaml.hpp"
 
 namespace orbitank {
@@ -24,6 +25,14 @@ std::string ErrorOf(const std::string& yaml, const std::vector<std::string>& set
   }
   ADD_FAILURE() << "expected a ConfigError for:\n" << yaml;
   return "";
+}
+
+/// The cascade parameters of a scenario (fails the test for another controller type).
+const CascadeParams& Cascade(const Scenario& s) {
+  const CascadeParams* p = s.controller.As<CascadeParams>();
+  EXPECT_NE(p, nullptr) << s.controller.type;
+  static const CascadeParams kNone;
+  return p != nullptr ? *p : kNone;
 }
 
 void ExpectContains(const std::string& text, const std::string& part) {
@@ -58,7 +67,7 @@ TEST(ScenarioYaml, ResolvedYamlRoundTrips) {
       EXPECT_EQ(ScenarioToYaml(s2), y1) << n << "/" << s.variant;
       // Spot checks of values that must survive exactly.
       EXPECT_EQ(s2.duration, s.duration);
-      EXPECT_EQ(s2.controller.k_s, s.controller.k_s);
+      EXPECT_EQ(Cascade(s2).torque.k_S, Cascade(s).torque.k_S);
       EXPECT_EQ(s2.trajectory.position, s.trajectory.position);
       EXPECT_EQ(s2.thresholds.max_position_error.has_value(), s.thresholds.max_position_error.has_value());
     }
@@ -70,19 +79,19 @@ TEST(ScenarioYaml, DefaultsAndOverrides) {
   ASSERT_EQ(runs.size(), 1u);
   const Scenario& s = runs[0];
   EXPECT_EQ(s.duration, 2.5);
-  EXPECT_EQ(s.controller.tank.epsilon, 0.2);
-  EXPECT_EQ(s.controller.tank.initial_energy, 2.0);  // D4 default
-  EXPECT_EQ(s.controller.stiffness[0], 800.0);       // Table 2
+  EXPECT_EQ(Cascade(s).impedance.tank.epsilon, 0.2);
+  EXPECT_EQ(Cascade(s).impedance.tank.initial_energy, 2.0);  // D4 default
+  EXPECT_EQ(Cascade(s).impedance.gains.stiffness[0], 800.0);      // Table 2
   EXPECT_EQ(s.controller.rate_hz, 4000.0);
-  EXPECT_EQ(s.controller.model_divider, 3);
+  EXPECT_EQ(Cascade(s).model_update_period, 3);
 
   const auto o = LoadScenarioString("name: a\n", "t.yaml", "",
                                     {"duration=1.5", "controller.mode=position", "trajectory.position=[0.1, 0, 0]"});
   EXPECT_EQ(o[0].duration, 1.5);
-  EXPECT_EQ(o[0].controller.mode, ControlMode::kPosition);
+  EXPECT_EQ(Cascade(o[0]).initial_mode, ControlMode::kPosition);
   EXPECT_EQ(o[0].trajectory.position.x(), 0.1);
   // A scalar for a 6-vector sets every component.
-  EXPECT_EQ(LoadScenarioString("controller: {damping_ratio: 1.0}\n", "t")[0].controller.damping_ratio,
+  EXPECT_EQ(Cascade(LoadScenarioString("controller: {damping_ratio: 1.0}\n", "t")[0]).impedance.gains.damping_ratio,
             Vector6::Constant(1.0));
 }
 
@@ -94,7 +103,7 @@ TEST(ScenarioYaml, VariantsAndExtends) {
   ASSERT_EQ(runs.size(), 2u);
   EXPECT_EQ(runs[0].variant, "a");
   EXPECT_EQ(runs[0].name, "mine");
-  EXPECT_EQ(runs[0].controller.law, CartesianLaw::kFloatingBase27);
+  EXPECT_EQ(Cascade(runs[0]).impedance.law, CartesianLaw::kFloatingBase27);
   EXPECT_EQ(runs[0].duration, 1.0);
   EXPECT_EQ(runs[1].duration, 2.0);
   // Inherited from point_to_point:
@@ -140,7 +149,7 @@ TEST(ScenarioYaml, ImpossibleValuesAreErrors) {
   ExpectContains(ErrorOf("duration: -1\n"), "duration: must be in (0, 36000] s, got -1");
   ExpectContains(ErrorOf("plant: {rate_hz: 6000}\n"), "plant.rate_hz: must be an integer multiple of controller.rate_hz");
   ExpectContains(ErrorOf("output: {log_rate_hz: 3000}\n"), "output.log_rate_hz: must divide controller.rate_hz");
-  ExpectContains(ErrorOf("controller: {model_divider: 0}\n"), "controller.model_divider: must be in [1, 1000]");
+  ExpectContains(ErrorOf("controller: {model_divider: 0}\n"), "controller.model_divider: must be in [1, 100]");
   ExpectContains(ErrorOf("controller: {tank: {epsilon: 3}}\n"), "controller.tank.initial_energy: must exceed epsilon");
   ExpectContains(ErrorOf("controller: {tank: {delta: 1.5}}\n"), "controller.tank.delta: must be in (0, 1]");
   ExpectContains(ErrorOf("controller: {stiffness: [800, 800, -1, 200, 200, 200]}\n"), "controller.stiffness: component 2 must be > 0");

@@ -69,6 +69,21 @@ struct CartesianImpedanceParams {
   /// Off: the plant's Coriolis term stays in the loop (passive by Lambda_dot - 2 mu skew, up to
   /// mu x_dot_d); see docs/controllers.md.
   bool coriolis_feedforward = true;
+
+  void Visit(ParamVisitor& v) {
+    v("law", law, "", "p4 = simplified tank law (36) under P.4, full = floating-base law (27)");
+    gains.Visit(v);
+    v("lambda_inv_floor", lambda_inv_floor, "1/kg", "singularity floor of eig(J M^-1 J^T)");
+    v("max_force", max_force, "N", "limit of the Cartesian force F_c");
+    v("max_moment", max_moment, "Nm", "limit of the Cartesian moment F_c");
+    v("acceleration_feedforward", acceleration_feedforward, "", "Lambda x_dd_d term");
+    v("coriolis_feedforward", coriolis_feedforward, "",
+      "Phi = -Lambda x_dd0 of (27)/(36); the tank then books Lambda_dot/2 (34)");
+    nullspace.Visit(v);
+    v("tank", tank, "", "energy tank");
+  }
+  /// The nested structs (tank under "tank"), floor and limits > 0.
+  void Validate(const ParamPath& at, const ParamContext& ctx = {}) const;
 };
 
 /// Everything the law computed in the last tick (for the cascade's diagnostics).

@@ -11,12 +11,16 @@
 #include <memory>
 
 #include "orbitank/common/eigen_types.hpp"
+#include "orbitank/common/enum_names.hpp"
 #include "orbitank/model/data.hpp"
 #include "orbitank/model/model.hpp"
 
 namespace orbitank {
 
 enum class CartesianLaw { kFloatingBase27, kFixedBaseP4_36 };
+constexpr EnumTable<CartesianLaw, 2> EnumNamesOf(CartesianLaw) {
+  return {{{"p4", CartesianLaw::kFixedBaseP4_36}, {"full", CartesianLaw::kFloatingBase27}}};
+}
 
 /// The task model of a Cartesian law. Stateless after construction; all methods allocate
 /// nothing.

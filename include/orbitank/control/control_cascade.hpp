@@ -38,12 +38,19 @@
 namespace orbitank {
 
 enum class ControlMode { kPosition, kImpedance };
+constexpr EnumTable<ControlMode, 2> EnumNamesOf(ControlMode) {
+  return {{{"impedance", ControlMode::kImpedance}, {"position", ControlMode::kPosition}}};
+}
 
 /// Which link-angle estimate feeds kinematics and the outer loops.
 enum class LinkEstimate {
   kDeflectionCorrected,  ///< q_hat = theta - K^-1 tau (D6, default)
   kMotor                 ///< q_bar = theta (the DLR motor-position form, g = 0)
 };
+constexpr EnumTable<LinkEstimate, 2> EnumNamesOf(LinkEstimate) {
+  return {{{"deflection_corrected", LinkEstimate::kDeflectionCorrected},
+           {"motor", LinkEstimate::kMotor}}};
+}
 
 struct CascadeParams {
   JointTorqueControllerParams torque;        ///< Table 1 via D2
@@ -60,6 +67,23 @@ struct CascadeParams {
   VectorX max_torque_rate;                   ///< |du/dt| limits [Nm/s]; empty: robot drives
   VectorX max_link_torque;                   ///< |tau_d| limits; empty: model effort limits
   std::string tcp_frame;                     ///< empty: model.tcp_frame
+
+  /// The keys of `controller:` in a scenario (type cascade), flat as in docs/scenarios.md.
+  void Visit(ParamVisitor& v) {
+    v("mode", initial_mode, "", "impedance (safe interaction) or position (high accuracy)");
+    v("model_divider", model_update_period, "", "model terms every n-th tick (3: 4/3 kHz as in Sec. 5)");
+    impedance.Visit(v);
+    torque.Visit(v);
+    position.Visit(v);
+    ik.Visit(v);
+    friction.Visit(v);
+    v("link_estimate", link_estimate, "", "deflection_corrected (theta - K^-1 tau) or motor (theta)");
+    v("mode_blend_time", mode_blend_time, "s", "blend time of a mode switch");
+    v("hold_damping", hold_damping, "Nm s/rad", "safe-hold damping on bad measurements");
+  }
+  /// Every nested struct, the model divider in [1, 1000], times and gains >= 0, optional
+  /// per-joint limits sized.
+  void Validate(const ParamPath& at, const ParamContext& ctx = {}) const;
 };
 
 /// Everything a log needs, refreshed by every Update.

@@ -19,6 +19,7 @@
 //   V1(t) - V1(0) <= integral e_d^T F_ext dt (checked numerically in the tests).
 // Defaults (D4): T(0) = 2 J, T_max = 10 J, epsilon = 0.1 J, band = 0.1 J, delta = 1.
 #include "orbitank/common/eigen_types.hpp"
+#include "orbitank/common/param_visitor.hpp"
 
 namespace orbitank {
 
@@ -29,6 +30,17 @@ struct EnergyTankParams {
   double epsilon = 0.1;      ///< epsilon [J], > 0
   double band = 0.1;            ///< width of the smooth valves [J]
   double delta = 1.0;           ///< 0 < delta <= 1, share of the dissipation stored
+
+  void Visit(ParamVisitor& v) {
+    v("enabled", enabled, "", "energy tank (32)-(35); false = K_c(q) applied without tank");
+    v("initial_energy", initial_energy, "J", "T(0)");
+    v("max_energy", max_energy, "J", "T_max: no filling above");
+    v("epsilon", epsilon, "J", "epsilon of (35): no extraction below");
+    v("band", band, "J", "width of the smooth switches near epsilon and T_max");
+    v("delta", delta, "", "delta of (33): fraction of dissipated energy stored, 0 < delta <= 1");
+  }
+  /// 0 < epsilon < T(0) <= T_max, band > 0, T_max - band > epsilon + band, 0 < delta <= 1.
+  void Validate(const ParamPath& at, const ParamContext& ctx = {}) const;
 };
 
 class EnergyTank {

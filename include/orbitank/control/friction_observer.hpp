@@ -16,6 +16,7 @@
 // Per tick: Estimate() (uses the state of the nominal model), then Propagate(u_c) with the
 // command actually applied minus the estimate (so torque saturation does not read as friction).
 #include "orbitank/common/eigen_types.hpp"
+#include "orbitank/common/param_visitor.hpp"
 
 namespace orbitank {
 
@@ -23,13 +24,30 @@ struct FrictionObserverParams {
   enum class Kind { kPType, kPIType };
   bool enabled = true;
   Kind kind = Kind::kPIType;
-  double omega_o = 2.0 * 3.14159265358979323846 * 25.0;  ///< observer bandwidth [rad/s]
-  double zeta_o = 1.0;                                   ///< observer damping ratio (PI-type)
+  double frequency_hz = 25.0;  ///< observer bandwidth omega_o / 2 pi [Hz]
+  double zeta_o = 1.0;         ///< observer damping ratio (PI-type)
   /// |tau_f_hat| limit per joint [Nm]; empty: 1.2 * stiction of the robot's drives.
   VectorX max_estimate;
   /// Nominal motor inertia B_hat per joint; empty: the robot's B.
   VectorX motor_inertia;
+
+  /// omega_o [rad/s].
+  double omega_o() const { return 2.0 * 3.14159265358979323846 * frequency_hz; }
+
+  void Visit(ParamVisitor& v) {
+    v("friction_observer", enabled, "", "observer-based friction compensation");
+    v("observer_kind", kind, "", "p or pi observer");
+    v("observer_frequency_hz", frequency_hz, "Hz", "friction observer bandwidth omega_o / 2 pi");
+    v("observer_damping_ratio", zeta_o, "", "PI observer damping ratio");
+  }
+  /// 0 < frequency < control rate / 4, zeta_o > 0, optional per-joint lists sized and >= 0.
+  void Validate(const ParamPath& at, const ParamContext& ctx = {}) const;
 };
+
+constexpr EnumTable<FrictionObserverParams::Kind, 2> EnumNamesOf(FrictionObserverParams::Kind) {
+  return {{{"p", FrictionObserverParams::Kind::kPType},
+           {"pi", FrictionObserverParams::Kind::kPIType}}};
+}
 
 class FrictionObserver {
  public:

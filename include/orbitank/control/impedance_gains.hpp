@@ -22,10 +22,16 @@
 //   bound: the tank pays for K_c - K_c_const of either sign; the bound only decides that an empty
 //   tank makes the robot softer, not stiffer.) In kConstant mode K_c_const = K_d.
 #include "orbitank/common/eigen_types.hpp"
+#include "orbitank/common/param_visitor.hpp"
 
 namespace orbitank {
 
 enum class ImpedanceGainMode { kNominal, kConstant, kLiteral };
+constexpr EnumTable<ImpedanceGainMode, 3> EnumNamesOf(ImpedanceGainMode) {
+  return {{{"nominal", ImpedanceGainMode::kNominal},
+           {"constant", ImpedanceGainMode::kConstant},
+           {"literal", ImpedanceGainMode::kLiteral}}};
+}
 
 struct ImpedanceGainParams {
   ImpedanceGainMode mode = ImpedanceGainMode::kNominal;
@@ -36,6 +42,15 @@ struct ImpedanceGainParams {
   double k_const_scale = 0.5;      ///< K_c_const = scale * K_c(q0), 0 < scale
   bool use_explicit_K_const = false;
   Matrix6 K_const = Matrix6::Zero();  ///< used when use_explicit_K_const (SPD)
+
+  void Visit(ParamVisitor& v) {
+    v("stiffness_mode", mode, "", "nominal, constant or literal reading of Table 2 (docs/interpretation.md)");
+    v("stiffness", stiffness, "N/m, Nm/rad", "Table 2 K_w read as desired stiffness [x y z r p y]");
+    v("damping_ratio", damping_ratio, "", "Table 2 D_xi");
+    v("k_const_scale", k_const_scale, "", "K_c_const = scale x K_c(q0), (35)-(36)");
+  }
+  /// stiffness > 0, 0 < damping ratio <= 5, 0 < k_const_scale <= 10, K_const SPD if used.
+  void Validate(const ParamPath& at, const ParamContext& ctx = {}) const;
 };
 
 /// The result of one gain update.
@@ -70,6 +85,9 @@ class ImpedanceGainScheduler {
   Matrix6 K_c_const_ = Matrix6::Zero();
   Vector6 K_w_ = Vector6::Zero();
 };
+
+/// Finite, symmetric (1e-9) and positive definite.
+bool IsSpd(const Matrix6& A);
 
 /// Double diagonalization (model-and-control.md section 4.3): Q with Q^T Q = Lambda,
 /// Q^T diag(k_w^2) Q = K; returns false if Lambda or K is not SPD. Allocation-free.

@@ -12,6 +12,7 @@
 // lambda is the damped-least-squares damping (singularity robust, bounded dq); J^+ in the
 // posture projector is the same damped inverse. Runs once per model tick, allocation-free.
 #include "orbitank/common/eigen_types.hpp"
+#include "orbitank/common/param_visitor.hpp"
 #include "orbitank/model/data.hpp"
 #include "orbitank/model/model.hpp"
 
@@ -24,6 +25,14 @@ struct InverseKinematicsParams {
   VectorX q_posture;            ///< null-space posture; empty: q_ref at Reset
   /// |dq| limit per joint [rad/s]; empty: the robot's software velocity limits.
   VectorX max_joint_rate;
+
+  void Visit(ParamVisitor& v) {
+    v("ik_damping", damping, "", "damped least squares factor of the position-mode IK");
+    v("ik_gain", task_gain, "1/s", "IK task gain");
+    v("ik_posture_gain", posture_gain, "1/s", "IK null-space posture gain");
+  }
+  /// damping, task_gain > 0; posture_gain >= 0; optional per-joint lists sized.
+  void Validate(const ParamPath& at, const ParamContext& ctx = {}) const;
 };
 
 class InverseKinematics {

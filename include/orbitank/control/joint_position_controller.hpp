@@ -16,19 +16,35 @@
 // Bumpless transfer: Preload(tau_d_now) sets the integral so that the first tau_d equals the
 // torque that was applied before the switch (clamped to the integral limit).
 #include "orbitank/common/eigen_types.hpp"
+#include "orbitank/common/param_visitor.hpp"
 
 namespace orbitank {
 
 struct JointPositionControllerParams {
   /// Table 1 column "K_D" [Nm s/rad] (D2); added as -K_D theta_dot to u.
   VectorX k_D = (VectorX(7) << -2.0, -4.0, -4.5, -2.0, -2.0, 0.0, 0.0).finished();
-  double omega_p = 2.0 * 3.14159265358979323846 * 2.0;  ///< outer-loop bandwidth [rad/s]
+  double bandwidth_hz = 2.0;                            ///< outer-loop bandwidth omega_p / 2 pi [Hz]
   double zeta_p = 1.0;                                  ///< outer-loop damping ratio
   double omega_i = 2.0;                                 ///< integrator corner K_I / K_P [1/s]
   /// |K_I integral| limit per joint [Nm]; empty: 20 % of the link effort limit.
   VectorX integral_limit;
   /// Explicit gains; when non-empty they replace the designed ones (size n each).
   VectorX K_P, K_I, D_P;
+
+  /// omega_p [rad/s].
+  double omega_p() const { return 2.0 * 3.14159265358979323846 * bandwidth_hz; }
+
+  void Visit(ParamVisitor& v) {
+    v("k_d", k_D, "Nm s/rad", "Table 1 K_D per joint (position mode only)");
+    v("position_bandwidth_hz", bandwidth_hz, "Hz", "joint position loop bandwidth");
+    v("position_damping_ratio", zeta_p, "", "joint position loop damping ratio");
+    v("integrator_corner", omega_i, "1/s", "K_I / K_P of the position loop");
+    v("k_p", K_P, "Nm/rad", "explicit position gains (n values); empty = designed");
+    v("k_i", K_I, "Nm/(rad s)", "explicit integral gains; empty = designed");
+    v("d_p", D_P, "Nm s/rad", "explicit position-loop damping; empty = designed");
+  }
+  /// Sizes against ctx.njoints; bandwidth, zeta_p > 0; omega_i, explicit gains >= 0.
+  void Validate(const ParamPath& at, const ParamContext& ctx = {}) const;
 };
 
 class JointPositionController {

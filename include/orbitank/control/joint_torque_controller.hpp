@@ -16,6 +16,7 @@
 // tau_dot: the measured (filtered) Measurement::dtau by default, or, with
 // dtau_filter_cutoff_hz > 0, a first-order filtered difference of tau computed here.
 #include "orbitank/common/eigen_types.hpp"
+#include "orbitank/common/param_visitor.hpp"
 
 namespace orbitank {
 
@@ -28,6 +29,14 @@ struct JointTorqueControllerParams {
                  0.0053030).finished();
   /// 0: use Measurement::dtau; > 0: differentiate tau here with this first-order cutoff [Hz].
   double dtau_filter_cutoff_hz = 0.0;
+
+  void Visit(ParamVisitor& v) {
+    v("k_t", k_T, "", "Table 1 K_T K^-1 per joint (dimensionless, > -1)");
+    v("k_s", k_S, "s", "Table 1 K_S K^-1 per joint");
+    v("dtau_filter_hz", dtau_filter_cutoff_hz, "Hz", "0: measured torque rate; > 0: differentiate tau");
+  }
+  /// Sizes against ctx.njoints, k_T > -1, k_S >= 0, 0 <= cutoff < control rate / 2.
+  void Validate(const ParamPath& at, const ParamContext& ctx = {}) const;
 };
 
 /// The probably intended joint-4 K_S of Table 1 (a dropped digit, D2): gives zeta ~0.6.

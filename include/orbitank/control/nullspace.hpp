@@ -13,6 +13,7 @@
 // Lambda the identity holds up to the damping. Note (Dietrich et al. 2017): the projected
 // null-space torque is not passive in general; K_n, D_n are kept small by default.
 #include "orbitank/common/eigen_types.hpp"
+#include "orbitank/common/param_visitor.hpp"
 
 namespace orbitank {
 
@@ -25,6 +26,13 @@ struct NullspaceParams {
   double stiffness = 10.0;   ///< K_n = stiffness I [Nm/rad]
   double damping = 4.0;      ///< D_n = damping I [Nm s/rad]
   VectorX q_n;               ///< equilibrium; empty: q at activation
+
+  void Visit(ParamVisitor& v) {
+    v("nullspace_stiffness", stiffness, "Nm/rad", "K_n of (14)");
+    v("nullspace_damping", damping, "Nm s/rad", "D_n of (14)");
+  }
+  /// Gains >= 0; q_n empty or sized.
+  void Validate(const ParamPath& at, const ParamContext& ctx = {}) const;
 };
 
 class NullspaceTask {

@@ -16,11 +16,15 @@
 #include <vector>
 
 #include "orbitank/common/eigen_types.hpp"
+#include "orbitank/common/enum_names.hpp"
 #include "orbitank/spatial/body_inertia.hpp"
 
 namespace orbitank {
 
 enum class BaseType { kFloating, kFixed };
+constexpr EnumTable<BaseType, 2> EnumNamesOf(BaseType) {
+  return {{{"floating", BaseType::kFloating}, {"fixed", BaseType::kFixed}}};
+}
 
 /// A named frame rigidly attached to a body (TCP, sensor, contact point ...).
 struct Frame {

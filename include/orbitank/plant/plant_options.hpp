@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "orbitank/common/eigen_types.hpp"
+#include "orbitank/common/enum_names.hpp"
 
 namespace orbitank {
 
@@ -20,6 +21,12 @@ enum class FrictionModel {
   kLuGre,      ///< LuGre bristle model (state friction_z), parameters from FrictionParams
   kSmooth,     ///< tanh-regularized Coulomb + viscous + Stribeck; creeps under load (comparison only)
 };
+constexpr EnumTable<FrictionModel, 4> EnumNamesOf(FrictionModel) {
+  return {{{"from_robot", FrictionModel::kFromRobot},
+           {"stick_slip", FrictionModel::kStickSlip},
+           {"lugre", FrictionModel::kLuGre},
+           {"smooth", FrictionModel::kSmooth}}};
+}
 
 /// Time profile of a scripted external wrench.
 enum class WrenchProfile {
@@ -27,6 +34,10 @@ enum class WrenchProfile {
   kPulse,  ///< wrench for start <= t < start + duration, zero otherwise
   kRamp,   ///< rises linearly from 0 at start to the full wrench at start + duration, then held
 };
+constexpr EnumTable<WrenchProfile, 3> EnumNamesOf(WrenchProfile) {
+  return {{{"step", WrenchProfile::kStep}, {"pulse", WrenchProfile::kPulse},
+           {"ramp", WrenchProfile::kRamp}}};
+}
 
 /// A scripted external wrench acting on a named frame of the robot (the F_ext of eq. (2)).
 struct ExternalWrenchScript {

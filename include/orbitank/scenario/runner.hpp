@@ -56,6 +56,11 @@ struct RunResult {
 /// applied. Throws ConfigError naming the scenario file and key on any problem.
 Robot BuildRobot(const Scenario& scenario);
 
+/// Everything RunScenario checks before its loop, without running: the scenario against the robot
+/// (ValidateScenario with the joint count) and the controller's construction. Throws the same
+/// ConfigError RunScenario would (`orbitank check`).
+void CheckScenario(const Scenario& scenario);
+
 /// Runs the scenario. Throws ConfigError for a configuration that cannot be run (sizes that do
 /// not match the robot, unknown frames, rejected gains); never throws once the loop started.
 RunResult RunScenario(const Scenario& scenario, const RunOptions& options = RunOptions());

@@ -6,111 +6,45 @@
 // docs/scenarios.md), so defaults, units and docs live in one place (Drake's Serialize idea).
 //
 // Units are SI throughout (m, rad, s, N, Nm, J, Hz). Cartesian 6-vectors are [linear; angular].
-#include <array>
 #include <cstdint>
+#include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "orbitank/common/eigen_types.hpp"
-#include "orbitank/control/control_cascade.hpp"
+#include "orbitank/common/param_visitor.hpp"
 #include "orbitank/model/model.hpp"
 #include "orbitank/plant/plant_options.hpp"
+#include "orbitank/scenario/controller_registry.hpp"
 
 namespace orbitank {
 
-// --- enums (spelled in YAML by the names of EnumNames<>) -------------------------------------
+// --- enums (spelled in YAML by the names of EnumNamesOf, common/enum_names.hpp) -----------------
 
-// BaseType (model.hpp), ControlMode and LinkEstimate (control_cascade.hpp), CartesianLaw
-// (cartesian_impedance_controller.hpp), ImpedanceGainMode (impedance_gains.hpp) are reused.
+// BaseType (model.hpp), FrictionModel and WrenchProfile (plant/plant_options.hpp) are reused.
 enum class TrajectoryKind { kHold, kStep, kPointToPoint, kWaypoints };
+constexpr EnumTable<TrajectoryKind, 4> EnumNamesOf(TrajectoryKind) {
+  return {{{"hold", TrajectoryKind::kHold},
+           {"step", TrajectoryKind::kStep},
+           {"point_to_point", TrajectoryKind::kPointToPoint},
+           {"waypoints", TrajectoryKind::kWaypoints}}};
+}
 /// Time scaling s(tau) of point-to-point segments: quintic (C2, rest-to-rest) or septic
 /// (C3: jerk continuous, zero at both ends). Either one is stretched to respect the limits.
 enum class TimeScaling { kQuintic, kSeptic };
+constexpr EnumTable<TimeScaling, 2> EnumNamesOf(TimeScaling) {
+  return {{{"quintic", TimeScaling::kQuintic}, {"septic", TimeScaling::kSeptic}}};
+}
 enum class OffsetFrame { kWorld, kTcp };
+constexpr EnumTable<OffsetFrame, 2> EnumNamesOf(OffsetFrame) {
+  return {{{"world", OffsetFrame::kWorld}, {"tcp", OffsetFrame::kTcp}}};
+}
 enum class ContactKind { kWall, kFloatingTarget };
-// FrictionModel and WrenchProfile are the plant's (plant/plant_options.hpp).
-
-template <typename E>
-struct EnumNames;  // specialised below: static constexpr std::array<std::pair<const char*, E>, N> kNames
-
-template <>
-struct EnumNames<BaseType> {
-  static constexpr std::array<std::pair<const char*, BaseType>, 2> kNames{
-      {{"floating", BaseType::kFloating}, {"fixed", BaseType::kFixed}}};
-};
-template <>
-struct EnumNames<ControlMode> {
-  static constexpr std::array<std::pair<const char*, ControlMode>, 2> kNames{
-      {{"impedance", ControlMode::kImpedance}, {"position", ControlMode::kPosition}}};
-};
-template <>
-struct EnumNames<CartesianLaw> {
-  static constexpr std::array<std::pair<const char*, CartesianLaw>, 2> kNames{
-      {{"p4", CartesianLaw::kFixedBaseP4_36}, {"full", CartesianLaw::kFloatingBase27}}};
-};
-template <>
-struct EnumNames<ImpedanceGainMode> {
-  static constexpr std::array<std::pair<const char*, ImpedanceGainMode>, 3> kNames{
-      {{"nominal", ImpedanceGainMode::kNominal},
-       {"constant", ImpedanceGainMode::kConstant},
-       {"literal", ImpedanceGainMode::kLiteral}}};
-};
-template <>
-struct EnumNames<LinkEstimate> {
-  static constexpr std::array<std::pair<const char*, LinkEstimate>, 2> kNames{
-      {{"deflection_corrected", LinkEstimate::kDeflectionCorrected}, {"motor", LinkEstimate::kMotor}}};
-};
-template <>
-struct EnumNames<FrictionObserverParams::Kind> {
-  static constexpr std::array<std::pair<const char*, FrictionObserverParams::Kind>, 2> kNames{
-      {{"p", FrictionObserverParams::Kind::kPType}, {"pi", FrictionObserverParams::Kind::kPIType}}};
-};
-template <>
-struct EnumNames<TrajectoryKind> {
-  static constexpr std::array<std::pair<const char*, TrajectoryKind>, 4> kNames{
-      {{"hold", TrajectoryKind::kHold},
-       {"step", TrajectoryKind::kStep},
-       {"point_to_point", TrajectoryKind::kPointToPoint},
-       {"waypoints", TrajectoryKind::kWaypoints}}};
-};
-template <>
-struct EnumNames<TimeScaling> {
-  static constexpr std::array<std::pair<const char*, TimeScaling>, 2> kNames{
-      {{"quintic", TimeScaling::kQuintic}, {"septic", TimeScaling::kSeptic}}};
-};
-template <>
-struct EnumNames<OffsetFrame> {
-  static constexpr std::array<std::pair<const char*, OffsetFrame>, 2> kNames{
-      {{"world", OffsetFrame::kWorld}, {"tcp", OffsetFrame::kTcp}}};
-};
-template <>
-struct EnumNames<ContactKind> {
-  static constexpr std::array<std::pair<const char*, ContactKind>, 2> kNames{
-      {{"wall", ContactKind::kWall}, {"floating_target", ContactKind::kFloatingTarget}}};
-};
-template <>
-struct EnumNames<FrictionModel> {
-  static constexpr std::array<std::pair<const char*, FrictionModel>, 4> kNames{
-      {{"from_robot", FrictionModel::kFromRobot},
-       {"stick_slip", FrictionModel::kStickSlip},
-       {"lugre", FrictionModel::kLuGre},
-       {"smooth", FrictionModel::kSmooth}}};
-};
-template <>
-struct EnumNames<WrenchProfile> {
-  static constexpr std::array<std::pair<const char*, WrenchProfile>, 3> kNames{
-      {{"step", WrenchProfile::kStep}, {"pulse", WrenchProfile::kPulse}, {"ramp", WrenchProfile::kRamp}}};
-};
-
-/// Name of an enum value as written in YAML.
-template <typename E>
-const char* EnumName(E value) {
-  for (const auto& [name, v] : EnumNames<E>::kNames) {
-    if (v == value) return name;
-  }
-  return "?";
+constexpr EnumTable<ContactKind, 2> EnumNamesOf(ContactKind) {
+  return {{{"wall", ContactKind::kWall}, {"floating_target", ContactKind::kFloatingTarget}}};
 }
 
 // --- sections ------------------------------------------------------------------------------------
@@ -130,6 +64,7 @@ struct ModelConfig {
     a("base", base, "", "floating (servicer in orbit) or fixed (ground test, gravity)");
     a("q_init", q_init, "rad", "initial joint angles (n values); empty = the robot's home pose");
   }
+  void Validate(const ParamPath& at, const ParamContext& ctx = {}) const;
 };
 
 struct PlantConfig {
@@ -162,108 +97,45 @@ struct PlantConfig {
     a("max_speed", max_speed, "rad/s, m/s", "divergence detection: speed limit");
     a("max_deflection", max_deflection, "rad", "divergence detection: joint deflection limit");
   }
+  void Validate(const ParamPath& at, const ParamContext& ctx = {}) const;
 };
 
-struct TankConfig {
-  bool enabled = true;           ///< energy tank (32)-(35); off = K_c(q) applied directly
-  double initial_energy = 2.0;   ///< T(0) [J]
-  double max_energy = 10.0;      ///< T_max [J], filling stops above
-  double epsilon = 0.1;          ///< lower bound epsilon of (35) [J]
-  double band = 0.1;             ///< smoothing band of the on/off switches [J]
-  double delta = 1.0;            ///< share delta of the dissipated power fed back (33), (0, 1]
+/// `controller:` - which controller runs (`type`, a name of the ControllerRegistry), at which
+/// rate, and its parameters: the other keys are those of the type's parameter struct (for the
+/// default type cascade: CascadeParams::Visit, control/control_cascade.hpp).
+class ControllerSection {
+ public:
+  std::string type = "cascade";  ///< ControllerRegistry name
+  double rate_hz = 4000.0;       ///< control rate [Hz]
 
-  template <class A>
-  void Visit(A& a) {
-    a("enabled", enabled, "", "energy tank (32)-(35); false = K_c(q) applied without tank");
-    a("initial_energy", initial_energy, "J", "T(0)");
-    a("max_energy", max_energy, "J", "T_max: no filling above");
-    a("epsilon", epsilon, "J", "epsilon of (35): no extraction below");
-    a("band", band, "J", "width of the smooth switches near epsilon and T_max");
-    a("delta", delta, "", "delta of (33): fraction of dissipated energy stored, 0 < delta <= 1");
+  ControllerSection();  ///< type cascade with its defaults
+  ControllerSection(const ControllerSection& other);
+  ControllerSection& operator=(const ControllerSection& other);
+  ControllerSection(ControllerSection&&) noexcept = default;
+  ControllerSection& operator=(ControllerSection&&) noexcept = default;
+  ~ControllerSection();
+
+  ControllerParams& params() { return *params_; }
+  const ControllerParams& params() const { return *params_; }
+  /// The parameters as struct P; nullptr if the controller is of another type.
+  template <class P>
+  P* As() {
+    auto* p = dynamic_cast<ControllerParamsOf<P>*>(params_.get());
+    return p != nullptr ? &p->value : nullptr;
   }
-};
-
-struct ControllerConfig {
-  ControlMode mode = ControlMode::kImpedance;
-  CartesianLaw law = CartesianLaw::kFixedBaseP4_36;
-  ImpedanceGainMode stiffness_mode = ImpedanceGainMode::kNominal;
-  double rate_hz = 4000.0;       ///< torque loop, observer, impedance law
-  int model_divider = 3;         ///< model terms every n-th tick (4/3 kHz), 1 = all at 4 kHz
-  Vector6 stiffness = (Vector6() << 800, 800, 800, 200, 200, 200).finished();  ///< Table 2
-  Vector6 damping_ratio = Vector6::Constant(0.7);                                 ///< Table 2
-  double k_const_scale = 0.5;    ///< K_c_const = scale * K_c(q0) (D3)
-  double lambda_inv_floor = 1e-2;
-  double max_force = 200.0;
-  double max_moment = 60.0;
-  bool acceleration_feedforward = true;
-  bool coriolis_feedforward = true;
-  // Table 1, per joint.
-  std::vector<double> k_t = {1.590, 4.966, 4.461, 2.495, 2.709, 1.940, 1.521};
-  std::vector<double> k_s = {0.0068798, 0.0182072, 0.0083539, 0.0016764,
-                             0.0221534, 0.0060800, 0.0053030};
-  std::vector<double> k_d = {-2.0, -4.0, -4.5, -2.0, -2.0, 0.0, 0.0};
-  double dtau_filter_hz = 0.0;
-  // Position mode.
-  double position_bandwidth_hz = 2.0;
-  double position_damping_ratio = 1.0;
-  double integrator_corner = 2.0;
-  std::vector<double> k_p, k_i, d_p;
-  double ik_damping = 0.05;
-  double ik_gain = 20.0;
-  double ik_posture_gain = 1.0;
-  // Null space (14).
-  double nullspace_stiffness = 10.0;
-  double nullspace_damping = 4.0;
-  // Friction observer.
-  bool friction_observer = true;
-  FrictionObserverParams::Kind observer_kind = FrictionObserverParams::Kind::kPIType;
-  double observer_frequency_hz = 25.0;
-  double observer_damping_ratio = 1.0;
-  LinkEstimate link_estimate = LinkEstimate::kDeflectionCorrected;
-  double mode_blend_time = 0.05;
-  double hold_damping = 20.0;
-  TankConfig tank;
-
-  template <class A>
-  void Visit(A& a) {
-    a("mode", mode, "", "impedance (safe interaction) or position (high accuracy)");
-    a("law", law, "", "p4 = simplified tank law (36) under P.4, full = floating-base law (27)");
-    a("stiffness_mode", stiffness_mode, "", "nominal, constant or literal reading of Table 2 (D3)");
-    a("rate_hz", rate_hz, "Hz", "control rate (torque loop, observer, impedance law)");
-    a("model_divider", model_divider, "", "model terms every n-th tick (3: 4/3 kHz as in Sec. 5)");
-    a("stiffness", stiffness, "N/m, Nm/rad", "Table 2 K_w read as desired stiffness [x y z r p y]");
-    a("damping_ratio", damping_ratio, "", "Table 2 D_xi");
-    a("k_const_scale", k_const_scale, "", "K_c_const = scale x K_c(q0), (35)-(36)");
-    a("lambda_inv_floor", lambda_inv_floor, "1/kg", "singularity floor of eig(J M^-1 J^T)");
-    a("max_force", max_force, "N", "limit of the Cartesian force F_c");
-    a("max_moment", max_moment, "Nm", "limit of the Cartesian moment F_c");
-    a("acceleration_feedforward", acceleration_feedforward, "", "Lambda x_dd_d term");
-    a("coriolis_feedforward", coriolis_feedforward, "",
-      "Phi = -Lambda x_dd0 of (27)/(36); the tank then books Lambda_dot/2 (34)");
-    a("k_t", k_t, "", "Table 1 K_T K^-1 per joint (dimensionless)");
-    a("k_s", k_s, "s", "Table 1 K_S K^-1 per joint");
-    a("k_d", k_d, "Nm s/rad", "Table 1 K_D per joint (position mode only)");
-    a("dtau_filter_hz", dtau_filter_hz, "Hz", "0: measured torque rate; > 0: differentiate tau");
-    a("position_bandwidth_hz", position_bandwidth_hz, "Hz", "joint position loop bandwidth");
-    a("position_damping_ratio", position_damping_ratio, "", "joint position loop damping ratio");
-    a("integrator_corner", integrator_corner, "1/s", "K_I / K_P of the position loop");
-    a("k_p", k_p, "Nm/rad", "explicit position gains (n values); empty = designed");
-    a("k_i", k_i, "Nm/(rad s)", "explicit integral gains; empty = designed");
-    a("d_p", d_p, "Nm s/rad", "explicit position-loop damping; empty = designed");
-    a("ik_damping", ik_damping, "", "damped least squares factor of the position-mode IK");
-    a("ik_gain", ik_gain, "1/s", "IK task gain");
-    a("ik_posture_gain", ik_posture_gain, "1/s", "IK null-space posture gain");
-    a("nullspace_stiffness", nullspace_stiffness, "Nm/rad", "K_n of (14)");
-    a("nullspace_damping", nullspace_damping, "Nm s/rad", "D_n of (14)");
-    a("friction_observer", friction_observer, "", "observer-based friction compensation");
-    a("observer_kind", observer_kind, "", "p or pi observer");
-    a("observer_frequency_hz", observer_frequency_hz, "Hz", "friction observer bandwidth");
-    a("observer_damping_ratio", observer_damping_ratio, "", "PI observer damping ratio");
-    a("link_estimate", link_estimate, "", "deflection_corrected (theta - K^-1 tau) or motor (theta)");
-    a("mode_blend_time", mode_blend_time, "s", "blend time of a mode switch");
-    a("hold_damping", hold_damping, "Nm s/rad", "safe-hold damping on bad measurements");
-    a("tank", tank, "", "energy tank");
+  template <class P>
+  const P* As() const {
+    const auto* p = dynamic_cast<const ControllerParamsOf<P>*>(params_.get());
+    return p != nullptr ? &p->value : nullptr;
   }
+
+  /// type first (a new type starts from its defaults), then rate_hz and the type's keys.
+  void Visit(ParamVisitor& v);
+  /// rate_hz in [10, 100000] Hz, then the parameters (at the rate, for ctx's robot).
+  void Validate(const ParamPath& at, const ParamContext& ctx = {}) const;
+
+ private:
+  std::unique_ptr<ControllerParams> params_;
 };
 
 struct SensorConfig {
@@ -293,6 +165,7 @@ struct SensorConfig {
     a("delay_ticks", delay_ticks, "ticks", "measurement delay in control ticks");
     a("ft_sensor", ft_sensor, "", "report the wrist force/torque sensor if the robot has one");
   }
+  void Validate(const ParamPath& at, const ParamContext& ctx = {}) const;
 };
 
 /// A compliant contact at the TCP: a wall (half-space fixed in the world) or a free-floating
@@ -320,6 +193,7 @@ struct ContactConfig {
     a("target_inertia", target_inertia, "kg m^2", "inertia of the floating target (diagonal)");
     a("target_radius", target_radius, "m", "radius of the floating target's contact sphere");
   }
+  void Validate(const ParamPath& at, const ParamContext& ctx = {}) const;
 };
 
 /// A scripted wrench at the TCP (or another frame).
@@ -338,6 +212,7 @@ struct WrenchConfig {
     a("wrench", wrench, "N, Nm", "[fx fy fz tx ty tz], world axes, torque about the frame origin");
     a("frame", frame, "", "robot frame it acts on; empty = the TCP");
   }
+  void Validate(const ParamPath& at, const ParamContext& ctx = {}) const;
 };
 
 struct WaypointConfig {
@@ -353,6 +228,7 @@ struct WaypointConfig {
     a("duration", duration, "s", "travel time (stretched if a limit requires)");
     a("hold", hold, "s", "rest at the waypoint");
   }
+  void Validate(const ParamPath& at, const ParamContext& ctx = {}) const;
 };
 
 struct TrajectoryConfig {
@@ -387,6 +263,7 @@ struct TrajectoryConfig {
     a("joint_velocity_scale", joint_velocity_scale, "",
       "fraction of the software joint velocity limits (robot file) the plan may use");
   }
+  void Validate(const ParamPath& at, const ParamContext& ctx = {}) const;
 };
 
 /// Robustness: the plant's parameters differ from the controller's nominal model.
@@ -406,6 +283,7 @@ struct PerturbationConfig {
     a("random_range", random_range, "",
       "extra per-joint/per-link factor, uniform in [1-r, 1+r], drawn from the seed");
   }
+  void Validate(const ParamPath& at, const ParamContext& ctx = {}) const;
 };
 
 /// Pass/fail limits; an absent (null) entry is not checked.
@@ -457,6 +335,7 @@ struct MetricsConfig {
     a("jump_exclusion", jump_exclusion, "s",
       "max_torque_jump ignores this long after a step of the reference (the step itself moves u)");
   }
+  void Validate(const ParamPath& at, const ParamContext& ctx = {}) const;
 };
 
 struct OutputConfig {
@@ -468,6 +347,7 @@ struct OutputConfig {
     a("log_rate_hz", log_rate_hz, "Hz", "CSV sample rate (divides the control rate)");
     a("plots", plots, "", "write PNG plots with gnuplot (skipped with a warning if missing)");
   }
+  void Validate(const ParamPath& at, const ParamContext& ctx = {}) const;
 };
 
 /// One simulated experiment.
@@ -479,7 +359,7 @@ struct Scenario {
   std::uint64_t seed = 1;        ///< noise and perturbation seed
   ModelConfig model;
   PlantConfig plant;
-  ControllerConfig controller;
+  ControllerSection controller;
   SensorConfig sensors;
   std::vector<ContactConfig> contacts;
   std::vector<WrenchConfig> wrenches;
@@ -493,6 +373,8 @@ struct Scenario {
   std::string source;            ///< file path or "builtin:NAME"
   std::string base_dir;          ///< directory of relative paths ("" = current)
   std::string variant;           ///< name of the variant ("" if none)
+  /// Where each key was set: "key.path" -> "file:line:col" or "--set ..." (for messages).
+  std::map<std::string, std::string> origins;
 
   template <class A>
   void Visit(A& a) {
@@ -503,7 +385,7 @@ struct Scenario {
     a("seed", seed, "", "seed of noise and random perturbations");
     a("model", model, "", "robot model");
     a("plant", plant, "", "simulator options");
-    a("controller", controller, "", "control cascade");
+    a("controller", controller, "", "the controller (type) and its parameters");
     a("sensors", sensors, "", "sensor noise, quantization and delay (default ideal)");
     a("contacts", contacts, "", "compliant contacts at the TCP");
     a("wrenches", wrenches, "", "external wrenches at the TCP");
@@ -513,6 +395,9 @@ struct Scenario {
     a("thresholds", thresholds, "", "pass/fail limits (null = not checked)");
     a("output", output, "", "log and plot options");
   }
+
+  /// Every section, then what relates sections (rates, at most one floating target).
+  void Validate(const ParamPath& at, const ParamContext& ctx = {}) const;
 
   /// Name including the variant, e.g. "point_to_point/position".
   std::string full_name() const { return variant.empty() ? name : name + "/" + variant; }

@@ -40,9 +40,15 @@ std::vector<std::string> BuiltinScenarioNames();
 /// Names of the built-in robot models (usable as model.builtin).
 std::vector<std::string> BuiltinModelNames();
 
-/// Checks value ranges and file existence; throws ConfigError naming the key.
-/// (The loaders call it; call it again after editing a Scenario in code.)
-void ValidateScenario(const Scenario& scenario);
+/// Checks value ranges and file existence through each section's Validate; throws ConfigError
+/// naming where the key was set and its path. The loaders call it without a robot; `orbitank
+/// check` and RunScenario call it again with the robot's joint count (ctx.njoints), so both reject
+/// the same scenarios with the same messages. Call it again after editing a Scenario in code.
+void ValidateScenario(const Scenario& scenario, const ParamContext& ctx = {});
+
+/// The root of the scenario's key paths, naming keys by where they were set (Scenario::origins).
+/// Valid while the scenario lives.
+ParamPath ScenarioPath(const Scenario& scenario);
 
 /// The fully resolved scenario as YAML (every key, units as comments); loading it gives back the
 /// same scenario (the variant becomes part of the name-less values, `variant:` is not written).

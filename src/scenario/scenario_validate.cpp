@@ -1,0 +1,166 @@
+// Validation of a scenario: one Validate per section (scenario.hpp), the controller's parameters
+// through their own Validate (the registry's type), and the checks that relate sections.
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include "orbitank/scenario/scenario_yaml.hpp"
+
+namespace orbitank {
+namespace {
+
+namespace fs = std::filesystem;
+
+bool IsIntegerRatio(double a, double b) {
+  if (b <= 0.0) return false;
+  const double r = a / b;
+  return r >= 1.0 - 1e-9 && std::abs(r - std::round(r)) < 1e-9 * r;
+}
+
+}  // namespace
+
+ParamPath ScenarioPath(const Scenario& s) {
+  return ParamPath("", [&s](const std::string& key) {
+    const auto it = s.origins.find(key);
+    return it != s.origins.end() ? it->second : s.source;
+  });
+}
+
+void ValidateScenario(const Scenario& s, const ParamContext& ctx) { s.Validate(ScenarioPath(s), ctx); }
+
+void ModelConfig::Validate(const ParamPath& at, const ParamContext& ctx) const {
+  if (urdf.empty() && yaml.empty()) {
+    const auto names = BuiltinModelNames();
+    at.Check(std::find(names.begin(), names.end(), builtin) != names.end(), "builtin",
+             "unknown built-in model '", builtin, "' (known: caesar_like)");
+  } else {
+    at.Check(!urdf.empty(), "urdf", "is required when model.yaml is set");
+    at.Check(!yaml.empty(), "yaml", "is required when model.urdf is set");
+  }
+  const VectorX q = Eigen::Map<const VectorX>(q_init.data(), Eigen::Index(q_init.size()));
+  at.CheckPerJoint("q_init", q, ctx, true);
+  for (std::size_t i = 0; i < q_init.size(); ++i)
+    at.Check(std::abs(q_init[i]) < 10.0, "q_init", "value ", i, " = ", q_init[i],
+             " rad is not a joint angle");
+}
+
+void PlantConfig::Validate(const ParamPath& at, const ParamContext&) const {
+  at.Check(rate_hz <= 1e6, "rate_hz", "must be <= 1 MHz, got ", rate_hz);
+  at.Check(base_attitude_kp >= 0.0, "base_attitude_kp", "must be >= 0");
+  at.Check(base_attitude_kd >= 0.0, "base_attitude_kd", "must be >= 0");
+  at.Check(base_attitude_max_torque > 0.0, "base_attitude_max_torque", "must be > 0");
+  at.Check(max_speed > 0.0, "max_speed", "must be > 0");
+  at.Check(max_deflection > 0.0, "max_deflection", "must be > 0");
+}
+
+void SensorConfig::Validate(const ParamPath& at, const ParamContext&) const {
+  for (const auto& [key, v] : {std::pair{"theta_noise", theta_noise},
+                               std::pair{"dtheta_noise", dtheta_noise},
+                               std::pair{"tau_noise", tau_noise}, std::pair{"dtau_noise", dtau_noise},
+                               std::pair{"base_position_noise", base_position_noise},
+                               std::pair{"base_attitude_noise", base_attitude_noise},
+                               std::pair{"base_velocity_noise", base_velocity_noise},
+                               std::pair{"encoder_resolution", encoder_resolution},
+                               std::pair{"torque_resolution", torque_resolution}})
+    at.CheckAtLeast(key, v, 0.0);
+  at.Check(delay_ticks >= 0 && delay_ticks <= 1000, "delay_ticks", "must be in [0, 1000], got ",
+           delay_ticks);
+}
+
+void ContactConfig::Validate(const ParamPath& at, const ParamContext&) const {
+  at.Check(normal.norm() > 1e-9, "normal", "must not be zero");
+  at.CheckPositive("stiffness", stiffness);
+  at.CheckAtLeast("damping", damping, 0.0);
+  at.CheckAtLeast("friction", friction, 0.0);
+  at.CheckPositive("target_mass", target_mass);
+  at.CheckPositive("target_inertia", target_inertia);
+  at.CheckPositive("target_radius", target_radius);
+}
+
+void WrenchConfig::Validate(const ParamPath& at, const ParamContext&) const {
+  at.CheckAtLeast("start", start, 0.0);
+  at.CheckAtLeast("duration", duration, 0.0);
+  at.Check(profile != WrenchProfile::kRamp || duration > 0.0, "duration",
+           "a ramp needs a rise time > 0");
+}
+
+void WaypointConfig::Validate(const ParamPath& at, const ParamContext&) const {
+  at.Check(duration > 0.0, "duration", "must be > 0 s, got ", duration);
+  at.Check(hold >= 0.0, "hold", "must be >= 0 s, got ", hold);
+  at.Check(rotation.norm() < M_PI, "rotation", "angle must be below pi rad");
+}
+
+void TrajectoryConfig::Validate(const ParamPath& at, const ParamContext& ctx) const {
+  at.CheckAtLeast("start", start, 0.0);
+  at.Check(duration > 0.0, "duration", "must be > 0 s, got ", duration);
+  at.Check(rotation.norm() < M_PI, "rotation", "rotation angle must be below pi rad, got ",
+           rotation.norm());
+  at.Check(max_linear_velocity > 0.0, "max_linear_velocity", "must be > 0");
+  at.Check(max_angular_velocity > 0.0, "max_angular_velocity", "must be > 0");
+  at.Check(max_linear_acceleration > 0.0, "max_linear_acceleration", "must be > 0");
+  at.Check(max_linear_jerk > 0.0, "max_linear_jerk", "must be > 0");
+  at.Check(joint_velocity_scale > 0.0 && joint_velocity_scale <= 1.0, "joint_velocity_scale",
+           "must be in (0, 1], got ", joint_velocity_scale);
+  if (kind == TrajectoryKind::kWaypoints)
+    at.Check(!waypoints.empty(), "waypoints", "kind waypoints needs at least one waypoint");
+  for (std::size_t i = 0; i < waypoints.size(); ++i)
+    waypoints[i].Validate(at.Element("waypoints", i), ctx);
+}
+
+void PerturbationConfig::Validate(const ParamPath& at, const ParamContext&) const {
+  for (const auto& [key, v] : {std::pair{"link_mass_scale", link_mass_scale},
+                               std::pair{"stiffness_scale", stiffness_scale},
+                               std::pair{"motor_inertia_scale", motor_inertia_scale},
+                               std::pair{"friction_scale", friction_scale}})
+    at.Check(v > 0.0 && v <= 10.0, key, "must be in (0, 10], got ", v);
+  at.Check(random_range >= 0.0 && random_range < 0.9, "random_range", "must be in [0, 0.9), got ",
+           random_range);
+}
+
+void MetricsConfig::Validate(const ParamPath& at, const ParamContext&) const {
+  at.Check(error_from >= 0.0, "error_from", "must be >= 0");
+  at.Check(jump_exclusion >= 0.0, "jump_exclusion", "must be >= 0");
+  at.Check(settling_band > 0.0 && settling_band < 0.5, "settling_band",
+           "must be in (0, 0.5), got ", settling_band);
+}
+
+void OutputConfig::Validate(const ParamPath& at, const ParamContext&) const {
+  at.Check(log_rate_hz > 0.0, "log_rate_hz", "must be > 0, got ", log_rate_hz);
+}
+
+void Scenario::Validate(const ParamPath& at, const ParamContext& ctx) const {
+  at.Check(!name.empty(), "name", "must not be empty");
+  at.Check(name.find_first_of("/\\ ") == std::string::npos, "name",
+           "must not contain '/', '\\' or spaces (it names the output folder), got '", name, "'");
+  at.Check(duration > 0.0 && duration <= 36000.0, "duration", "must be in (0, 36000] s, got ",
+           duration);
+  model.Validate(at / "model", ctx);
+  for (const auto& [key, file] : {std::pair{"urdf", model.urdf}, std::pair{"yaml", model.yaml}}) {
+    if (file.empty()) continue;
+    fs::path p(file);
+    if (p.is_relative() && !base_dir.empty()) p = fs::path(base_dir) / p;
+    (at / "model").Check(fs::exists(p), key, "file not found: '", p.string(), "'");
+  }
+  controller.Validate(at / "controller", ctx);
+  const double rate = controller.rate_hz;
+  at.Check(IsIntegerRatio(plant.rate_hz, rate), "plant.rate_hz",
+           "must be an integer multiple of controller.rate_hz (", rate, " Hz), got ", plant.rate_hz);
+  plant.Validate(at / "plant", ctx);
+  at.Check(output.log_rate_hz > 0.0 && IsIntegerRatio(rate, output.log_rate_hz),
+           "output.log_rate_hz", "must divide controller.rate_hz (", rate,
+           " Hz) into an integer, got ", output.log_rate_hz);
+  sensors.Validate(at / "sensors", ctx);
+  int targets = 0;
+  for (std::size_t i = 0; i < contacts.size(); ++i) {
+    contacts[i].Validate(at.Element("contacts", i), ctx);
+    if (contacts[i].kind == ContactKind::kFloatingTarget) ++targets;
+    at.Element("contacts", i).Check(targets <= 1, "kind", "at most one floating_target is supported");
+  }
+  for (std::size_t i = 0; i < wrenches.size(); ++i) wrenches[i].Validate(at.Element("wrenches", i), ctx);
+  trajectory.Validate(at / "trajectory", ctx);
+  perturbation.Validate(at / "perturbation", ctx);
+  metrics.Validate(at / "metrics", ctx);
+  output.Validate(at / "output", ctx);
+}
+
+}  // namespace orbitank

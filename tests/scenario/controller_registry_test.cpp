@@ -1,0 +1,132 @@
+// Controllers chosen by name: the registry creates the scenario's controller.type, the worked
+// example of docs/adding_a_controller.md (examples/joint_pd) runs from a scenario string, and
+// `orbitank check` (CheckScenario) rejects exactly what a run rejects, with the same message.
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "joint_pd_controller.hpp"
+#include "orbitank/common/error.hpp"
+#include "orbitank/scenario/controller_registry.hpp"
+#include "orbitank/scenario/runner.hpp"
+#include "orbitank/scenario/scenario_yaml.hpp"
+
+namespace orbitank {
+namespace {
+
+void ExpectContains(const std::string& text, const std::string& part) {
+  EXPECT_NE(text.find(part), std::string::npos) << "'" << part << "' not in: " << text;
+}
+
+std::string LoadError(const std::string& yaml) {
+  try {
+    LoadScenarioString(yaml, "t.yaml");
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "expected a ConfigError for:\n" << yaml;
+  return "";
+}
+
+/// The messages of CheckScenario and RunScenario for one built-in scenario with overrides.
+std::pair<std::string, std::string> CheckAndRunErrors(const std::vector<std::string>& sets) {
+  std::vector<std::string> all = {"duration=0.01"};
+  all.insert(all.end(), sets.begin(), sets.end());
+  const Scenario s = LoadBuiltinScenario("point_to_point", all).front();
+  std::string check, run;
+  try {
+    CheckScenario(s);
+  } catch (const ConfigError& e) {
+    check = e.what();
+  }
+  try {
+    RunScenario(s);
+  } catch (const ConfigError& e) {
+    run = e.what();
+  }
+  EXPECT_FALSE(check.empty()) << "check accepted what it should reject";
+  return {check, run};
+}
+
+TEST(ControllerRegistry, KnowsTheCascadeAndTheExample) {
+  const auto names = ControllerRegistry::Global().Names();
+  EXPECT_NE(std::find(names.begin(), names.end(), "cascade"), names.end());
+  EXPECT_NE(std::find(names.begin(), names.end(), "joint_pd"), names.end());
+  const Scenario s = LoadScenarioString("name: a\n", "t.yaml").front();
+  EXPECT_EQ(s.controller.type, "cascade");
+  EXPECT_NE(s.controller.As<CascadeParams>(), nullptr);
+  EXPECT_EQ(s.controller.As<JointPdParams>(), nullptr);
+}
+
+TEST(ControllerRegistry, UnknownTypeAndForeignKeysAreErrors) {
+  const std::string e = LoadError("name: a\ncontroller:\n  type: nope\n");
+  ExpectContains(e, "t.yaml:3:");
+  ExpectContains(e, "controller.type: unknown controller type 'nope' (known: cascade");
+  // The keys are those of the named type: a cascade key is unknown to joint_pd.
+  ExpectContains(LoadError("controller: {type: joint_pd, k_t: [1]}\n"), "controller.k_t: unknown key");
+  ExpectContains(LoadError("controller: {type: joint_pd, damping: -1}\n"),
+                 "controller.damping: must be >= 0, got -1");
+}
+
+TEST(ControllerRegistry, TheExampleRunsFromAScenario) {
+  const Scenario s = LoadScenarioString(
+                         "name: pd\nduration: 0.5\n"
+                         "controller: {type: joint_pd, stiffness: 300, damping: 60}\n"
+                         "trajectory: {kind: hold}\n",
+                         "pd.yaml")
+                         .front();
+  ASSERT_NE(s.controller.As<JointPdParams>(), nullptr);
+  EXPECT_EQ(s.controller.As<JointPdParams>()->stiffness, 300.0);
+  // The written scenario names the type and reads back the same.
+  const std::string yaml = ScenarioToYaml(s);
+  ExpectContains(yaml, "type: joint_pd");
+  const Scenario again = LoadScenarioString(yaml, "again.yaml").front();
+  EXPECT_EQ(again.controller.As<JointPdParams>()->damping, 60.0);
+
+  const RunResult r = RunScenario(s);
+  EXPECT_EQ(r.status, RunStatus::kCompleted) << r.message;
+  EXPECT_NEAR(r.metrics.simulated_time, 0.5, 1e-9);
+  // At rest in orbit (no gravity) the PD holds the start configuration: the TCP stays put.
+  EXPECT_LT(r.metrics.max_position_error, 1e-3);
+}
+
+TEST(CheckRejectsWhatRunRejects, PerJointSizeAgainstTheRobot) {
+  const auto [check, run] = CheckAndRunErrors({"controller.k_t=[1, 2, 3]"});
+  ExpectContains(check, "--set controller.k_t=[1, 2, 3]");
+  ExpectContains(check, "controller.k_t: 3 values given, the robot has 7 joints");
+  EXPECT_EQ(check, run);
+}
+
+TEST(CheckRejectsWhatRunRejects, TankBandsThatOverlap) {
+  // Loads (initial > epsilon, max >= initial), but the valve bands of (35) overlap.
+  const auto [check, run] = CheckAndRunErrors(
+      {"controller.tank.max_energy=0.25", "controller.tank.initial_energy=0.2"});
+  ExpectContains(check, "controller.tank.max_energy: must exceed epsilon + 2 band (0.3 J), got 0.25");
+  EXPECT_EQ(check, run);
+}
+
+TEST(CheckRejectsWhatRunRejects, MoreRobotAndRateDependentValues) {
+  for (const std::vector<std::string>& sets :
+       {std::vector<std::string>{"model.q_init=[0, 0, 0]"},
+        std::vector<std::string>{"controller.k_d=[1, 2, 3, 4, 5, 6, 7, 8]"},
+        std::vector<std::string>{"controller.k_p=[1, 2]"},
+        std::vector<std::string>{"controller.observer_frequency_hz=1500"},
+        std::vector<std::string>{"controller.rate_hz=1000", "plant.rate_hz=2000",
+                                 "output.log_rate_hz=1000", "controller.dtau_filter_hz=600"}}) {
+    const auto [check, run] = CheckAndRunErrors(sets);
+    EXPECT_EQ(check, run) << sets.front();
+  }
+  ExpectContains(CheckAndRunErrors({"model.q_init=[0, 0, 0]"}).first,
+                 "model.q_init: 3 values given, the robot has 7 joints");
+  ExpectContains(CheckAndRunErrors({"controller.observer_frequency_hz=1500"}).first,
+                 "controller.observer_frequency_hz: must be in (0, rate_hz/4), got 1500");
+}
+
+TEST(CheckRejectsWhatRunRejects, ValidScenariosPassBoth) {
+  for (const auto& name : BuiltinScenarioNames())
+    for (const auto& s : LoadBuiltinScenario(name)) EXPECT_NO_THROW(CheckScenario(s)) << name;
+}
+
+}  // namespace
+}  // namespace orbitank
