@@ -8,6 +8,7 @@
 
 #include "joint_pd_controller.hpp"
 #include "orbitank/common/error.hpp"
+#include "orbitank/control/control_cascade.hpp"
 #include "orbitank/scenario/controller_registry.hpp"
 #include "orbitank/scenario/runner.hpp"
 #include "orbitank/scenario/scenario_yaml.hpp"
@@ -29,19 +30,20 @@ std::string LoadError(const std::string& yaml) {
   return "";
 }
 
-/// The messages of CheckScenario and RunScenario for one built-in scenario with overrides.
+/// The messages of `orbitank check` (load + CheckScenario) and `orbitank run` (load +
+/// RunScenario) for one built-in scenario with overrides. A value that needs no robot is
+/// rejected by the load both share; one that needs the robot by CheckScenario and RunScenario.
 std::pair<std::string, std::string> CheckAndRunErrors(const std::vector<std::string>& sets) {
   std::vector<std::string> all = {"duration=0.01"};
   all.insert(all.end(), sets.begin(), sets.end());
-  const Scenario s = LoadBuiltinScenario("point_to_point", all).front();
   std::string check, run;
   try {
-    CheckScenario(s);
+    CheckScenario(LoadBuiltinScenario("point_to_point", all).front());
   } catch (const ConfigError& e) {
     check = e.what();
   }
   try {
-    RunScenario(s);
+    RunScenario(LoadBuiltinScenario("point_to_point", all).front());
   } catch (const ConfigError& e) {
     run = e.what();
   }

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 
 #include "orbitank/common/error.hpp"
@@ -220,6 +221,20 @@ TEST(ScenarioYaml, SchemaListsEveryKey) {
                           "`perturbation.friction_scale`", "`plant.rate_hz`", "`sensors.tau_noise`"})
     ExpectContains(md, key);
   ExpectContains(md, "| `controller.rate_hz` | number | `4000.0` | Hz |");
+}
+
+TEST(ScenarioYaml, DocsKeyTableIsTheGeneratedSchema) {
+  // docs/scenarios.md holds the output of `orbitank schema` verbatim: regenerate it with
+  // `orbitank schema` when a parameter struct's Visit changes.
+  std::ifstream in(std::string(ORBITANK_SOURCE_DIR) + "/docs/scenarios.md");
+  ASSERT_TRUE(in.good());
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string doc = ss.str(), md = ScenarioSchemaMarkdown();
+  const auto at = doc.find("| key | type |");
+  ASSERT_NE(at, std::string::npos);
+  EXPECT_EQ(doc.substr(at, md.size()), md);
+  EXPECT_EQ(doc.substr(at + md.size(), 1), "\n");  // the table ends there
 }
 
 }  // namespace
