@@ -13,7 +13,12 @@ namespace orbitank {
 std::string Where(const Layer& layer, const YAML::Node& node) {
   std::string s = layer.file;
   const YAML::Mark m = node.Mark();
-  if (!m.is_null()) s += ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1);
+  if (!m.is_null()) {
+    s += ':';
+    s += std::to_string(m.line + 1);
+    s += ':';
+    s += std::to_string(m.column + 1);
+  }
   return s;
 }
 
