@@ -26,10 +26,13 @@ variants:
   multi_rate: {}
   all_4khz:
     controller: {model_divider: 1}
-  # Table 1 prints K_S = 0.0016764 s for joint 4 (torque-loop zeta ~0.06); 0.016764 is the
-  # likely intended value (D2). Both are run.
-  ks4_corrected:
-    controller: {k_s: [0.0068798, 0.0182072, 0.0083539, 0.016764, 0.0221534, 0.0060800, 0.0053030]}
+  # Table 1 exactly as printed: joint 4's K_S = 0.0016764 s (torque-loop zeta 0.06; the
+  # default reads the dropped digit back, 0.016764) and joint 7 with its torque loop (the default
+  # turns it off: delay margin 1.3 ticks). docs/interpretation.md, "Delay".
+  table1_printed:
+    controller:
+      k_t: [1.590, 4.966, 4.461, 2.495, 2.709, 1.940, 1.521]
+      k_s: [0.0068798, 0.0182072, 0.0083539, 0.0016764, 0.0221534, 0.0060800, 0.0053030]
   # Shows a failure mode, so only the tank bound is checked: the PI observer's integrator and the
   # stick-slip friction form a limit cycle (+-4 mm, ~1.5 s period); the response never settles
   # and the passivity margin of (39) drifts negative (energy injected by the hunting loop).

@@ -78,6 +78,12 @@ ControlCascade::ControlCascade(const Robot& robot, const CascadeParams& params)
   params.Validate(ParamPath("control cascade"), {n_});
   const int frame = ResolveFrame(robot_, params.tcp_frame);
   K_inv_ = DriveVector(robot_, &JointDrive::stiffness).cwiseInverse();
+  // A joint without torque feedback (k_T = k_S = 0) leaves its elastic mode to itself; the outer
+  // loops then see it through the motor angle only: fed back through theta - K^-1 tau, that mode
+  // (the wrist's 510 Hz) is pumped by their link damping (docs/interpretation.md, "Delay").
+  for (int j = 0; j < n_; ++j) {
+    if (params.torque.k_T[j] == 0.0 && params.torque.k_S[j] == 0.0) K_inv_[j] = 0.0;
+  }
   b_theta_ = DriveVector(robot_, &JointDrive::motor_inertia).cwiseQuotient(
       (VectorX::Ones(n_) + params.torque.k_T));  // (I + K_T)^-1 B, (13)
   u_max_ = Or(params.max_motor_torque, DriveVector(robot_, &JointDrive::max_motor_torque), n_, "max_motor_torque");
@@ -119,7 +125,7 @@ bool ControlCascade::MeasurementFinite(const Measurement& m) const {
 
 void ControlCascade::ComputeLinkEstimate(const Measurement& m) {
   if (params_.link_estimate == LinkEstimate::kDeflectionCorrected) {
-    q_hat_ = m.theta - K_inv_.cwiseProduct(m.tau);     // D6: q_hat = theta - K^-1 tau
+    q_hat_ = m.theta - K_inv_.cwiseProduct(m.tau);     // D6: q_hat = theta - K^-1 tau (K_inv_ above)
     dq_hat_ = m.dtheta - K_inv_.cwiseProduct(m.dtau);
   } else {
     q_hat_ = m.theta;

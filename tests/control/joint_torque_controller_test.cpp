@@ -116,7 +116,7 @@ std::vector<double> SimulateBlockedLink(int j, const JointTorqueControllerParams
 }
 
 TEST(JointTorqueController, AnalyticFormulaReproducesTheTableOfSection34) {
-  JointTorqueControllerParams p;
+  const JointTorqueControllerParams p = JointTorqueControllerParams::Table1Printed();
   JointPositionControllerParams pos;
   JointTorqueController ctrl(7, p);
   for (int j = 0; j < 7; ++j) {
@@ -129,7 +129,7 @@ TEST(JointTorqueController, AnalyticFormulaReproducesTheTableOfSection34) {
 
 TEST(JointTorqueController, BlockedLinkStepMatchesTableWithinFivePercent) {
   // Near-continuous controller (40 kHz): the realized loop is the designed one.
-  JointTorqueControllerParams p;
+  const JointTorqueControllerParams p = JointTorqueControllerParams::Table1Printed();
   JointPositionControllerParams pos;
   const double T = 1.0 / 40000.0;
   for (int j = 0; j < 7; ++j) {
@@ -150,7 +150,7 @@ TEST(JointTorqueController, BlockedLinkStepMatchesTableWithinFivePercent) {
 TEST(JointTorqueController, At4kHzTheLoopMatchesTheExactDiscretePrediction) {
   // At the paper's 4 kHz the zero-order hold shifts the poles; the realized loop must be the
   // exact discretization of (11) with the motor (independent matrix-exponential model).
-  JointTorqueControllerParams p;
+  const JointTorqueControllerParams p = JointTorqueControllerParams::Table1Printed();
   JointPositionControllerParams pos;
   const double T = 1.0 / 4000.0;
   for (int j = 0; j < 7; ++j) {
@@ -165,8 +165,8 @@ TEST(JointTorqueController, At4kHzTheLoopMatchesTheExactDiscretePrediction) {
 }
 
 TEST(JointTorqueController, JointFourCorrectedKsGivesWellDampedLoop) {
-  JointTorqueControllerParams p;
-  p.k_S[3] = kTable1JointFourKsCorrected;
+  JointTorqueControllerParams p;  // the default carries the corrected value
+  EXPECT_EQ(p.k_S[3], kTable1JointFourKsCorrected);
   JointPositionControllerParams pos;
   JointTorqueController c(7, p);
   const double z = c.BlockedLinkDamping(3, kK[3], kB[3], pos.k_D[3]);

@@ -9,7 +9,7 @@
 //   PI-type: tau_f_hat = -B [L_v (theta_dot - theta_n_dot) + L_p (theta - theta_n)]
 //            => tau_f_hat = (L_v s + L_p)/(s^2 + L_v s + L_p) tau_f
 // (from B(theta_dd - theta_n_dd) = tau_f_hat - tau_f). Defaults (section 1.4): PI-type,
-// omega_o = 2 pi 25 rad/s, zeta_o = 1: L_v = 2 zeta_o omega_o, L_p = omega_o^2 (P-type uses
+// omega_o = 2 pi 15 rad/s, zeta_o = 1: L_v = 2 zeta_o omega_o, L_p = omega_o^2 (P-type uses
 // L = omega_o). The estimate is saturated to |tau_f_hat| <= max_estimate (default 1.2 tau_s,
 // anti-stiction over-compensation guard). Disabled: tau_f_hat = 0.
 //
@@ -24,7 +24,9 @@ struct FrictionObserverParams {
   enum class Kind { kPType, kPIType };
   bool enabled = true;
   Kind kind = Kind::kPIType;
-  double frequency_hz = 25.0;  ///< observer bandwidth omega_o / 2 pi [Hz]
+  /// Observer bandwidth omega_o / 2 pi [Hz]: 15 Hz (25 Hz cost the position mode its 4-tick
+  /// delay margin, docs/interpretation.md "Delay").
+  double frequency_hz = 15.0;
   double zeta_o = 1.0;         ///< observer damping ratio (PI-type)
   /// |tau_f_hat| limit per joint [Nm]; empty: 1.2 * stiction of the robot's drives.
   VectorX max_estimate;

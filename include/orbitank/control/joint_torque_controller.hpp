@@ -21,12 +21,14 @@
 namespace orbitank {
 
 struct JointTorqueControllerParams {
-  /// Table 1 column "K_T K^-1" (dimensionless, > -1).
-  VectorX k_T = (VectorX(7) << 1.590, 4.966, 4.461, 2.495, 2.709, 1.940, 1.521).finished();
-  /// Table 1 column "K_S K^-1" [s], >= 0. Joint 4 is the printed 0.0016764 (zeta ~0.06, D2);
-  /// kTable1JointFourKsCorrected is the likely intended value.
-  VectorX k_S = (VectorX(7) << 0.0068798, 0.0182072, 0.0083539, 0.0016764, 0.0221534, 0.0060800,
-                 0.0053030).finished();
+  /// "K_T K^-1" (dimensionless, > -1): Table 1, except joint 7 = 0 (below).
+  VectorX k_T = (VectorX(7) << 1.590, 4.966, 4.461, 2.495, 2.709, 1.940, 0.0).finished();
+  /// "K_S K^-1" [s], >= 0: Table 1 with joint 4 = 0.016764 (the printed 0.0016764 is a dropped
+  /// digit: zeta 0.06, delay margin 2.1 ticks) and joint 7 = 0. Joint 7's only elastic mode
+  /// (510 Hz, link 7 with 0.001 kg m^2) is beyond what (11) can damp with more than 1.3 ticks
+  /// of measurement delay, so its torque loop is off (docs/interpretation.md, "Delay").
+  VectorX k_S = (VectorX(7) << 0.0068798, 0.0182072, 0.0083539, 0.016764, 0.0221534, 0.0060800,
+                 0.0).finished();
   /// 0: use Measurement::dtau; > 0: differentiate tau here with this first-order cutoff [Hz].
   double dtau_filter_cutoff_hz = 0.0;
 
@@ -37,9 +39,19 @@ struct JointTorqueControllerParams {
   }
   /// Sizes against ctx.njoints, k_T > -1, k_S >= 0, 0 <= cutoff < control rate / 2.
   void Validate(const ParamPath& at, const ParamContext& ctx = {}) const;
+
+  /// Table 1 exactly as printed (joint 4 K_S = 0.0016764, joint 7 with its loop).
+  static JointTorqueControllerParams Table1Printed() {
+    JointTorqueControllerParams p;
+    p.k_T[6] = 1.521;
+    p.k_S[3] = kTable1JointFourKsPrinted;
+    p.k_S[6] = 0.0053030;
+    return p;
+  }
+  static constexpr double kTable1JointFourKsPrinted = 0.0016764;
 };
 
-/// The probably intended joint-4 K_S of Table 1 (a dropped digit, D2): gives zeta ~0.6.
+/// The intended joint-4 K_S of Table 1 (the default; a dropped digit in print): zeta ~0.63.
 inline constexpr double kTable1JointFourKsCorrected = 0.016764;
 
 class JointTorqueController {
