@@ -1,6 +1,7 @@
 // Bookings of the energy tank port (32)-(35); see energy_tank_port.hpp.
 #include "orbitank/control/energy_tank_port.hpp"
 
+#include "orbitank/control/tank_booking.hpp"
 #include "orbitank/interface/controller.hpp"
 
 namespace orbitank {
@@ -30,21 +31,18 @@ bool EnergyTankPort::ReferenceJumped(const TankPortSample& x, double dt) const {
 }
 
 void EnergyTankPort::Book(const TankPortSample& x, double dt, std::uint32_t* status) {
-  Vector6 dX;
-  dX.head<3>() = (x.X_WT.translation() - X_prev_.translation()) -
-                 (x.X_WD.translation() - Xd_prev_.translation());
-  const Eigen::AngleAxisd aa(Matrix3(x.X_WT.linear() * X_prev_.linear().transpose()));
-  const Eigen::AngleAxisd ad(Matrix3(x.X_WD.linear() * Xd_prev_.linear().transpose()));
-  dX.tail<3>() = aa.angle() * aa.axis() - ad.angle() * ad.axis();
-  p_diss_ = -F_damp_prev_.dot(dX) / dt;
-  p_out_ = ((F_var_prev_ + F_const_prev_).dot(dX) + (x.U - U_prev_)) / dt;
+  // Work of the held forces with noise-robust displacements (tank_booking.hpp).
+  const TankBooking booked = BookHeldForces(F_damp_prev_, F_var_prev_, F_const_prev_, e_dot_prev_,
+                                            x.e_dot, x.U - U_prev_, dt);
+  p_diss_ = booked.p_diss;
+  p_out_ = booked.p_out;
   if (lambda_updated_) {
     // (34): Lambda is held between model updates, so the change of 1/2 e_d^T Lambda e_d through
     // Lambda is the jump at the update, booked exactly here.
     p_out_ += 0.5 * x.e_dot.dot((Lambda_ - Lambda_prev_) * x.e_dot) / dt;
   }
   // Reserve for the next valve decision: what was booked beyond the variable force's work.
-  p_other_prev_ = p_out_ - F_var_prev_.dot(dX) / dt;
+  p_other_prev_ = p_out_ - booked.p_var;
   const double deficit_before = tank_.deficit();
   tank_.Integrate(p_diss_, p_out_, dt);
   if (tank_.deficit() > deficit_before) *status |= kControlTankDeficit;
@@ -69,7 +67,7 @@ void EnergyTankPort::Report(const TankPortSample& x, const Vector6& F_damp, cons
   F_var_prev_ = scale.cwiseProduct(gamma * F_var);
   F_const_prev_ = scale.cwiseProduct(F_const);
   U_prev_ = x.U;
-  X_prev_ = x.X_WT;
+  e_dot_prev_ = x.e_dot;
   Xd_prev_ = x.X_WD;
   Vd_prev_ = x.V_D;
   have_prev_ = true;

@@ -34,5 +34,19 @@ TEST(GravityCompensation, FixedBaseHoldDoesNotSagInBothLaws) {
   }
 }
 
+// Navigation and sensor noise of the robustness runs, 60 s hold: the old bookkeeping paired each
+// held force with its own pose noise and drained T from 2 J to 0 in 30 s (deficit set).
+TEST(TankBookkeeping, NoiseAtStandstillCostsLessThanOnePercent) {
+  const Scenario heavy_soft =
+      LoadBuiltinScenario("robustness", {"duration=60", "trajectory.kind=hold"}).front();
+  ASSERT_EQ(heavy_soft.full_name(), "robustness/heavy_soft");
+  const RunResult r = RunScenario(heavy_soft);
+  ASSERT_EQ(r.status, RunStatus::kCompleted) << r.message;
+  EXPECT_GE(r.metrics.min_tank_energy, 0.99 * 2.0);
+  EXPECT_GE(r.metrics.final_tank_energy, 0.99 * 2.0);
+  EXPECT_LE(r.metrics.final_tank_energy, 2.0 + 0.01);  // and no false filling either
+  EXPECT_GE(r.metrics.passivity_margin, -0.005);
+}
+
 }  // namespace
 }  // namespace orbitank

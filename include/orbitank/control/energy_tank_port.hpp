@@ -4,11 +4,11 @@
 // the law. Per tick the law asks it once for the valve gamma (Gamma) and reports once the
 // wrenches it applied (Report); after a model update it tells the new task inertia.
 //
-// Booking, at the start of each tick, of the work the forces held over the last tick did,
-// evaluated with the measured displacement dX of the TCP relative to the reference (exact for a
-// zero-order hold):
-//   P_diss = -F_damp^T dX / dt                                      dissipation, (33) 2nd row
-//   P_out  = ((F_var + F_const)^T dX + U(t) - U(t - dt)) / dt,      U = 1/2 e_x^T K_c_const e_x
+// Booking, at the start of each tick, of the work the forces held over the last tick did, with
+// displacements that pair no force with its own measurement noise (tank_booking.hpp):
+//   P_diss = -F_damp^T e_dot(t)                                     dissipation, (33) 2nd row
+//   P_out  = (F_var + F_const)^T (e_dot(t - dt) + e_dot(t))/2 + (U(t) - U(t - dt)) / dt,
+//   U = 1/2 e_x^T K_c_const e_x,
 // i.e. the work of the variable force gamma F_var (35) plus the sampled-spring leak of K_c_const
 // ("with the actually applied force", docs/controllers.md). With Phi cancelled (the law's
 // coriolis_feedforward) the kinetic storage 1/2 e_d^T Lambda e_d changes at each model update
@@ -70,7 +70,8 @@ class EnergyTankPort {
   // Held over the last tick: the applied forces and the poses at its start.
   bool have_prev_ = false;
   Vector6 Vd_prev_ = Vector6::Zero();
-  Isometry3 X_prev_ = Isometry3::Identity(), Xd_prev_ = Isometry3::Identity();
+  Isometry3 Xd_prev_ = Isometry3::Identity();
+  Vector6 e_dot_prev_ = Vector6::Zero();
   Vector6 F_damp_prev_ = Vector6::Zero(), F_var_prev_ = Vector6::Zero();
   Vector6 F_const_prev_ = Vector6::Zero();
   double U_prev_ = 0.0;
