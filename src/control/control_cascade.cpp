@@ -125,7 +125,7 @@ bool ControlCascade::MeasurementFinite(const Measurement& m) const {
 
 void ControlCascade::ComputeLinkEstimate(const Measurement& m) {
   if (params_.link_estimate == LinkEstimate::kDeflectionCorrected) {
-    q_hat_ = m.theta - K_inv_.cwiseProduct(m.tau);     // D6: q_hat = theta - K^-1 tau (K_inv_ above)
+    q_hat_ = m.theta - K_inv_.cwiseProduct(m.tau);  // D6: q_hat = theta - K^-1 tau
     dq_hat_ = m.dtheta - K_inv_.cwiseProduct(m.dtau);
   } else {
     q_hat_ = m.theta;

@@ -48,7 +48,8 @@ double GrowthRatio(double K, double B, double I, double kT, double kS, double de
 TEST(TorqueLoopMargin, MatchesTheSimulatedDelayedLoop) {
   struct Case { double K, B, I, kT, kS; };
   // Joint 4 as printed (blocked and with a 0.31 kg m^2 link), joint 7 with link 7 (0.001).
-  for (const Case& c : {Case{2e4, 1.0, 0.0, 2.495, 0.0016764}, Case{2e4, 1.0, 0.31, 2.495, 0.0016764},
+  for (const Case& c : {Case{2e4, 1.0, 0.0, 2.495, 0.0016764},
+                        Case{2e4, 1.0, 0.31, 2.495, 0.0016764},
                         Case{1e4, 0.4, 0.00098, 1.521, 0.005303}}) {
     const TorqueLoopMargin m = ComputeTorqueLoopMargin(c.K, c.B, c.I, c.kT, c.kS);
     ASSERT_TRUE(std::isfinite(m.delay_margin));
