@@ -288,7 +288,7 @@ TEST(ControlCascade, ModeSwitchHasNoTorqueJumpAndPositionModeTracks) {
   // Observer at 25 Hz: the 15 Hz default (chosen for the delay margin) lets joints 5/6 hunt
   // +-3e-4 rad against stick-slip in a position hold (docs/interpretation.md, "Delay").
   CascadeParams params;
-  params.friction.omega_o = 2.0 * kPi * 25.0;
+  params.friction.frequency_hz = 25.0;
   Sim sim(LoadBuiltinRobot(), PlantOptions(), params);
   for (int k = 0; k < 2000; ++k) sim.Tick();
   VectorX q_d = sim.ctrl.diagnostics().q_hat;
