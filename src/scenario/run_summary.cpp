@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "orbitank/common/json_text.hpp"
+#include "orbitank/scenario/verdict.hpp"
 
 namespace orbitank {
 
@@ -64,6 +65,7 @@ std::string SummaryJson(const RunResult& r) {
   o << "  \"duration\": " << Json(r.scenario.duration) << ",\n";
   o << "  \"wall_time\": " << Json(r.wall_time) << ",\n";
   o << "  \"trajectory_stretch\": " << Json(r.trajectory_stretch) << ",\n";
+  o << "  \"motion_problem\": " << JsonString(r.motion_problem) << ",\n";
   o << "  \"csv_rows\": " << r.csv_rows << ",\n";
   o << "  \"metrics\": {\n";
   const std::pair<const char*, double> rows[] = {
@@ -91,7 +93,7 @@ std::string SummaryJson(const RunResult& r) {
   for (std::size_t i = 0; i < std::size(rows); ++i)
     o << "    " << JsonString(rows[i].first) << ": " << Json(rows[i].second)
       << (i + 1 < std::size(rows) ? ",\n" : "\n");
-  o << "  },\n  \"checks\": [";
+  o << "  },\n" << VerdictJson(r.passivity, r.status_counts) << "  \"checks\": [";
   for (std::size_t i = 0; i < r.checks.size(); ++i) {
     const auto& c = r.checks[i];
     o << (i ? ",\n" : "\n") << "    {\"metric\": " << JsonString(c.metric)

@@ -17,9 +17,12 @@
 #include "orbitank/plant/plant.hpp"
 #include "orbitank/robot/robot_loader.hpp"
 #include "orbitank/scenario/cascade_scenario.hpp"
+#include "orbitank/scenario/motion_check.hpp"
 #include "orbitank/scenario/run_summary.hpp"
 #include "orbitank/scenario/scenario_yaml.hpp"
 #include "orbitank/scenario/trajectory.hpp"
+#include "orbitank/scenario/verdict.hpp"
+#include "passivity_probe.hpp"
 #include "scenario_build.hpp"
 
 namespace orbitank {
@@ -103,6 +106,19 @@ void WriteText(const std::string& path, const std::string& text) {
 
 }  // namespace
 
+Trajectory PlanTrajectory(const Scenario& s, const Robot& robot) {
+  const Model& model = robot.model;
+  VectorX q_full0 = model.Neutral();
+  q_full0.segment(model.joint_q_offset(), model.njoints) = robot.q_home;
+  Data data0(model);
+  ForwardKinematics(model, data0, q_full0);
+  const Isometry3 X_tcp0 = data0.X_WF[static_cast<std::size_t>(model.tcp_frame)];
+  const VectorX limit = robot.SoftVelocityLimit() * s.trajectory.joint_velocity_scale;
+  return Trajectory::Build(s.trajectory, X_tcp0, [&](const Trajectory& t) {
+    return JointSpeedRatio(robot, q_full0, limit, t);
+  });
+}
+
 RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
   using Clock = std::chrono::steady_clock;
   const auto wall0 = Clock::now();
@@ -135,10 +151,9 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
   auto* cascade = dynamic_cast<ControlCascade*>(controller.get());
   const CascadeDiagnostics no_diagnostics;
 
-  const VectorX limit = robot.SoftVelocityLimit() * s.trajectory.joint_velocity_scale;
-  const Trajectory traj = Trajectory::Build(
-      s.trajectory, X_tcp0,
-      [&](const Trajectory& t) { return JointSpeedRatio(robot, q_full0, limit, t); });
+  const Trajectory traj = PlanTrajectory(s, robot);
+  RequireExecutableMotion(s, robot, traj);
+  if (s.thresholds.allow_unexecutable_motion) result.motion_problem = MotionProblem(s, robot, traj);
   result.trajectory_stretch = traj.stretch();
   result.trajectory_end = traj.end_time();
 
@@ -150,6 +165,12 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
     step.p_to = traj.segments().front().p1;
   }
   MetricsAccumulator metrics(s.metrics, step);
+  PassivityBook passivity;
+  const CascadeParams cascade_params = MakeCascadeParams(s, n);
+  const VectorX one_plus_kt = VectorX::Ones(n) + cascade_params.torque.k_T;
+  const PassivityProbe probe(robot.MotorInertia().cwiseQuotient(one_plus_kt),
+                             cascade_params.torque.k_S.cwiseQuotient(one_plus_kt),
+                             plant.robot().Stiffness());
 
   // --- outputs -------------------------------------------------------------------------------
   CsvRecorder csv;
@@ -177,7 +198,7 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
   const int c_br = csv.AddColumns("base_rot", xyz), c_bra = csv.AddColumn("base_rot_angle");
   const int c_V1k = csv.AddColumn("V1_kinetic"), c_V1p = csv.AddColumn("V1_potential"),
             c_V = csv.AddColumn("storage"), c_W = csv.AddColumn("port_work"),
-            c_pm = csv.AddColumn("passivity_margin");
+            c_pm = csv.AddColumn("passivity_margin"), c_tm = csv.AddColumn("true_energy_margin");
   const int c_Kmin = csv.AddColumn("Kc_eig_min"), c_Kmax = csv.AddColumn("Kc_eig_max"),
             c_KmK = csv.AddColumn("Kc_minus_Kconst_min_eig");
   const int c_Etot = csv.AddColumn("E_plant"), c_Eact = csv.AddColumn("E_actuator_work"),
@@ -270,9 +291,14 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
       if (seg.duration <= 0.0 && t_prev < seg.t0 && seg.t0 <= t) sample.reference_jump = true;
     t_prev = t;
     metrics.Add(sample);
+    passivity.Add(probe.Sample(t, impedance, tank, d, plant, ref.v, storage, port,
+                               sample.reference_jump));
 
     const double ep = (sample.p - sample.p_des).norm();
-    if (!std::isfinite(ep) || ep > 2.0 || !cmd.u.allFinite()) {
+    const bool non_finite = !std::isfinite(ep) || !cmd.u.allFinite();
+    CountStatus(cstat, plant.state().q.segment(model.joint_q_offset(), n), model.q_lower.head(n),
+                model.q_upper.head(n), non_finite, &result.status_counts);
+    if (non_finite || ep > 2.0) {
       result.status = RunStatus::kDiverged;
       result.message = "TCP error " + std::to_string(ep) + " m at t = " + std::to_string(t) +
                        " s (runaway or non-finite)";
@@ -322,6 +348,7 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
       csv.Set(c_V, storage);
       csv.Set(c_W, metrics.port_work());
       csv.Set(c_pm, impedance ? metrics.current_margin() : 0.0);
+      csv.Set(c_tm, impedance ? passivity.true_margin_now() : 0.0);
       // Eigenvalues for the log only: computed here, outside the real-time control step.
       const Eigen::SelfAdjointEigenSolver<Matrix6> eig_K(d.K_c, Eigen::EigenvaluesOnly);
       const Eigen::SelfAdjointEigenSolver<Matrix6> eig_dK(d.K_c - d.K_c_const, Eigen::EigenvaluesOnly);
@@ -363,7 +390,9 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
     result.metrics.min_tank_energy = Metrics::kNaN;
     result.metrics.final_tank_energy = Metrics::kNaN;
   }
+  result.passivity = passivity.Result();
   result.checks = EvaluateThresholds(s.thresholds, result.metrics);
+  AppendVerdictChecks(s, result.passivity, result.status_counts, result.metrics, &result.checks);
   result.wall_time = std::chrono::duration<double>(Clock::now() - wall0).count();
   if (!result.summary_path.empty()) {
     try {

@@ -6,6 +6,7 @@
 
 #include "orbitank/common/error.hpp"
 #include "orbitank/robot/robot_loader.hpp"
+#include "orbitank/scenario/motion_check.hpp"
 #include "orbitank/scenario/runner.hpp"
 #include "orbitank/scenario/scenario_yaml.hpp"
 
@@ -145,6 +146,7 @@ Robot BuildRobot(const Scenario& s) {
 void CheckScenario(const Scenario& s) {
   const Robot robot = BuildRobot(s);
   MakeController(s, robot);
+  RequireExecutableMotion(s, robot, PlanTrajectory(s, robot));
 }
 
 }  // namespace orbitank

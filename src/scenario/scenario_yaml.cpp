@@ -186,7 +186,8 @@ std::vector<Scenario> Load(const Source& src, const std::vector<std::string>& ov
 }  // namespace
 
 std::vector<std::string> BuiltinScenarioNames() {
-  static const std::vector<std::string> kOrder = {"step_response", "point_to_point", "interaction",
+  static const std::vector<std::string> kOrder = {"tank_worth",     "step_response",
+                                                  "point_to_point", "interaction",
                                                   "tank_depletion", "full_vs_p4", "robustness"};
   std::vector<std::string> found;
   for (const auto& e : EmbeddedFiles()) {

@@ -14,7 +14,10 @@
 
 #include "orbitank/robot/robot.hpp"
 #include "orbitank/scenario/metrics.hpp"
+#include "orbitank/scenario/passivity_margin.hpp"
 #include "orbitank/scenario/scenario.hpp"
+#include "orbitank/scenario/status_counts.hpp"
+#include "orbitank/scenario/trajectory.hpp"
 
 namespace orbitank {
 
@@ -39,9 +42,12 @@ struct RunResult {
   std::string message;          ///< why it stopped early ("" if completed)
   Metrics metrics;
   std::vector<Check> checks;
+  PassivityMargins passivity;   ///< worst-interval margins, controller and true energy
+  StatusCounts status_counts;   ///< ticks in each exceptional state
   double wall_time = 0.0;       ///< [s]
   double trajectory_stretch = 1.0;  ///< planned / requested duration (limits)
   double trajectory_end = 0.0;  ///< [s]
+  std::string motion_problem;   ///< why the motion cannot be executed (only when allowed; motion_check.hpp)
   std::string out_dir, csv_path, summary_path, scenario_path;
   long csv_rows = 0;
   int njoints = 0;                  ///< joints of the robot (CSV columns _1.._n)
@@ -60,6 +66,8 @@ Robot BuildRobot(const Scenario& scenario);
 /// (ValidateScenario with the joint count) and the controller's construction. Throws the same
 /// ConfigError RunScenario would (`orbitank check`).
 void CheckScenario(const Scenario& scenario);
+/// The planned desired TCP motion of the scenario (limits applied, stretched if they require).
+Trajectory PlanTrajectory(const Scenario& scenario, const Robot& robot);
 
 /// Runs the scenario. Throws ConfigError for a configuration that cannot be run (sizes that do
 /// not match the robot, unknown frames, rejected gains); never throws once the loop started.

@@ -302,6 +302,12 @@ struct ThresholdConfig {
   std::optional<double> min_base_attitude_drift; ///< [rad] (to show that the base moves)
   std::optional<double> max_contact_force;       ///< [N]
   std::optional<double> min_contact_force;       ///< [N] (to show that contact happened)
+  std::optional<double> min_interval_margin;     ///< [J] worst interval, controller's V1
+  std::optional<double> min_true_energy_margin;  ///< [J] worst interval, true energy
+  bool allow_tank_deficit = false;               ///< a tank deficit does not fail the run
+  bool allow_tank_below_epsilon = false;         ///< T < epsilon does not fail the run
+  bool allow_joint_limit = false;                ///< a joint beyond its limit does not fail
+  bool allow_unexecutable_motion = false;        ///< run (and report) a motion that cannot be done
 
   template <class A>
   void Visit(A& a) {
@@ -320,6 +326,15 @@ struct ThresholdConfig {
     a("min_base_attitude_drift", min_base_attitude_drift, "rad", "base must rotate at least");
     a("max_contact_force", max_contact_force, "N", "max |F_ext| force");
     a("min_contact_force", min_contact_force, "N", "the contact force must reach at least");
+    a("min_interval_margin", min_interval_margin, "J",
+      "worst interval min_t [m(t) - max_{s<=t} m(s)] of the V1 margin");
+    a("min_true_energy_margin", min_true_energy_margin, "J",
+      "worst interval of the true-energy margin (plant energy + virtual spring + tank)");
+    a("allow_tank_deficit", allow_tank_deficit, "", "a tank deficit does not fail the run");
+    a("allow_tank_below_epsilon", allow_tank_below_epsilon, "", "T < epsilon does not fail the run");
+    a("allow_joint_limit", allow_joint_limit, "", "a joint beyond its limit does not fail the run");
+    a("allow_unexecutable_motion", allow_unexecutable_motion, "",
+      "run a motion that ends after duration or leaves the workspace (reported, not rejected)");
   }
 };
 

@@ -1,0 +1,95 @@
+#pragma once
+// Worst-interval passivity margins of a run (docs/controllers.md, "Passivity margins of a run").
+// A loop is passive over [t1, t2] if the energy that entered through its ports covers the growth
+// of its storage: W(t1, t2) >= S(t2) - S(t1). With m(t) = W(0, t) - (S(t) - S(0)) the worst
+// interval is  min_t [m(t) - max_{s <= t} m(s)]  (passive: >= 0); a margin taken from t = 0 only
+// lets early dissipation hide later generation. Two books, both reported:
+//  - controller: S = V1 of (38) (with tank) or (31) (without), port e_dot^T F_ext, from the
+//    controller's own estimates (the check (39)); reported also with the torque loop's power
+//    -q_dot^T D_s tau_dot into the links as a named port (the loop (11) that V1's rigid model
+//    does not contain, docs/controllers.md "Passivity on the plant");
+//  - true energy: S = the plant's physical energy (links, base, motors, joint springs, contact
+//    springs, target, friction bristles; energy_ledger.hpp) + the controller's virtual spring
+//    1/2 e^T K e + the tank T; ports: the scripted external wrenches, the base attitude control
+//    and the moving reference F_c^T V_D. Two more ports of the closed loop are named, their
+//    work reported, and a second ("explained") true margin counts them:
+//    - drives: the torque loop (11), friction (compensation) and the joint springs put
+//      (tau - tau_d)^T q_dot into the links beyond the commanded tau_d; the drives' own storage
+//      (motor kinetic energy beyond 1/2 q_dot^T B_theta q_dot, joint springs) leaves the storage;
+//    - base reaction: the virtual spring is anchored in the world, but its reaction acts on the
+//      free-floating base: -F_c^T V_base,TCP (zero on a fixed base; what P.4 neglects for (36)).
+// Add() allocates nothing.
+#include <limits>
+
+namespace orbitank {
+
+/// min over t2 of m(t2) - max_{t1 <= t2} m(t1), fed one m(t) per sample.
+class WorstInterval {
+ public:
+  void Add(double t, double m);
+  double worst() const { return worst_; }
+  double t_start() const { return t1_; }  ///< start of the worst interval [s]
+  double t_end() const { return t2_; }    ///< end of the worst interval [s]
+
+ private:
+  bool first_ = true;
+  double max_m_ = 0.0, t_max_ = 0.0, worst_ = 0.0, t1_ = 0.0, t2_ = 0.0;
+};
+
+/// One control tick for the two books (world frame, ground truth from the plant).
+struct PassivitySample {
+  double t = 0.0;
+  bool impedance = true;        ///< impedance mode (position mode has no storage to check)
+  // controller book
+  double ctrl_storage = 0.0;    ///< V1 (38) or (31) [J]
+  double ctrl_port_power = 0.0; ///< e_dot^T F_ext [W]
+  bool reference_jump = false;  ///< x_d stepped since the last sample: its storage jump is removed
+  double torque_loop_power = 0.0;   ///< -q_dot^T D_s tau_dot [W]
+  // true book
+  double plant_energy = 0.0;        ///< EnergyLedger::Total() [J]
+  double drive_energy = 0.0;        ///< motor kinetic (beyond B_theta) + joint springs [J]
+  double plant_port_work = 0.0;     ///< cumulative external + base control work (ledger) [J]
+  double virtual_spring = 0.0;      ///< 1/2 e^T K e of the controller [J]
+  double tank_energy = 0.0;         ///< T [J] (0 without tank)
+  double reference_power = 0.0;     ///< F_c^T V_D [W]
+  double drive_port_power = 0.0;    ///< (tau - tau_d)^T q_dot [W]
+  double base_reaction_power = 0.0; ///< -F_c^T V_base,TCP [W]
+  double ledger_residual = 0.0;     ///< EnergyLedger::Residual() [J]
+};
+
+struct PassivityMargins {
+  static constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  double ctrl_interval = kNaN;         ///< worst interval, controller book [J]
+  double ctrl_interval_t1 = kNaN, ctrl_interval_t2 = kNaN;
+  double ctrl_interval_loop = kNaN;    ///< the same with the torque loop as a port [J]
+  double torque_loop_work = kNaN;      ///< int -q_dot^T D_s tau_dot at the end [J]
+  double true_energy = kNaN;           ///< worst interval, true book [J]
+  double true_energy_t1 = kNaN, true_energy_t2 = kNaN;
+  double true_energy_explained = kNaN; ///< the same with the drive and base ports [J]
+  double drive_port_work = kNaN;       ///< int (tau - tau_d)^T q_dot at the end [J]
+  double base_reaction_work = kNaN;    ///< int -F_c^T V_base,TCP at the end [J]
+  double reference_work = kNaN;        ///< int F_c^T V_D at the end [J]
+  double energy_balance_residual = 0.0;  ///< max |ledger residual| (plant integration) [J]
+};
+
+class PassivityBook {
+ public:
+  void Add(const PassivitySample& s);
+  PassivityMargins Result() const;
+  /// Running m(t) of the true book [J] (for the log).
+  double true_margin_now() const { return true_now_; }
+
+ private:
+  bool first_ = true;
+  double t_prev_ = 0.0;
+  double ctrl_port_prev_ = 0.0, ctrl_work_ = 0.0, ctrl_storage0_ = 0.0, ctrl_storage_prev_ = 0.0;
+  double ref_prev_ = 0.0, ref_work_ = 0.0, drive_prev_ = 0.0, drive_work_ = 0.0;
+  double base_prev_ = 0.0, base_work_ = 0.0, loop_prev_ = 0.0, loop_work_ = 0.0;
+  double true_storage0_ = 0.0, true_storage_prev_ = 0.0, port0_ = 0.0, drive0_ = 0.0;
+  double true_now_ = 0.0;
+  bool impedance_ = false;
+  WorstInterval ctrl_, ctrl_loop_, true_, explained_;
+  double max_residual_ = 0.0;
+};
+
+}  // namespace orbitank

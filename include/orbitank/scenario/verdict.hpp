@@ -1,0 +1,29 @@
+#pragma once
+// The honest part of a run's verdict (docs/scenarios.md, "Verdict"): besides the scenario's own
+// thresholds a run fails when the tank could not pay (deficit), T went below epsilon, a joint
+// passed its limit or a value became non-finite, unless its thresholds allow it explicitly
+// (thresholds.allow_*). The worst-interval passivity margins are checked when their thresholds
+// are set. A motion that cannot be executed within the run is rejected before it starts
+// (motion_check.hpp).
+#include <string>
+#include <vector>
+
+#include "orbitank/scenario/metrics.hpp"
+#include "orbitank/scenario/passivity_margin.hpp"
+#include "orbitank/scenario/scenario.hpp"
+#include "orbitank/scenario/status_counts.hpp"
+
+namespace orbitank {
+
+/// Tolerance of "T >= epsilon" for the discrete bookkeeping of the valve [J].
+inline constexpr double kTankEpsilonTolerance = 1e-3;
+
+/// Appends the verdict's checks (names as in summary.json) to *checks.
+void AppendVerdictChecks(const Scenario& s, const PassivityMargins& p, const StatusCounts& c,
+                         const Metrics& m, std::vector<Check>* checks);
+
+/// The "passivity" and "status_counts" members of summary.json (two JSON members, each line
+/// indented by two spaces, followed by a comma).
+std::string VerdictJson(const PassivityMargins& p, const StatusCounts& c);
+
+}  // namespace orbitank

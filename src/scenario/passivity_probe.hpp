@@ -1,0 +1,26 @@
+#pragma once
+// Internal: one tick of the plant and the cascade as the passivity books see it
+// (orbitank/scenario/passivity_margin.hpp). Used by the runner; not installed.
+#include "orbitank/control/control_cascade.hpp"
+#include "orbitank/plant/plant.hpp"
+#include "orbitank/scenario/passivity_margin.hpp"
+
+namespace orbitank {
+
+class PassivityProbe {
+ public:
+  /// b_theta: the torque-shaped motor inertia B_theta = (I + K_T)^-1 B of (11) (n);
+  /// d_s: the torque loop's tau_dot gain D_s = (I + K_T)^-1 K_S [s] (n); k: joint stiffness K.
+  PassivityProbe(const VectorX& b_theta, const VectorX& d_s, const VectorX& k)
+      : b_theta_(b_theta), d_s_k_(d_s.cwiseProduct(k)) {}
+  /// ctrl_storage / ctrl_port_power: the controller book's V and e_dot^T F_ext, as the runner
+  /// computes them; V_D: the reference twist (world). Allocates nothing.
+  PassivitySample Sample(double t, bool impedance, bool tank, const CascadeDiagnostics& d,
+                         const Plant& plant, const Vector6& V_D, double ctrl_storage,
+                         double ctrl_port_power, bool reference_jump) const;
+
+ private:
+  VectorX b_theta_, d_s_k_;
+};
+
+}  // namespace orbitank

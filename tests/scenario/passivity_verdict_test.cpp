@@ -1,0 +1,189 @@
+// Issue 10's honest verdicts: worst-interval passivity margins, status counts, the checks that
+// fail a run with a tank deficit / T < epsilon / a passed joint limit / a NaN, and the rejection
+// of motions that cannot be executed. Each case passed silently before.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "orbitank/common/error.hpp"
+#include "orbitank/scenario/motion_check.hpp"
+#include "orbitank/scenario/passivity_margin.hpp"
+#include "orbitank/scenario/runner.hpp"
+#include "orbitank/scenario/scenario_yaml.hpp"
+#include "orbitank/scenario/verdict.hpp"
+
+namespace orbitank {
+namespace {
+
+namespace fs = std::filesystem;
+
+const Check* Find(const std::vector<Check>& checks, const std::string& name) {
+  for (const auto& c : checks)
+    if (c.metric == name) return &c;
+  return nullptr;
+}
+
+Scenario Builtin(const std::string& name, const std::string& variant,
+                 const std::vector<std::string>& sets = {}) {
+  for (const Scenario& s : LoadScenario(name, sets))
+    if (s.variant == variant) return s;
+  ADD_FAILURE() << name << "/" << variant << " not found";
+  return Scenario();
+}
+
+TEST(WorstInterval, FindsGenerationAfterEarlyDissipation) {
+  // m(t) rises by 0.3 J (dissipation) and then falls by 0.2 J (generation): the margin from
+  // t = 0 never goes below 0, the worst interval [1, 3] has -0.2 J.
+  WorstInterval w;
+  const double m[] = {0.0, 0.3, 0.25, 0.1, 0.2};
+  for (int k = 0; k < 5; ++k) w.Add(k, m[k]);
+  EXPECT_NEAR(w.worst(), -0.2, 1e-15);
+  EXPECT_EQ(w.t_start(), 1.0);
+  EXPECT_EQ(w.t_end(), 3.0);
+}
+
+TEST(WorstInterval, PassiveSignalHasZeroMargin) {
+  WorstInterval w;
+  for (int k = 0; k < 10; ++k) w.Add(k, 0.1 * k);
+  EXPECT_EQ(w.worst(), 0.0);
+}
+
+TEST(PassivityBook, StorageJumpOfAReferenceStepIsNotGeneration) {
+  PassivityBook b;
+  PassivitySample s;
+  s.ctrl_storage = 0.0;
+  b.Add(s);
+  s.t = 1.0;
+  s.ctrl_storage = 0.5;  // x_d stepped: V1 jumps by 0.5 J through the reference
+  s.reference_jump = true;
+  b.Add(s);
+  s.t = 2.0;
+  s.ctrl_storage = 0.6;  // then 0.1 J appear without port work: generation
+  s.reference_jump = false;
+  b.Add(s);
+  EXPECT_NEAR(b.Result().ctrl_interval, -0.1, 1e-12);
+}
+
+// The tank-worth scenario: K_c(q) under a 25 N load, two cycles. The old margin (from t = 0)
+// read -0.035 J for the no-tank run; the energy it generated over the worst interval is ~0.22 J.
+TEST(TankWorth, WithoutTankTheWorstIntervalShowsTheGeneratedEnergy) {
+  const RunResult r = RunScenario(Builtin("tank_worth", "no_tank"));
+  ASSERT_EQ(r.status, RunStatus::kCompleted) << r.message;
+  EXPECT_LT(r.passivity.ctrl_interval, -0.1);
+  EXPECT_LT(r.passivity.ctrl_interval, r.metrics.passivity_margin - 0.1)
+      << "the worst interval must see what the margin from t = 0 hides";
+  EXPECT_EQ(r.status_counts.singular, 0) << "the path must stay clear of the singular region";
+  // The same run with a passivity requirement fails, with the reason named.
+  Scenario s = Builtin("tank_worth", "no_tank");
+  s.thresholds.min_interval_margin = -0.05;
+  std::vector<Check> checks;
+  AppendVerdictChecks(s, r.passivity, r.status_counts, r.metrics, &checks);
+  const Check* c = Find(checks, "interval_passivity_margin");
+  ASSERT_NE(c, nullptr);
+  EXPECT_FALSE(c->pass);
+}
+
+TEST(Verdict, DeficitJointLimitAndNaNFailUnlessAllowed) {
+  Scenario s = Builtin("step_response", "multi_rate");
+  Metrics m;
+  m.min_tank_energy = 1.0;
+  StatusCounts c;
+  c.tank_deficit = 3;
+  c.joint_limit = 7;
+  c.non_finite = 1;
+  std::vector<Check> checks;
+  AppendVerdictChecks(s, PassivityMargins(), c, m, &checks);
+  for (const char* name : {"tank_deficit_ticks", "joint_limit_ticks", "non_finite_ticks"}) {
+    const Check* k = Find(checks, name);
+    ASSERT_NE(k, nullptr) << name;
+    EXPECT_FALSE(k->pass) << name;
+  }
+  ASSERT_NE(Find(checks, "tank_above_epsilon"), nullptr);
+  EXPECT_TRUE(Find(checks, "tank_above_epsilon")->pass);
+  m.min_tank_energy = s.controller.tank.epsilon - 2e-3;  // below epsilon beyond the tolerance
+  checks.clear();
+  AppendVerdictChecks(s, PassivityMargins(), c, m, &checks);
+  EXPECT_FALSE(Find(checks, "tank_above_epsilon")->pass);
+  // Explicitly allowed: no check (a NaN is never allowed).
+  s.thresholds.allow_tank_deficit = s.thresholds.allow_joint_limit = true;
+  s.thresholds.allow_tank_below_epsilon = true;
+  checks.clear();
+  AppendVerdictChecks(s, PassivityMargins(), c, m, &checks);
+  EXPECT_EQ(Find(checks, "tank_deficit_ticks"), nullptr);
+  EXPECT_EQ(Find(checks, "joint_limit_ticks"), nullptr);
+  EXPECT_EQ(Find(checks, "tank_above_epsilon"), nullptr);
+  ASSERT_NE(Find(checks, "non_finite_ticks"), nullptr);
+}
+
+// Issue 10, item 4: a 2-tick delay drove the tank to 0 with a deficit while the status said
+// "completed". With the position thresholds off (as a user exploring delays would), the run
+// passed; now it fails for the deficit, T < epsilon and the joint limit, and the counts say why.
+TEST(Verdict, DelayedRunWithADeficitFailsWithTheReason) {
+  const fs::path dir = fs::temp_directory_path() / "orbitank_verdict_test" / "delay";
+  fs::remove_all(dir);
+  RunOptions opt;
+  opt.out_dir = dir.string();
+  const Scenario s = Builtin("point_to_point", "impedance",
+                             {"sensors.delay_ticks=2", "thresholds.max_position_error=~",
+                              "thresholds.min_tank_energy=~", "thresholds.min_passivity_margin=~"});
+  const RunResult r = RunScenario(s, opt);
+  ASSERT_EQ(r.status, RunStatus::kCompleted) << r.message;
+  EXPECT_GT(r.status_counts.tank_deficit, 0);
+  EXPECT_GT(r.status_counts.saturated, 0);
+  EXPECT_GT(r.status_counts.joint_limit, 0);
+  EXPECT_FALSE(r.passed());
+  for (const char* name : {"tank_deficit_ticks", "tank_above_epsilon", "joint_limit_ticks"}) {
+    const Check* k = Find(r.checks, name);
+    ASSERT_NE(k, nullptr) << name;
+    EXPECT_FALSE(k->pass) << name;
+  }
+  std::ifstream js(r.summary_path);
+  std::stringstream ss;
+  ss << js.rdbuf();
+  EXPECT_NE(ss.str().find("\"status_counts\": {\"ticks\": 28001, \"saturated\": "),
+            std::string::npos);
+  EXPECT_NE(ss.str().find("\"true_energy_margin\": "), std::string::npos);
+  EXPECT_NE(ss.str().find("\"passed\": false"), std::string::npos);
+}
+
+TEST(MotionCheck, MotionThatEndsAfterTheRunIsRejected) {
+  // Issue 10, item 7: a target beyond reach was stretched x100+ and the run passed.
+  const Scenario s = Builtin("point_to_point", "impedance", {"trajectory.position=[0, 0, 0.9]"});
+  try {
+    RunScenario(s);
+    ADD_FAILURE() << "not rejected";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot be executed within the run"), std::string::npos)
+        << e.what();
+  }
+  // Allowed explicitly: it runs, and the summary says why it could not do the motion.
+  const Scenario a =
+      Builtin("point_to_point", "impedance",
+              {"trajectory.position=[0, 0, 0.9]", "thresholds.allow_unexecutable_motion=true",
+               "duration=0.2"});
+  const RunResult r = RunScenario(a);
+  EXPECT_NE(r.motion_problem.find("after duration"), std::string::npos) << r.motion_problem;
+  EXPECT_NE(SummaryJson(r).find("\"motion_problem\": \"the motion ends at"), std::string::npos);
+}
+
+TEST(MotionCheck, TargetOutsideTheWorkspaceIsRejectedEvenWithTimeToSpare) {
+  const Scenario s = Builtin("point_to_point", "impedance",
+                             {"trajectory.position=[0, 0, 2.5]", "duration=9000"});
+  const Robot robot = BuildRobot(s);
+  const std::string why = MotionProblem(s, robot, PlanTrajectory(s, robot));
+  EXPECT_NE(why.find("outside the reachable workspace"), std::string::npos) << why;
+  // Every built-in motion is executable.
+  for (const auto& name : BuiltinScenarioNames())
+    for (const Scenario& b : LoadBuiltinScenario(name)) {
+      const Robot rb = BuildRobot(b);
+      EXPECT_EQ(MotionProblem(b, rb, PlanTrajectory(b, rb)), "") << b.full_name();
+    }
+}
+
+}  // namespace
+}  // namespace orbitank
