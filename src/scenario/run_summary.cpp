@@ -6,7 +6,6 @@
 #include <sstream>
 
 #include "orbitank/common/json_text.hpp"
-#include "orbitank/scenario/verdict.hpp"
 
 namespace orbitank {
 
@@ -47,6 +46,32 @@ std::string MetricsLine(const RunResult& r) {
   o << ", max|u| " << FormatFixed(m.max_motor_torque, 1.0, 1) << " Nm, base "
     << FormatFixed(m.base_attitude_drift, kDeg, 3) << " deg, "
     << FormatFixed(m.compute_time_mean, 1e6, 1) << " us/step";
+  return o.str();
+}
+
+std::string VerdictJson(const PassivityMargins& p, const StatusCounts& c) {
+  std::ostringstream o;
+  o << "  \"passivity\": {\n"
+    << "    \"interval_margin\": " << Json(p.ctrl_interval) << ",\n"
+    << "    \"interval_margin_from\": " << Json(p.ctrl_interval_t1) << ",\n"
+    << "    \"interval_margin_to\": " << Json(p.ctrl_interval_t2) << ",\n"
+    << "    \"interval_margin_torque_loop_port\": " << Json(p.ctrl_interval_loop) << ",\n"
+    << "    \"torque_loop_work\": " << Json(p.torque_loop_work) << ",\n"
+    << "    \"true_energy_margin\": " << Json(p.true_energy) << ",\n"
+    << "    \"true_energy_margin_from\": " << Json(p.true_energy_t1) << ",\n"
+    << "    \"true_energy_margin_to\": " << Json(p.true_energy_t2) << ",\n"
+    << "    \"true_energy_margin_explained\": " << Json(p.true_energy_explained) << ",\n"
+    << "    \"drive_port_work\": " << Json(p.drive_port_work) << ",\n"
+    << "    \"base_reaction_work\": " << Json(p.base_reaction_work) << ",\n"
+    << "    \"reference_work\": " << Json(p.reference_work) << ",\n"
+    << "    \"energy_balance_residual\": " << Json(p.energy_balance_residual) << "\n"
+    << "  },\n";
+  o << "  \"status_counts\": {\"ticks\": " << c.ticks << ", \"saturated\": " << c.saturated
+    << ", \"singular\": " << c.singular << ", \"bad_input_hold\": " << c.bad_input
+    << ", \"tank_empty\": " << c.tank_empty << ", \"tank_deficit\": " << c.tank_deficit
+    << ", \"joint_limit\": " << c.joint_limit << ", \"non_finite\": " << c.non_finite
+    << ", \"worst_joint\": " << c.worst_joint
+    << ", \"worst_joint_excess\": " << Json(c.worst_joint_excess) << "},\n";
   return o.str();
 }
 

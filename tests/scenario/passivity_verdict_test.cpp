@@ -13,6 +13,7 @@
 #include "orbitank/common/error.hpp"
 #include "orbitank/scenario/motion_check.hpp"
 #include "orbitank/scenario/passivity_margin.hpp"
+#include "orbitank/scenario/run_summary.hpp"
 #include "orbitank/scenario/runner.hpp"
 #include "orbitank/scenario/scenario_yaml.hpp"
 #include "orbitank/scenario/verdict.hpp"

@@ -10,6 +10,10 @@ namespace orbitank {
 /// The summary of a run as JSON text (written by hand, no JSON library).
 std::string SummaryJson(const RunResult& result);
 
+/// The "passivity" and "status_counts" members of summary.json (each line indented by two
+/// spaces, followed by a comma).
+std::string VerdictJson(const PassivityMargins& p, const StatusCounts& c);
+
 /// One-line text summary of a run's metrics (for the console).
 std::string MetricsLine(const RunResult& r);
 

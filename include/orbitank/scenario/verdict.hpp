@@ -22,8 +22,4 @@ inline constexpr double kTankEpsilonTolerance = 1e-3;
 void AppendVerdictChecks(const Scenario& s, const PassivityMargins& p, const StatusCounts& c,
                          const Metrics& m, std::vector<Check>* checks);
 
-/// The "passivity" and "status_counts" members of summary.json (two JSON members, each line
-/// indented by two spaces, followed by a comma).
-std::string VerdictJson(const PassivityMargins& p, const StatusCounts& c);
-
 }  // namespace orbitank
