@@ -91,6 +91,12 @@ std::string SummaryJson(const RunResult& r) {
   o << "  \"wall_time\": " << Json(r.wall_time) << ",\n";
   o << "  \"trajectory_stretch\": " << Json(r.trajectory_stretch) << ",\n";
   o << "  \"motion_problem\": " << JsonString(r.motion_problem) << ",\n";
+  o << "  \"plant_step\": {\"omega_max\": " << Json(r.omega_max) << ", \"omega_max_h\": "
+    << Json(r.omega_max_h) << ", \"substeps\": " << r.plant_substeps << "},\n";
+  o << "  \"warnings\": [";
+  for (std::size_t i = 0; i < r.warnings.size(); ++i)
+    o << (i ? ", " : "") << JsonString(r.warnings[i]);
+  o << "],\n";
   o << "  \"csv_rows\": " << r.csv_rows << ",\n";
   o << "  \"metrics\": {\n";
   const std::pair<const char*, double> rows[] = {

@@ -14,6 +14,7 @@
 #include "orbitank/common/error.hpp"
 #include "orbitank/dynamics/algorithms.hpp"
 #include "orbitank/log/csv_recorder.hpp"
+#include "orbitank/plant/modal_frequency.hpp"
 #include "orbitank/plant/plant.hpp"
 #include "orbitank/robot/robot_loader.hpp"
 #include "orbitank/scenario/cascade_scenario.hpp"
@@ -104,6 +105,25 @@ void WriteText(const std::string& path, const std::string& text) {
   out << text;
 }
 
+/// The plant's step from its stiffest elastic mode (modal_frequency.hpp): raised to
+/// plant.max_omega_h if set, else checked (a warning beyond RK4's accurate range).
+void ChooseSubsteps(const Scenario& s, const Robot& plant_robot, PlantOptions* o, RunResult* r) {
+  r->omega_max = StiffestModalFrequency(plant_robot, plant_robot.q_home);
+  if (s.plant.max_omega_h > 0.0)
+    o->substeps = SubstepsFor(r->omega_max, o->control_rate, s.plant.max_omega_h, o->substeps);
+  r->plant_substeps = o->substeps;
+  r->omega_max_h = r->omega_max / (o->control_rate * o->substeps);
+  constexpr double kAccurate = 0.3;  // RK4 amplitude error per step (omega h)^6 / 144 < 1e-5
+  if (r->omega_max_h > kAccurate) {
+    std::ostringstream w;
+    w << "plant step: the stiffest elastic mode (" << r->omega_max / (2.0 * M_PI)
+      << " Hz) has omega h = " << r->omega_max_h << " > " << kAccurate
+      << " at plant.rate_hz = " << o->control_rate * o->substeps
+      << " Hz: RK4 damps and shifts it when it is excited (set plant.max_omega_h: 0.25)";
+    r->warnings.push_back(w.str());
+  }
+}
+
 }  // namespace
 
 Trajectory PlanTrajectory(const Scenario& s, const Robot& robot) {
@@ -142,7 +162,9 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
 
   Robot plant_robot = robot;
   ApplyRandomPerturbation(s, &plant_robot);
-  Plant plant(plant_robot, MakePlantOptions(s, robot, X_tcp0));
+  PlantOptions plant_options = MakePlantOptions(s, robot, X_tcp0);
+  ChooseSubsteps(s, plant_robot, &plant_options, &result);
+  Plant plant(plant_robot, plant_options);
   plant.Reset(plant.RestState(robot.q_home));
 
   // The controller by name (controller.type); the cascade's reference and diagnostics feed the

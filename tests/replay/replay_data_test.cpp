@@ -21,7 +21,9 @@ namespace fs = std::filesystem;
 RunResult ShortRun(const std::string& dir, const std::vector<std::string>& sets = {}) {
   std::vector<std::string> all = {"duration=0.3", "trajectory.start=0.05",
                                   "trajectory.duration=0.2", "trajectory.position=[0, 0.01, 0]",
-                                  "output.plots=false"};
+                                  "output.plots=false",
+                                  // the stretched motion ends after 0.3 s: a truncated run is wanted
+                                  "thresholds.allow_unexecutable_motion=true"};
   all.insert(all.end(), sets.begin(), sets.end());
   const Scenario s = LoadScenarioString("name: short\n", "short.yaml", "", all).front();
   fs::remove_all(dir);

@@ -47,6 +47,10 @@ struct RunResult {
   double wall_time = 0.0;       ///< [s]
   double trajectory_stretch = 1.0;  ///< planned / requested duration (limits)
   double trajectory_end = 0.0;  ///< [s]
+  double omega_max = 0.0;       ///< stiffest elastic mode of the plant [rad/s]
+  double omega_max_h = 0.0;     ///< omega_max x RK4 step
+  int plant_substeps = 0;       ///< RK4 steps per control period
+  std::vector<std::string> warnings;  ///< e.g. a plant step beyond RK4's accurate range
   std::string motion_problem;   ///< why the motion cannot be executed (only when allowed; motion_check.hpp)
   std::string out_dir, csv_path, summary_path, scenario_path;
   long csv_rows = 0;

@@ -69,6 +69,7 @@ struct ModelConfig {
 
 struct PlantConfig {
   double rate_hz = 8000.0;       ///< RK4 integration rate, integer multiple of controller.rate_hz
+  double max_omega_h = 0.0;      ///< > 0: raise the RK4 rate until omega_max h <= this (modal_frequency.hpp)
   bool friction = true;          ///< motor friction on
   FrictionModel friction_model = FrictionModel::kFromRobot;
   bool joint_damping = true;     ///< physical joint damping D_j of the robot file
@@ -84,6 +85,8 @@ struct PlantConfig {
   template <class A>
   void Visit(A& a) {
     a("rate_hz", rate_hz, "Hz", "plant RK4 rate (integer multiple of controller.rate_hz)");
+    a("max_omega_h", max_omega_h, "",
+      "> 0: raise the RK4 rate until (stiffest elastic mode) x (step) <= this; 0: check only");
     a("friction", friction, "", "simulate motor friction (parameters of the robot file)");
     a("friction_model", friction_model, "", "from_robot, stick_slip, lugre or smooth");
     a("joint_damping", joint_damping, "", "physical joint damping D_j of the robot file");
