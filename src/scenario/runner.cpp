@@ -188,11 +188,13 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
   }
   MetricsAccumulator metrics(s.metrics, step);
   PassivityBook passivity;
-  const CascadeParams cascade_params = MakeCascadeParams(s, n);
-  const VectorX one_plus_kt = VectorX::Ones(n) + cascade_params.torque.k_T;
-  const PassivityProbe probe(robot.MotorInertia().cwiseQuotient(one_plus_kt),
-                             cascade_params.torque.k_S.cwiseQuotient(one_plus_kt),
-                             plant.robot().Stiffness());
+  const CascadeParams* cascade_params = CascadeOf(s);  // the torque loop (11) of the cascade
+  const VectorX one_plus_kt =
+      VectorX::Ones(n) + (cascade_params ? cascade_params->torque.k_T : VectorX::Zero(n));
+  const PassivityProbe probe(
+      robot.MotorInertia().cwiseQuotient(one_plus_kt),
+      (cascade_params ? cascade_params->torque.k_S : VectorX::Zero(n)).cwiseQuotient(one_plus_kt),
+      plant.robot().Stiffness());
 
   // --- outputs -------------------------------------------------------------------------------
   CsvRecorder csv;

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "orbitank/scenario/cascade_scenario.hpp"
+
 namespace orbitank {
 
 void AppendVerdictChecks(const Scenario& s, const PassivityMargins& p, const StatusCounts& c,
@@ -15,12 +17,12 @@ void AppendVerdictChecks(const Scenario& s, const PassivityMargins& p, const Sta
   };
   at_most("non_finite_ticks", static_cast<double>(c.non_finite), 0.0);
   if (!th.allow_joint_limit) at_most("joint_limit_ticks", static_cast<double>(c.joint_limit), 0.0);
-  const bool tank = s.controller.mode == ControlMode::kImpedance && s.controller.tank.enabled;
+  const EnergyTankParams* tank = ActiveTank(s);
   if (tank && !th.allow_tank_deficit)
     at_most("tank_deficit_ticks", static_cast<double>(c.tank_deficit), 0.0);
   if (tank && !th.allow_tank_below_epsilon)
     at_least("tank_above_epsilon", m.min_tank_energy,
-             s.controller.tank.epsilon - kTankEpsilonTolerance);
+             tank->epsilon - kTankEpsilonTolerance);
   if (th.min_interval_margin)
     at_least("interval_passivity_margin", p.ctrl_interval, *th.min_interval_margin);
   if (th.min_true_energy_margin)

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "orbitank/common/error.hpp"
+#include "orbitank/scenario/cascade_scenario.hpp"
 #include "orbitank/scenario/motion_check.hpp"
 #include "orbitank/scenario/passivity_margin.hpp"
 #include "orbitank/scenario/run_summary.hpp"
@@ -106,7 +107,7 @@ TEST(Verdict, DeficitJointLimitAndNaNFailUnlessAllowed) {
   }
   ASSERT_NE(Find(checks, "tank_above_epsilon"), nullptr);
   EXPECT_TRUE(Find(checks, "tank_above_epsilon")->pass);
-  m.min_tank_energy = s.controller.tank.epsilon - 2e-3;  // below epsilon beyond the tolerance
+  m.min_tank_energy = ActiveTank(s)->epsilon - 2e-3;  // below epsilon beyond the tolerance
   checks.clear();
   AppendVerdictChecks(s, PassivityMargins(), c, m, &checks);
   EXPECT_FALSE(Find(checks, "tank_above_epsilon")->pass);
