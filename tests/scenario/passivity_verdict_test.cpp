@@ -122,7 +122,7 @@ TEST(Verdict, DeficitJointLimitAndNaNFailUnlessAllowed) {
   ASSERT_NE(Find(checks, "non_finite_ticks"), nullptr);
 }
 
-// Issue 10, item 4: a 2-tick delay drove the tank to 0 with a deficit while the status said
+// Issue 10, item 4: a 2-tick delay (before the torque-loop defaults were retuned; 8 ticks now) drove the tank to 0 with a deficit while the status said
 // "completed". With the position thresholds off (as a user exploring delays would), the run
 // passed; now it fails for the deficit, T < epsilon and the joint limit, and the counts say why.
 TEST(Verdict, DelayedRunWithADeficitFailsWithTheReason) {
@@ -131,7 +131,7 @@ TEST(Verdict, DelayedRunWithADeficitFailsWithTheReason) {
   RunOptions opt;
   opt.out_dir = dir.string();
   const Scenario s = Builtin("point_to_point", "impedance",
-                             {"sensors.delay_ticks=2", "thresholds.max_position_error=~",
+                             {"sensors.delay_ticks=8", "thresholds.max_position_error=~",
                               "thresholds.min_tank_energy=~", "thresholds.min_passivity_margin=~"});
   const RunResult r = RunScenario(s, opt);
   ASSERT_EQ(r.status, RunStatus::kCompleted) << r.message;
