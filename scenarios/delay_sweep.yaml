@@ -32,19 +32,23 @@ variants:
   impedance_5:
     controller: {mode: impedance, observer_kind: p}
     sensors: {delay_ticks: 5}
-    thresholds: {min_base_attitude_drift: 0.0105}  # beyond the margin
+    thresholds: {min_base_attitude_drift: 0.0105, allow_joint_limit: true,  # beyond the margin:
+                 allow_tank_deficit: true, allow_tank_below_epsilon: true}  # unstable, as shown
   impedance_6:
     controller: {mode: impedance, observer_kind: p}
     sensors: {delay_ticks: 6}
-    thresholds: {min_base_attitude_drift: 0.0105}  # beyond the margin
+    thresholds: {min_base_attitude_drift: 0.0105, allow_joint_limit: true,  # beyond the margin:
+                 allow_tank_deficit: true, allow_tank_below_epsilon: true}  # unstable, as shown
   impedance_7:
     controller: {mode: impedance, observer_kind: p}
     sensors: {delay_ticks: 7}
-    thresholds: {min_base_attitude_drift: 0.0105}  # beyond the margin
+    thresholds: {min_base_attitude_drift: 0.0105, allow_joint_limit: true,  # beyond the margin:
+                 allow_tank_deficit: true, allow_tank_below_epsilon: true}  # unstable, as shown
   impedance_8:
     controller: {mode: impedance, observer_kind: p}
     sensors: {delay_ticks: 8}
-    thresholds: {min_base_attitude_drift: 0.0105}  # beyond the margin
+    thresholds: {min_base_attitude_drift: 0.0105, allow_joint_limit: true,  # beyond the margin:
+                 allow_tank_deficit: true, allow_tank_below_epsilon: true}  # unstable, as shown
   position_0:
     controller: {mode: position, observer_kind: pi}
     sensors: {delay_ticks: 0}
@@ -68,16 +72,20 @@ variants:
   position_5:
     controller: {mode: position, observer_kind: pi}
     sensors: {delay_ticks: 5}
-    thresholds: {min_base_attitude_drift: 0.0105}  # beyond the margin
+    thresholds: {min_base_attitude_drift: 0.0105, allow_joint_limit: true,  # beyond the margin:
+                 allow_tank_deficit: true, allow_tank_below_epsilon: true}  # unstable, as shown
   position_6:
     controller: {mode: position, observer_kind: pi}
     sensors: {delay_ticks: 6}
-    thresholds: {min_base_attitude_drift: 0.0105}  # beyond the margin
+    thresholds: {min_base_attitude_drift: 0.0105, allow_joint_limit: true,  # beyond the margin:
+                 allow_tank_deficit: true, allow_tank_below_epsilon: true}  # unstable, as shown
   position_7:
     controller: {mode: position, observer_kind: pi}
     sensors: {delay_ticks: 7}
-    thresholds: {min_base_attitude_drift: 0.0105}  # beyond the margin
+    thresholds: {min_base_attitude_drift: 0.0105, allow_joint_limit: true,  # beyond the margin:
+                 allow_tank_deficit: true, allow_tank_below_epsilon: true}  # unstable, as shown
   position_8:
     controller: {mode: position, observer_kind: pi}
     sensors: {delay_ticks: 8}
-    thresholds: {min_base_attitude_drift: 0.0105}  # beyond the margin
+    thresholds: {min_base_attitude_drift: 0.0105, allow_joint_limit: true,  # beyond the margin:
+                 allow_tank_deficit: true, allow_tank_below_epsilon: true}  # unstable, as shown
