@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- CAESAR-like 7-DOF arm (orbitank default robot, design decision D1).
+<!-- CAESAR-like 7-DOF arm (orbitank default robot, docs/interpretation.md#robot).
      Kinematics, link inertials, position/effort/velocity limits: KUKA LBR iiwa 14, as in
      RobotLocomotion/drake manipulation/models/iiwa_description/urdf/iiwa14_no_collision.urdf
      (efforts/velocities from KUKA's brochure, via drake's README). Visual geometry: URDF

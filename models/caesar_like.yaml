@@ -1,6 +1,7 @@
-# CAESAR-like robot: sidecar of caesar_like.urdf (design decision D1; schema: docs/robot_files.md).
+# CAESAR-like robot: sidecar of caesar_like.urdf (schema: docs/robot_files.md; where the values
+# come from: docs/interpretation.md#robot).
 # Units: SI, link side (motor quantities reflected through the gear), angles in rad.
-# All drive values are estimates [E], consistent with the paper's Table 1 (see D1 drive table).
+# All drive values are estimates, consistent with the paper's Table 1 (interpretation.md#table-1).
 name: caesar_like
 
 base:

@@ -157,15 +157,17 @@ void ReadBase(const Reader& r, const YAML::Node& base, Sidecar& s) {
   s.base_type = t == "floating" ? BaseType::kFloating : BaseType::kFixed;
   if (base["name"]) s.base_name = r.String(base["name"], "base.name");
   const bool floating = s.base_type == BaseType::kFloating;
-  if (floating || base["mass"]) {
-    const YAML::Node m = r.Require(base, "base", "mass");
+  // The bus is optional: without 'mass' the URDF root link alone is the base body.
+  if (const YAML::Node m = base["mass"]) {
     s.base_inertia.mass = r.Number(m, "base.mass");
     ORBITANK_THROW_UNLESS(s.base_inertia.mass > 0.0, r.At(m), ": 'base.mass' is ",
                           s.base_inertia.mass, ", must be > 0");
   }
-  if (floating || base["inertia"]) {
+  if ((floating && base["mass"]) || base["inertia"]) {
     s.base_inertia.inertia_com = r.Inertia(r.Require(base, "base", "inertia"), "base.inertia");
   }
+  ORBITANK_THROW_UNLESS(!base["inertia"] || base["mass"], r.At(base["inertia"]),
+                        ": 'base.inertia' is given without 'base.mass'");
   if (base["com"]) s.base_inertia.com = r.Vec3(base["com"], "base.com");
   if (base["mount"]) s.X_base_mount = r.Pose(base["mount"], "base.mount");
   if (base["gravity"]) s.gravity = r.Vec3(base["gravity"], "base.gravity");

@@ -1,5 +1,5 @@
-// The built-in CAESAR-like robot: sizes, values against models/caesar_like.{urdf,yaml} and D1,
-// forward kinematics against the standard DH parameters of D1.
+// The built-in CAESAR-like robot: sizes, values against models/caesar_like.{urdf,yaml} and
+// docs/interpretation.md#robot, forward kinematics against the iiwa 14's standard DH parameters.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -51,9 +51,9 @@ TEST(BuiltinRobot, SizesAndNames) {
   EXPECT_NO_THROW(m.Validate());
 }
 
-TEST(BuiltinRobot, MassPropertiesMatchD1) {
+TEST(BuiltinRobot, MassPropertiesMatchTheDocumentedValues) {
   const Model& m = LoadBuiltinRobot().model;
-  // D1 table: link 1..7 masses; the base = 800 kg bus + 5 kg mount (iiwa_link_0).
+  // interpretation.md#robot: link 1..7 masses; the base = 800 kg bus + 5 kg mount (iiwa_link_0).
   const double link_mass[7] = {5.76, 6.35, 3.5, 3.5, 3.5, 1.8, 1.2};
   double total = 0.0;
   for (int i = 0; i < m.nbodies; ++i) total += m.inertia[i].mass;
@@ -80,7 +80,7 @@ TEST(BuiltinRobot, MassPropertiesMatchD1) {
   EXPECT_NEAR((b.inertia_com - expected).cwiseAbs().maxCoeff(), 0.0, 1e-11);
 }
 
-TEST(BuiltinRobot, LimitsAndDrivesMatchD1) {
+TEST(BuiltinRobot, LimitsAndDrivesMatchTheDocumentedValues) {
   const Robot robot = LoadBuiltinRobot();
   const Model& m = robot.model;
   const double lim[7] = {2.96706, 2.09440, 2.96706, 2.09440, 2.96706, 2.09440, 3.05433};
@@ -159,8 +159,9 @@ TEST(BuiltinRobot, DocumentedExampleLoads) {
   EXPECT_NEAR(doc_robot.model.inertia[0].mass, robot.model.inertia[0].mass, 0.0);
 }
 
-// Standard DH with a_i = 0 (D1): T_i = Rz(theta_i) Tz(d_i) Rx(alpha_i), from iiwa_link_0 to the
-// flange. Compared with the model's kinematics (independent chain product over X_PJ, axis).
+// Standard DH with a_i = 0 (interpretation.md#robot): T_i = Rz(theta_i) Tz(d_i) Rx(alpha_i), from
+// iiwa_link_0 to the flange. Compared with the model's kinematics (independent chain product over
+// X_PJ, axis).
 TEST(BuiltinRobot, ForwardKinematicsMatchesDh) {
   const Robot robot = LoadBuiltinRobot();
   const Model& m = robot.model;

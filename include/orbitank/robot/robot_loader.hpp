@@ -1,17 +1,12 @@
 #pragma once
-// Loading a Robot from a URDF (kinematics, link inertials, limits) plus a YAML sidecar (elastic
-// drives, friction, software limits, the base satellite body, TCP and sensor frames, home pose).
+// Loading a Robot = the rigid-body layer of the URDF (robot/urdf_model.hpp: fixed joints merged,
+// bodies depth-first, one frame per link) plus what the YAML sidecar adds for the plant and the
+// controllers: the elastic drives, friction, software limits, TCP and sensor frames, the home pose,
+// and the base: its type, an optional bus body (e.g. the satellite; without 'base.mass' the URDF
+// root link alone is the base) and the root link's mount pose on it.
 // The file formats are described in docs/robot_files.md; docs/adding_a_robot.md walks through
-// adding a robot.
-//
-// What the loader does with the URDF:
-//  - Links connected by fixed joints are merged into one body (masses, COMs and inertias are
-//    combined with the parallel-axis theorem); every URDF link stays reachable as a named Frame.
-//  - The URDF root link (with everything fixed to it) is merged into the base body (body 0, the
-//    satellite bus of the YAML) at the mount pose given in the YAML.
-//  - Bodies are numbered depth-first (parent[i] < i); joint j moves body j + 1.
-//  - revolute, continuous (no position limits) and prismatic joints are supported; floating and
-//    planar joints inside the tree are rejected.
+// adding a robot. A Model without drives (LoadUrdfModel) is enough for the dynamics algorithms;
+// Plant and ControlCascade reject a Robot whose drives are missing.
 // Every problem throws ConfigError with a message "<file>[:line]: <element>: <problem>".
 #include <string>
 #include <string_view>
@@ -19,6 +14,7 @@
 #include "orbitank/common/eigen_types.hpp"
 #include "orbitank/common/error.hpp"
 #include "orbitank/robot/robot.hpp"
+#include "orbitank/robot/urdf_model.hpp"
 
 namespace orbitank {
 
@@ -33,9 +29,9 @@ Robot LoadRobotFromStrings(std::string_view urdf, std::string_view yaml,
 inline Vector3 StandardGravity() { return Vector3(0.0, 0.0, -9.81); }
 
 /// The built-in CAESAR-like robot (models/caesar_like.urdf + models/caesar_like.yaml, embedded in
-/// the library, no path needed). kFloating: the 800 kg free-floating servicer in orbit (no gravity).
-/// kFixed: the ground-test variant, base bolted to the world at the identity pose, gravity
-/// StandardGravity(); everything else identical.
+/// the library, no path needed). kFloating: the 800 kg free-floating servicer in orbit (no
+/// gravity). kFixed: the ground-test variant, base bolted to the world at the identity pose,
+/// gravity StandardGravity(); everything else identical.
 Robot LoadBuiltinRobot(BaseType base_type = BaseType::kFloating);
 
 /// Turns a robot into its fixed-base variant: the base body is held at X_W_base, gravity_W acts.
