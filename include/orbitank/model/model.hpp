@@ -3,8 +3,7 @@
 // All per-call results and scratch live in orbitank::Data (model/data.hpp): Model/Data split.
 //
 // Conventions (docs/notation.md):
-//  - Body 0 is the base (the URDF root link, merged with a satellite bus if the robot's sidecar
-//    gives one; docs/robot_files.md). It is either
+//  - Body 0 is the base (the satellite bus, with the arm's mount merged into it). It is either
 //    free-floating (a 6-DOF free joint to the world) or fixed at X_W_base.
 //  - Bodies 1..nbodies-1 each hang on one 1-DOF joint (revolute or prismatic) from parent[i] < i.
 //  - Floating base: q = [p_WB (3), quaternion of R_WB as x y z w (4), joints (n)], nq = 7 + n;

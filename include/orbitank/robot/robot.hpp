@@ -1,9 +1,7 @@
 #pragma once
 // A robot = rigid multibody Model + what URDF cannot hold: the elastic drives (motor inertia B,
 // joint stiffness K, gear, friction), software limits, the base body, TCP and sensor frames.
-// Loaded from URDF + YAML sidecar (robot/robot_loader.hpp) or the built-in default. A URDF alone
-// gives the Model only (robot/urdf_model.hpp); a Robot holding such a Model has no drives, and
-// the plant and the controllers reject it (RequireDrives).
+// Loaded from URDF + YAML sidecar (robot/robot_loader.hpp) or the built-in default.
 #include <string>
 #include <vector>
 
@@ -30,13 +28,11 @@ struct JointDrive {
   double gear_ratio = 160.0;        ///< N (informative: theta is already divided by N)
   double stiffness = 1e4;           ///< K [Nm/rad], eq. (3)
   double motor_inertia = 1.0;       ///< B = N^2 J_m [kg m^2], eq. (1)
-  /// optional physical damping D_j in tau = K(theta-q) + D_j(dtheta-dq)
-  double joint_damping = 0.0;
+  double joint_damping = 0.0;       ///< optional physical damping D_j in tau = K(theta-q) + D_j(dtheta-dq)
   FrictionParams friction;
   double max_motor_torque = 1e9;    ///< |u| limit [Nm] (link side)
   double max_torque_rate = 1e12;    ///< |du/dt| limit [Nm/s]
-  /// software limit for trajectories [rad/s] (20 deg/s)
-  double soft_velocity_limit = 0.349065850398866;
+  double soft_velocity_limit = 0.349065850398866;  ///< software limit for trajectories [rad/s] (20 deg/s)
 };
 
 /// Everything the plant and controllers need to know about a robot.
@@ -59,9 +55,5 @@ struct Robot {
   /// (floating base), joints at q_home.
   VectorX HomeConfiguration() const;
 };
-
-/// Throws ConfigError unless every joint has a drive with finite K > 0 and B > 0: what the plant
-/// and the controllers need beyond the rigid-body Model. `who` starts the message ("plant").
-void RequireDrives(const Robot& robot, const std::string& who);
 
 }  // namespace orbitank
