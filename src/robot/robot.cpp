@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "orbitank/common/error.hpp"
+#include "orbitank/robot/robot_loader.hpp"
 
 namespace orbitank {
 namespace {

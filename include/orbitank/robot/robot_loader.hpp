@@ -25,6 +25,11 @@ Robot LoadRobot(const std::string& urdf_path, const std::string& yaml_path);
 Robot LoadRobotFromStrings(std::string_view urdf, std::string_view yaml,
                            const std::string& urdf_name, const std::string& yaml_name);
 
+/// Throws ConfigError unless every joint has a drive with finite K > 0 and B > 0: what the sidecar
+/// adds and the plant and the controllers need beyond the rigid-body Model (a Robot that holds a
+/// LoadUrdfModel result has no drives). `who` starts the message ("plant").
+void RequireDrives(const Robot& robot, const std::string& who);
+
 /// Gravity of the ground-test variant of the built-in robot [m/s^2], world frame.
 inline Vector3 StandardGravity() { return Vector3(0.0, 0.0, -9.81); }
 
