@@ -4,8 +4,8 @@
 #include <cmath>
 
 #include "orbitank/common/error.hpp"
-#include "orbitank/interface/controller.hpp"
 #include "orbitank/dynamics/algorithms.hpp"
+#include "orbitank/interface/controller.hpp"
 
 namespace orbitank {
 

@@ -32,28 +32,33 @@ VectorX DriveVector(const Robot& r, double JointDrive::*field) {
 VectorX Stiction(const Robot& r) {
   VectorX v(static_cast<int>(r.drives.size()));
   for (std::size_t j = 0; j < r.drives.size(); ++j) {
-    v[static_cast<int>(j)] = 1.2 * std::max(r.drives[j].friction.stiction, r.drives[j].friction.coulomb);
+    v[static_cast<int>(j)] =
+        1.2 * std::max(r.drives[j].friction.stiction, r.drives[j].friction.coulomb);
   }
   return v;
 }
 
 const Robot& CheckedRobot(const Robot& robot) {
-  ORBITANK_THROW_UNLESS(robot.model.njoints > 0, "control cascade: robot '", robot.name, "' has no joints");
+  ORBITANK_THROW_UNLESS(robot.model.njoints > 0, "control cascade: robot '", robot.name,
+                        "' has no joints");
   ORBITANK_THROW_UNLESS(static_cast<int>(robot.drives.size()) == robot.model.njoints,
                         "control cascade: robot '", robot.name, "' has ", robot.drives.size(),
                         " drives for ", robot.model.njoints, " joints");
   for (std::size_t j = 0; j < robot.drives.size(); ++j) {
-    ORBITANK_THROW_UNLESS(robot.drives[j].stiffness > 0.0 && std::isfinite(robot.drives[j].stiffness),
-                          "control cascade: drive ", j, " stiffness must be > 0");
-    ORBITANK_THROW_UNLESS(robot.drives[j].motor_inertia > 0.0 && std::isfinite(robot.drives[j].motor_inertia),
-                          "control cascade: drive ", j, " motor inertia must be > 0");
+    ORBITANK_THROW_UNLESS(
+        robot.drives[j].stiffness > 0.0 && std::isfinite(robot.drives[j].stiffness),
+        "control cascade: drive ", j, " stiffness must be > 0");
+    ORBITANK_THROW_UNLESS(
+        robot.drives[j].motor_inertia > 0.0 && std::isfinite(robot.drives[j].motor_inertia),
+        "control cascade: drive ", j, " motor inertia must be > 0");
   }
   return robot;
 }
 
 VectorX Or(const VectorX& a, const VectorX& fallback, int n, const char* what) {
   const VectorX& v = a.size() ? a : fallback;
-  ORBITANK_THROW_UNLESS(v.size() == n, "control cascade: ", what, " has size ", v.size(), ", expected ", n);
+  ORBITANK_THROW_UNLESS(v.size() == n, "control cascade: ", what, " has size ", v.size(),
+                        ", expected ", n);
   ORBITANK_THROW_UNLESS(v.allFinite() && (v.array() > 0.0).all(), "control cascade: ", what,
                         " must be finite and > 0");
   return v;
@@ -72,7 +77,9 @@ ControlCascade::ControlCascade(const Robot& robot, const CascadeParams& params)
       n_(robot.model.njoints),
       torque_(n_, params.torque),
       friction_(DriveVector(robot_, &JointDrive::motor_inertia), Stiction(robot_), params.friction),
-      position_(n_, robot_.model.effort_limit.size() == n_ ? robot_.model.effort_limit : VectorX::Constant(n_, 100.0),
+      position_(n_,
+                robot_.model.effort_limit.size() == n_ ? robot_.model.effort_limit
+                                                       : VectorX::Constant(n_, 100.0),
                 params.position),
       gravity_(robot_.model) {
   params.Validate(ParamPath("control cascade"), {n_});
@@ -84,32 +91,30 @@ ControlCascade::ControlCascade(const Robot& robot, const CascadeParams& params)
   for (int j = 0; j < n_; ++j) {
     if (params.torque.k_T[j] == 0.0 && params.torque.k_S[j] == 0.0) K_inv_[j] = 0.0;
   }
-  b_theta_ = DriveVector(robot_, &JointDrive::motor_inertia).cwiseQuotient(
-      (VectorX::Ones(n_) + params.torque.k_T));  // (I + K_T)^-1 B, (13)
-  u_max_ = Or(params.max_motor_torque, DriveVector(robot_, &JointDrive::max_motor_torque), n_, "max_motor_torque");
-  du_max_ = Or(params.max_torque_rate, DriveVector(robot_, &JointDrive::max_torque_rate), n_, "max_torque_rate");
+  b_theta_ = DriveVector(robot_, &JointDrive::motor_inertia)
+                 .cwiseQuotient((VectorX::Ones(n_) + params.torque.k_T));  // (I + K_T)^-1 B, (13)
+  u_max_ = Or(params.max_motor_torque, DriveVector(robot_, &JointDrive::max_motor_torque), n_,
+              "max_motor_torque");
+  du_max_ = Or(params.max_torque_rate, DriveVector(robot_, &JointDrive::max_torque_rate), n_,
+               "max_torque_rate");
   VectorX effort = robot_.model.effort_limit.size() == n_ ? robot_.model.effort_limit
                                                           : VectorX::Constant(n_, 1e9);
   tau_d_max_ = Or(params.max_link_torque, effort, n_, "max_link_torque");
   VectorX soft = DriveVector(robot_, &JointDrive::soft_velocity_limit);
   ik_ = std::make_unique<InverseKinematics>(robot_.model, soft, params.ik);
-  impedance_ = std::make_unique<CartesianImpedanceController>(robot_.model, frame, b_theta_, params.impedance);
+  impedance_ = std::make_unique<CartesianImpedanceController>(robot_.model, frame, b_theta_,
+                                                              params.impedance);
   mode_ = prev_mode_ = params.initial_mode;
 
   const Model& model = robot_.model;
   q_full_ = model.Neutral();
   v_full_.setZero(model.nv);
-  for (VectorX* v : {&q_hat_, &dq_hat_, &tau_d_pos_, &tau_d_imp_, &tau_d_, &u_, &u_c_, &u_prev_, &kd_term_,
-                     &zero_n_, &q_d_, &dq_d_, &tau_ff_, &posture_}) {
+  for (VectorX* v : {&q_hat_, &dq_hat_, &tau_d_pos_, &tau_d_imp_, &tau_d_, &u_, &u_c_, &u_prev_,
+                     &kd_term_, &q_d_, &dq_d_, &tau_ff_, &posture_, &diag_.q_hat, &diag_.dq_hat,
+                     &diag_.q_ref, &diag_.tau_d, &diag_.u, &diag_.tau_f_hat}) {
     v->setZero(n_);
   }
   saturated_.setConstant(n_, false);
-  diag_.q_hat.setZero(n_);
-  diag_.dq_hat.setZero(n_);
-  diag_.q_ref.setZero(n_);
-  diag_.tau_d.setZero(n_);
-  diag_.u.setZero(n_);
-  diag_.tau_f_hat.setZero(n_);
   diag_.mode = mode_;
 }
 
@@ -221,24 +226,32 @@ void ControlCascade::SetCartesianReference(const CartesianReference& ref) {
   cartesian_target_ = true;
 }
 
-void ControlCascade::SetJointReference(ConstRefVectorX q, ConstRefVectorX dq, ConstRefVectorX tau_ff) {
+void ControlCascade::SetJointReference(ConstRefVectorX q, ConstRefVectorX dq,
+                                       ConstRefVectorX tau_ff) {
   ORBITANK_THROW_UNLESS(q.size() == n_, "control cascade: joint reference q has size ", q.size(),
                         ", expected ", n_);
-  ORBITANK_THROW_UNLESS(dq.size() == 0 || dq.size() == n_, "control cascade: joint reference dq has size ",
-                        dq.size(), ", expected ", n_, " or 0");
-  ORBITANK_THROW_UNLESS(tau_ff.size() == 0 || tau_ff.size() == n_,
-                        "control cascade: joint reference tau_ff has size ", tau_ff.size(), ", expected ",
+  ORBITANK_THROW_UNLESS(dq.size() == 0 || dq.size() == n_,
+                        "control cascade: joint reference dq has size ", dq.size(), ", expected ",
                         n_, " or 0");
+  ORBITANK_THROW_UNLESS(tau_ff.size() == 0 || tau_ff.size() == n_,
+                        "control cascade: joint reference tau_ff has size ", tau_ff.size(),
+                        ", expected ", n_, " or 0");
   q_d_ = q;
-  if (dq.size()) dq_d_ = dq; else dq_d_.setZero();
-  if (tau_ff.size()) tau_ff_ = tau_ff; else tau_ff_.setZero();
+  if (dq.size())
+    dq_d_ = dq;
+  else
+    dq_d_.setZero();
+  if (tau_ff.size())
+    tau_ff_ = tau_ff;
+  else
+    tau_ff_.setZero();
   joint_ref_set_ = true;
   cartesian_target_ = false;
 }
 
 void ControlCascade::SetNullspacePosture(ConstRefVectorX q_n) {
-  ORBITANK_THROW_UNLESS(q_n.size() == n_, "control cascade: null-space posture has size ", q_n.size(),
-                        ", expected ", n_);
+  ORBITANK_THROW_UNLESS(q_n.size() == n_, "control cascade: null-space posture has size ",
+                        q_n.size(), ", expected ", n_);
   posture_ = q_n;
   posture_set_ = true;
   impedance_->nullspace().SetPosture(posture_);
@@ -259,76 +272,68 @@ void ControlCascade::Saturate(double dt, RefVectorX u) {
   }
 }
 
-void ControlCascade::SafeHold(const Measurement& m, double dt, Command* cmd) {
+void ControlCascade::Emit(Command* cmd) {
+  if (cmd->u.size() != n_) cmd->u.setZero(n_);  // only on misuse
+  cmd->u = u_;
+  u_prev_ = u_;
+  first_tick_ = false;
+}
+
+std::uint32_t ControlCascade::SafeHold(const Measurement& m, double dt, Command* cmd) {
   // Hold with damping: u = -d theta_dot (non-finite or missing entries read as 0).
   for (int j = 0; j < n_; ++j) {
     const double w = (m.dtheta.size() == n_ && std::isfinite(m.dtheta[j])) ? m.dtheta[j] : 0.0;
     u_[j] = -params_.hold_damping * w;
   }
   Saturate(dt, u_);
-  if (cmd->u.size() != n_) cmd->u.setZero(n_);  // only on misuse
-  cmd->u = u_;
-  u_prev_ = u_;
-  first_tick_ = false;
+  Emit(cmd);
   need_reactivate_ = true;
   diag_.t = m.t;
   diag_.u = u_;
   diag_.status = kControlBadInput | (saturated_.any() ? kControlSaturated : 0u);
   diag_.model_updated = false;
+  return diag_.status;
 }
 
-std::uint32_t ControlCascade::Update(const Measurement& m, double dt, Command* cmd) {
-  if (!(std::isfinite(dt) && dt > 0.0)) dt = 2.5e-4;
-  if (!active_) Activate(m);
-  if (!MeasurementFinite(m)) {
-    SafeHold(m, dt, cmd);
-    return diag_.status;
-  }
-  if (need_reactivate_) {
-    const ControlMode keep = mode_;
-    Activate(m);
-    mode_ = prev_mode_ = keep;
-    if (need_reactivate_) {
-      SafeHold(m, dt, cmd);
-      return diag_.status;
-    }
-    first_tick_ = false;  // keep the rate limit across the recovery
-  }
-  std::uint32_t status = kControlOk;
-  ComputeLinkEstimate(m);
-  impedance_->UpdateKinematics(q_full_, v_full_);
-  const bool model_tick = (tick_ % params_.model_update_period) == 0;
-  ++tick_;
-  if (model_tick) {
-    if (!impedance_->UpdateModel()) {
-      SafeHold(m, dt, cmd);
-      return diag_.status;
-    }
-    gravity_.Update(q_full_);
-    if (mode_ == ControlMode::kPosition && cartesian_target_) {
-      ik_->Step(m.X_WB, cart_ref_.X_WD, cart_ref_.V_D, dt * params_.model_update_period);
-      q_d_ = ik_->q_ref();
-      dq_d_ = ik_->dq_ref();
-    }
-  }
-  torque_.UpdateTorqueRate(m.tau, m.dtau, dt);
+bool ControlCascade::Reactivate(const Measurement& m) {
+  if (!need_reactivate_) return true;
+  const ControlMode keep = mode_;
+  Activate(m);
+  mode_ = prev_mode_ = keep;
+  if (need_reactivate_) return false;
+  first_tick_ = false;  // keep the rate limit across the recovery
+  return true;
+}
 
-  // Mode blend.
+bool ControlCascade::UpdateModelTerms(const Measurement& m, double dt) {
+  if (!impedance_->UpdateModel()) return false;
+  gravity_.Update(q_full_);
+  if (mode_ == ControlMode::kPosition && cartesian_target_) {
+    ik_->Step(m.X_WB, cart_ref_.X_WD, cart_ref_.V_D, dt * params_.model_update_period);
+    q_d_ = ik_->q_ref();
+    dq_d_ = ik_->dq_ref();
+  }
+  return true;
+}
+
+double ControlCascade::PositionWeight(double dt) {
   if (blend_ < 1.0) {
-    blend_ = params_.mode_blend_time > 0.0 ? std::min(1.0, blend_ + dt / params_.mode_blend_time) : 1.0;
+    blend_ =
+        params_.mode_blend_time > 0.0 ? std::min(1.0, blend_ + dt / params_.mode_blend_time) : 1.0;
   }
   const double s = SmoothStep(blend_);
   const bool blending = blend_ < 1.0 || s < 1.0;
-  const double w_pos = (mode_ == ControlMode::kPosition) ? s : (blending ? 1.0 - s : 0.0);
-  const bool need_pos = w_pos > 0.0;
-  const bool need_imp = w_pos < 1.0;
+  return (mode_ == ControlMode::kPosition) ? s : (blending ? 1.0 - s : 0.0);
+}
 
-  if (need_pos) {
+std::uint32_t ControlCascade::OuterLoop(double w_pos, double dt) {
+  std::uint32_t status = kControlOk;
+  if (w_pos > 0.0) {
     position_.Compute(q_d_, dq_d_, tau_ff_, q_hat_, dq_hat_, dt, saturated_, tau_d_pos_);
   } else {
     tau_d_pos_.setZero();
   }
-  if (need_imp) {
+  if (w_pos < 1.0) {
     status |= impedance_->Compute(cart_ref_, q_hat_, dq_hat_, dt, tau_d_imp_);
     // g(q_hat) outside N (gravity_compensation.hpp); the position loop's integrator holds it.
     if (gravity_.active()) tau_d_imp_ += gravity_.torque();
@@ -337,31 +342,41 @@ std::uint32_t ControlCascade::Update(const Measurement& m, double dt, Command* c
   }
   tau_d_ = w_pos * tau_d_pos_ + (1.0 - w_pos) * tau_d_imp_;
   tau_d_ = tau_d_.cwiseMax(-tau_d_max_).cwiseMin(tau_d_max_);
-  if (!tau_d_.allFinite()) {
-    SafeHold(m, dt, cmd);
-    return diag_.status;
-  }
+  return status;
+}
 
+bool ControlCascade::InnerLoop(const Measurement& m, double w_pos, double dt) {
   // Joint level: (11) + friction observer, and -K_D theta_dot in position mode (D2).
   const VectorX& tau_f_hat = friction_.Estimate(m.theta, m.dtheta);
   torque_.Compute(tau_d_, m.tau, tau_f_hat, u_);
   position_.MotorDamping(m.dtheta, kd_term_);
   u_ += w_pos * kd_term_;
-  if (!u_.allFinite()) {
-    SafeHold(m, dt, cmd);
-    return diag_.status;
-  }
+  if (!u_.allFinite()) return false;
   Saturate(dt, u_);
-  if (saturated_.any()) status |= kControlSaturated;
   u_c_ = u_ - tau_f_hat;  // what the nominal motor model sees (applied command minus estimate)
   friction_.Propagate(u_c_, m.tau, dt);
+  return true;
+}
 
-  if (cmd->u.size() != n_) cmd->u.setZero(n_);  // only on misuse
-  cmd->u = u_;
-  u_prev_ = u_;
-  first_tick_ = false;
+std::uint32_t ControlCascade::Update(const Measurement& m, double dt, Command* cmd) {
+  if (!(std::isfinite(dt) && dt > 0.0)) dt = 2.5e-4;
+  if (!active_) Activate(m);
+  if (!MeasurementFinite(m) || !Reactivate(m)) return SafeHold(m, dt, cmd);
+  ComputeLinkEstimate(m);
+  impedance_->UpdateKinematics(q_full_, v_full_);
+  const bool model_tick = (tick_ % params_.model_update_period) == 0;
+  ++tick_;
+  if (model_tick && !UpdateModelTerms(m, dt)) return SafeHold(m, dt, cmd);
+  torque_.UpdateTorqueRate(m.tau, m.dtau, dt);
+
+  const double w_pos = PositionWeight(dt);  // mode blend
+  std::uint32_t status = OuterLoop(w_pos, dt);
+  if (!tau_d_.allFinite()) return SafeHold(m, dt, cmd);
+  if (!InnerLoop(m, w_pos, dt)) return SafeHold(m, dt, cmd);
+  if (saturated_.any()) status |= kControlSaturated;
+  Emit(cmd);
   diag_.status = status;
-  FillDiagnostics(m, w_pos, model_tick, need_imp);
+  FillDiagnostics(m, w_pos, model_tick, w_pos < 1.0);
   return status;
 }
 
@@ -376,7 +391,8 @@ void ControlCascade::FillDiagnostics(const Measurement& m, double w_pos, bool mo
   d.model_updated = model_tick;
   d.X_WT = s.X_WT;
   d.X_WD = cart_ref_.X_WD;
-  // The impedance law computed this error already when it ran this tick (same pose, same reference).
+  // The impedance law computed this error already when it ran this tick (same pose, same
+  // reference).
   const PoseError err = impedance_ran ? s.error : ComputePoseError(s.X_WT, cart_ref_.X_WD);
   d.e_x = err.e;
   d.e_dot = s.V_T - cart_ref_.V_D;
@@ -398,7 +414,13 @@ void ControlCascade::FillDiagnostics(const Measurement& m, double w_pos, bool mo
     d.lambda_inv_min = s.lambda_inv_min;
     d.kconst_below_kc = s.kconst_below_kc;
   }
-  const EnergyTank& tank = imp.tank();
+  FillTankDiagnostics();
+}
+
+void ControlCascade::FillTankDiagnostics() {
+  CascadeDiagnostics& d = diag_;
+  const CartesianImpedanceState& s = impedance_->state();
+  const EnergyTank& tank = impedance_->tank();
   d.tank_energy = tank.energy();
   d.tank_state = tank.state();
   d.tank_inflow = tank.last_inflow();

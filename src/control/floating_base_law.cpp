@@ -19,7 +19,7 @@ void FloatingBaseLaw::BiasDrift(const Data& data, const VectorX& b, const Matrix
   // Block inverse of M' = [M_b M_c; M_c^T M + B_theta] (22):
   // J (M')^-1 = [J_b M_b^-1 - J_gen M_sigma^-1 M_c^T M_b^-1,  J_gen M_sigma^-1].
   Vector6 y = b.head<6>();
-  data.llt_Mb.solveInPlace(y);                                  // M_b^-1 b_b
+  data.llt_Mb.solveInPlace(y);  // M_b^-1 b_b
   tmp_n = b.tail(JMinv.cols());
   tmp_n.noalias() -= data.Mbinv_Mc.transpose() * b.head<6>();  // b_m - M_c^T M_b^-1 b_b
   xdd0.noalias() = -(J_full.leftCols<6>() * y);

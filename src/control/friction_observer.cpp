@@ -16,10 +16,10 @@ FrictionObserver::FrictionObserver(ConstRefVectorX B, ConstRefVectorX max_defaul
   ORBITANK_THROW_UNLESS(B_.size() == n && max_.size() == n, "friction observer: B and max_estimate ",
                         "need one value per joint");
   for (int j = 0; j < n; ++j) {
-    ORBITANK_THROW_UNLESS(std::isfinite(B_[j]) && B_[j] > 0.0, "friction observer: motor inertia[", j,
-                          "] = ", B_[j], " must be > 0");
-    ORBITANK_THROW_UNLESS(std::isfinite(max_[j]) && max_[j] >= 0.0, "friction observer: max_estimate[",
-                          j, "] = ", max_[j], " must be >= 0");
+    ORBITANK_THROW_UNLESS(std::isfinite(B_[j]) && B_[j] > 0.0, "friction observer: motor inertia[",
+                          j, "] = ", B_[j], " must be > 0");
+    ORBITANK_THROW_UNLESS(std::isfinite(max_[j]) && max_[j] >= 0.0,
+                          "friction observer: max_estimate[", j, "] = ", max_[j], " must be >= 0");
   }
   const double omega_o = params.omega_o();
   if (params.kind == FrictionObserverParams::Kind::kPIType) {
@@ -46,8 +46,8 @@ const VectorX& FrictionObserver::Estimate(ConstRefVectorX theta, ConstRefVectorX
     return tau_f_hat_;
   }
   // PI-type: tau_f_hat = -B [L_v (theta_dot - theta_n_dot) + L_p (theta - theta_n)]
-  tau_f_hat_.array() = -B_.array() * (L_v_ * (dtheta - dtheta_n_).array() +
-                                      L_p_ * (theta - theta_n_).array());
+  tau_f_hat_.array() =
+      -B_.array() * (L_v_ * (dtheta - dtheta_n_).array() + L_p_ * (theta - theta_n_).array());
   tau_f_hat_ = tau_f_hat_.cwiseMax(-max_).cwiseMin(max_);  // saturation
   return tau_f_hat_;
 }

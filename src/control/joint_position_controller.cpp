@@ -11,7 +11,8 @@ JointPositionController::JointPositionController(int n, ConstRefVectorX effort_l
     : params_(params) {
   params.Validate(ParamPath("joint position controller"), {n});
   ORBITANK_THROW_UNLESS(effort_limit.size() == n, "joint position controller: effort limits size");
-  limit_ = params.integral_limit.size() ? VectorX(params.integral_limit) : VectorX(0.2 * effort_limit);
+  limit_ =
+      params.integral_limit.size() ? VectorX(params.integral_limit) : VectorX(0.2 * effort_limit);
   K_P_.setZero(n);
   K_I_.setZero(n);
   D_P_.setZero(n);
@@ -42,11 +43,10 @@ void JointPositionController::Preload(ConstRefVectorX tau_now, ConstRefVectorX q
   }
 }
 
-void JointPositionController::Compute(ConstRefVectorX q_d, ConstRefVectorX dq_d,
-                                      ConstRefVectorX tau_ff, ConstRefVectorX q_hat,
-                                      ConstRefVectorX dq_hat, double dt,
-                                      const Eigen::Ref<const Eigen::Array<bool, Eigen::Dynamic, 1>>& saturated,
-                                      RefVectorX tau_d) {
+void JointPositionController::Compute(
+    ConstRefVectorX q_d, ConstRefVectorX dq_d, ConstRefVectorX tau_ff, ConstRefVectorX q_hat,
+    ConstRefVectorX dq_hat, double dt,
+    const Eigen::Ref<const Eigen::Array<bool, Eigen::Dynamic, 1>>& saturated, RefVectorX tau_d) {
   for (int j = 0; j < K_P_.size(); ++j) {
     const double e = q_d[j] - q_hat[j];
     // Anti-windup: conditional integration (no integration that deepens a saturation) + clamp.

@@ -31,8 +31,9 @@ TaskDrift::TaskDrift(const Model& model, int frame, ConstRefVectorX shaped_motor
   ORBITANK_THROW_UNLESS(frame >= 0 && frame < static_cast<int>(model.frames.size()),
                         "task drift: TCP frame index ", frame, " out of range (model '", model.name,
                         "' has ", model.frames.size(), " frames)");
-  ORBITANK_THROW_UNLESS(shaped_motor_inertia.size() == n_, "task drift: shaped motor inertia has size ",
-                        shaped_motor_inertia.size(), ", expected ", n_, " (model '", model.name, "')");
+  ORBITANK_THROW_UNLESS(shaped_motor_inertia.size() == n_,
+                        "task drift: shaped motor inertia has size ", shaped_motor_inertia.size(),
+                        ", expected ", n_, " (model '", model.name, "')");
   ORBITANK_THROW_UNLESS(shaped_motor_inertia.allFinite() && shaped_motor_inertia.minCoeff() >= 0.0,
                         "task drift: shaped motor inertia must be finite and >= 0 (model '",
                         model.name, "')");

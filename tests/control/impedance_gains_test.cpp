@@ -1,4 +1,6 @@
-// Eq. (7) gains (D3 modes) and the null-space projector (22)-(24) on the built-in robot.
+// Eq. (7) gains (the modes of docs/interpretation.md), on the built-in robot and on given Lambda.
+// The null-space projector is tested in cartesian_impedance_controller_test.cpp, M_sigma (22) in
+// floating_base_law_test.cpp.
 #include "orbitank/control/impedance_gains.hpp"
 
 #include <Eigen/Eigenvalues>
@@ -6,8 +8,6 @@
 
 #include "orbitank/common/error.hpp"
 #include "orbitank/control/cartesian_impedance_controller.hpp"
-#include "orbitank/control/nullspace.hpp"
-#include "orbitank/dynamics/algorithms.hpp"
 #include "orbitank/robot/robot_loader.hpp"
 
 namespace orbitank {
@@ -72,44 +72,8 @@ TEST_P(GainsOnRobot, NominalModeReproducesTable2AtActivationAndPQIsLambda) {
   EXPECT_LT((Kq - Matrix6(g2.K_w.cwiseAbs2().asDiagonal())).norm(), 1e-6 * Kq.norm());
 }
 
-TEST_P(GainsOnRobot, NullspaceProjectorIsDynamicallyConsistent) {
-  const Robot robot = LoadBuiltinRobot();
-  CartesianImpedanceParams p;
-  p.law = GetParam();
-  CartesianImpedanceController c(robot.model, robot.model.tcp_frame, ShapedInertia(robot), p);
-  for (int trial = 0; trial < 5; ++trial) {
-    VectorX joints = robot.q_home;
-    for (int j = 0; j < 7; ++j) joints[j] += 0.2 * std::sin(1.7 * trial + j);
-    c.UpdateKinematics(FullConfiguration(robot, joints), VectorX::Zero(robot.model.nv));
-    ASSERT_TRUE(c.UpdateModel());
-    const MatrixX& N = c.nullspace_projector();
-    const Matrix6X& J = c.task_jacobian();
-    // J M^-1 N = 0 with an independent inverse of M.
-    const Matrix6X JMN = J * c.task_inertia().inverse() * N;
-    EXPECT_LT(JMN.norm(), 1e-9 * (J * c.task_inertia().inverse()).norm()) << "trial " << trial;
-    // N^T leaves Cartesian forces alone: N^T J^T = ... and N is a projector: N N = N.
-    EXPECT_LT((N * N - N).norm(), 1e-9 * N.norm());
-  }
-}
-
 INSTANTIATE_TEST_SUITE_P(BothLaws, GainsOnRobot,
                          ::testing::Values(CartesianLaw::kFixedBaseP4_36, CartesianLaw::kFloatingBase27));
-
-TEST(ReducedDynamics, MsigmaIsTheSchurComplementWithShapedInertia) {
-  // (22) from the blocks of M_s (4), independent of ComputeReducedDynamics.
-  const Robot robot = LoadBuiltinRobot();
-  Data data(robot.model);
-  const VectorX q = FullConfiguration(robot, robot.q_home);
-  ForwardKinematics(robot.model, data, q);
-  Crba(robot.model, data, q);
-  const VectorX b = ShapedInertia(robot);
-  ComputeReducedDynamics(robot.model, data, robot.model.tcp_frame, b);
-  const MatrixX Mb = data.M.topLeftCorner(6, 6), Mc = data.M.topRightCorner(6, 7);
-  MatrixX Ms = data.M.bottomRightCorner(7, 7);
-  Ms.diagonal() += b;
-  Ms -= Mc.transpose() * Mb.inverse() * Mc;
-  EXPECT_LT((Ms - data.M_sigma).norm(), 1e-9 * Ms.norm());
-}
 
 TEST(ImpedanceGains, ConstantAndLiteralModes) {
   Matrix6 G;

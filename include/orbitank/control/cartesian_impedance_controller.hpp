@@ -60,9 +60,10 @@ struct CartesianImpedanceParams {
   ImpedanceGainParams gains;
   NullspaceParams nullspace;
   EnergyTankParams tank;
-  double lambda_inv_floor = 1e-2;  ///< eigenvalue floor of J M^-1 J^T [1/kg]: apparent mass <= 100 (docs/controllers.md)
-  double max_force = 200.0;        ///< |F_c translational| limit [N]
-  double max_moment = 60.0;        ///< |F_c rotational| limit [Nm]
+  double lambda_inv_floor =
+      1e-2;  ///< eigenvalue floor of J M^-1 J^T [1/kg]: apparent mass <= 100 (docs/controllers.md)
+  double max_force = 200.0;              ///< |F_c translational| limit [N]
+  double max_moment = 60.0;              ///< |F_c rotational| limit [Nm]
   bool acceleration_feedforward = true;  ///< Lambda x_dd_d term
   /// Phi of (27)/(36) (operational-space Coriolis/centrifugal, task_drift.hpp), at the model rate.
   /// On: the closed loop is (33) exactly and the tank books 1/2 e_d^T Lambda_dot e_d (34).
@@ -88,21 +89,21 @@ struct CartesianImpedanceParams {
 
 /// Everything the law computed in the last tick (for the cascade's diagnostics).
 struct CartesianImpedanceState {
-  Isometry3 X_WT = Isometry3::Identity();   ///< TCP pose estimate (base from navigation, q_hat)
-  Vector6 V_T = Vector6::Zero();            ///< TCP twist estimate, world
-  PoseError error;                          ///< e_x and its rate map
-  Vector6 e_dot = Vector6::Zero();          ///< twist error V - V_D
-  Vector6 F_c = Vector6::Zero();            ///< applied wrench (after clamping)
-  Vector6 F_var = Vector6::Zero();          ///< variable-stiffness wrench before the valve
-  Matrix6 Lambda = Matrix6::Identity();     ///< (singularity-robust) task inertia in use
-  double lambda_inv_min = 0.0;              ///< smallest eigenvalue of J M^-1 J^T before the clamp
-  int eigen_sweeps = 0;                     ///< Jacobi sweeps of the last model update (warm start)
-  bool kconst_below_kc = true;              ///< K_c - K_c_const is positive definite (bound holds)
+  Isometry3 X_WT = Isometry3::Identity();  ///< TCP pose estimate (base from navigation, q_hat)
+  Vector6 V_T = Vector6::Zero();           ///< TCP twist estimate, world
+  PoseError error;                         ///< e_x and its rate map
+  Vector6 e_dot = Vector6::Zero();         ///< twist error V - V_D
+  Vector6 F_c = Vector6::Zero();           ///< applied wrench (after clamping)
+  Vector6 F_var = Vector6::Zero();         ///< variable-stiffness wrench before the valve
+  Matrix6 Lambda = Matrix6::Identity();    ///< (singularity-robust) task inertia in use
+  double lambda_inv_min = 0.0;             ///< smallest eigenvalue of J M^-1 J^T before the clamp
+  int eigen_sweeps = 0;                    ///< Jacobi sweeps of the last model update (warm start)
+  bool kconst_below_kc = true;             ///< K_c - K_c_const is positive definite (bound holds)
   double V1_kinetic = 0.0, V1_potential = 0.0;  ///< 1/2 e_d^T Lambda e_d, 1/2 e_x^T K_c_const e_x
-  double power_applied = 0.0;               ///< e_d^T F_c [W]
-  bool singular = false;                    ///< the clamp of Lambda^-1 was active
+  double power_applied = 0.0;                   ///< e_d^T F_c [W]
+  bool singular = false;                        ///< the clamp of Lambda^-1 was active
   bool wrench_clamped = false;
-  bool model_ok = true;                     ///< the last model update was finite / SPD
+  bool model_ok = true;  ///< the last model update was finite / SPD
 };
 
 class CartesianImpedanceController {
@@ -140,10 +141,10 @@ class CartesianImpedanceController {
   int frame() const { return frame_; }
 
  private:
-  bool ModelFailed();  // marks the model unusable and drops the eigen warm start
+  bool ModelFailed();        // marks the model unusable and drops the eigen warm start
   bool UpdateTaskInertia();  // (24) Lambda, Lambda^1/2 with the singularity floor
   Vector6 FeedForward(const CartesianReference& ref) const;  // Lambda x_dd_d + Phi
-  Vector6 OutputScale(const Vector6& F);  // per-axis factor of the wrench clamp
+  Vector6 OutputScale(const Vector6& F);                     // per-axis factor of the wrench clamp
 
   const Model& model_;
   int frame_;

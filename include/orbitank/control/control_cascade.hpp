@@ -27,12 +27,12 @@
 
 #include "orbitank/common/eigen_types.hpp"
 #include "orbitank/control/cartesian_impedance_controller.hpp"
-#include "orbitank/interface/controller.hpp"
 #include "orbitank/control/friction_observer.hpp"
 #include "orbitank/control/gravity_compensation.hpp"
 #include "orbitank/control/inverse_kinematics.hpp"
 #include "orbitank/control/joint_position_controller.hpp"
 #include "orbitank/control/joint_torque_controller.hpp"
+#include "orbitank/interface/controller.hpp"
 #include "orbitank/robot/robot.hpp"
 
 namespace orbitank {
@@ -53,12 +53,12 @@ constexpr EnumTable<LinkEstimate, 2> EnumNamesOf(LinkEstimate) {
 }
 
 struct CascadeParams {
-  JointTorqueControllerParams torque;        ///< Table 1 via D2
-  FrictionObserverParams friction;           ///< section 1.4
-  JointPositionControllerParams position;    ///< Table 1 K_D via D2, designed K_P/K_I/D_P
+  JointTorqueControllerParams torque;      ///< Table 1 via D2
+  FrictionObserverParams friction;         ///< section 1.4
+  JointPositionControllerParams position;  ///< Table 1 K_D via D2, designed K_P/K_I/D_P
   InverseKinematicsParams ik;
-  CartesianImpedanceParams impedance;        ///< Table 2 via D3, tank defaults D4, law (36)
-  int model_update_period = 3;               ///< D6: 3 = 4/3 kHz at 4 kHz, 1 = every tick
+  CartesianImpedanceParams impedance;  ///< Table 2 via D3, tank defaults D4, law (36)
+  int model_update_period = 3;         ///< D6: 3 = 4/3 kHz at 4 kHz, 1 = every tick
   ControlMode initial_mode = ControlMode::kImpedance;
   LinkEstimate link_estimate = LinkEstimate::kDeflectionCorrected;
   double mode_blend_time = 0.05;             ///< [s], >= 0
@@ -90,37 +90,37 @@ struct CascadeParams {
 struct CascadeDiagnostics {
   double t = 0.0;
   ControlMode mode = ControlMode::kImpedance;
-  double mode_blend = 1.0;          ///< 0..1 progress of the last mode switch
-  bool model_updated = false;       ///< model terms were recomputed this tick
-  std::uint32_t status = 0;         ///< ControlStatus bits
+  double mode_blend = 1.0;     ///< 0..1 progress of the last mode switch
+  bool model_updated = false;  ///< model terms were recomputed this tick
+  std::uint32_t status = 0;    ///< ControlStatus bits
   // Pose (as the controller estimates it).
-  Isometry3 X_WT = Isometry3::Identity();   ///< TCP pose estimate
-  Isometry3 X_WD = Isometry3::Identity();   ///< desired TCP pose
-  Vector6 e_x = Vector6::Zero();            ///< [p - p_d; 2 eps]
-  Vector6 e_dot = Vector6::Zero();          ///< twist error
-  double position_error = 0.0;              ///< |p - p_d| [m]
-  double orientation_error = 0.0;           ///< rotation angle of the error [rad]
+  Isometry3 X_WT = Isometry3::Identity();  ///< TCP pose estimate
+  Isometry3 X_WD = Isometry3::Identity();  ///< desired TCP pose
+  Vector6 e_x = Vector6::Zero();           ///< [p - p_d; 2 eps]
+  Vector6 e_dot = Vector6::Zero();         ///< twist error
+  double position_error = 0.0;             ///< |p - p_d| [m]
+  double orientation_error = 0.0;          ///< rotation angle of the error [rad]
   // Joint level.
-  VectorX q_hat, dq_hat;                    ///< link estimate and rate
-  VectorX q_ref;                            ///< position-mode joint reference (from IK or user)
+  VectorX q_hat, dq_hat;  ///< link estimate and rate
+  VectorX q_ref;          ///< position-mode joint reference (from IK or user)
   VectorX tau_d, u, tau_f_hat;
   // Impedance.
   Vector6 F_c = Vector6::Zero();
   Matrix6 K_c = Matrix6::Zero(), D_c = Matrix6::Zero(), K_c_const = Matrix6::Zero();
-  bool kconst_below_kc = true;              ///< K_c - K_c_const positive definite (eigenvalues: log side)
-  Vector6 K_w = Vector6::Zero();            ///< natural frequencies [rad/s]
-  double lambda_inv_min = 0.0;              ///< min eig(J M^-1 J^T) (singularity measure)
+  bool kconst_below_kc = true;    ///< K_c - K_c_const positive definite (eigenvalues: log side)
+  Vector6 K_w = Vector6::Zero();  ///< natural frequencies [rad/s]
+  double lambda_inv_min = 0.0;    ///< min eig(J M^-1 J^T) (singularity measure)
   // Tank.
-  double tank_energy = 0.0;                 ///< T [J]
-  double tank_state = 0.0;                  ///< x_t
-  double tank_inflow = 0.0;                 ///< sigma delta P_diss [W] (dissipation in)
-  double tank_outflow = 0.0;                ///< P_out [W] (power out to the variable stiffness)
-  double tank_deficit = 0.0;                ///< booked outflow the tank could not cover [J] (0 when passive)
+  double tank_energy = 0.0;   ///< T [J]
+  double tank_state = 0.0;    ///< x_t
+  double tank_inflow = 0.0;   ///< sigma delta P_diss [W] (dissipation in)
+  double tank_outflow = 0.0;  ///< P_out [W] (power out to the variable stiffness)
+  double tank_deficit = 0.0;  ///< booked outflow the tank could not cover [J] (0 when passive)
   double tank_energy_in = 0.0, tank_energy_out = 0.0;  ///< integrals [J]
-  double gamma = 1.0, sigma = 1.0;          ///< valves
+  double gamma = 1.0, sigma = 1.0;                     ///< valves
   // Passivity check (39).
   double V1_kinetic = 0.0, V1_potential = 0.0, V1 = 0.0;  ///< V1 = kinetic + potential + T
-  double power_applied = 0.0;               ///< e_dot^T F_c
+  double power_applied = 0.0;                             ///< e_dot^T F_c
 };
 
 class ControlCascade : public Controller {
@@ -158,10 +158,23 @@ class ControlCascade : public Controller {
 
  private:
   bool MeasurementFinite(const Measurement& m) const;
-  void SafeHold(const Measurement& m, double dt, Command* cmd);
+  /// Hold with damping (safe reaction); returns the status.
+  std::uint32_t SafeHold(const Measurement& m, double dt, Command* cmd);
+  /// Re-activation after a safe hold; false while it is not possible.
+  bool Reactivate(const Measurement& m);
   void ComputeLinkEstimate(const Measurement& m);
+  /// Model-rate terms of the impedance law and the IK step; false if the model is unusable.
+  bool UpdateModelTerms(const Measurement& m, double dt);
+  /// Weight of the position-mode tau_d, advancing the mode blend by dt.
+  double PositionWeight(double dt);
+  /// tau_d of the outer loop(s), blended and clamped; returns status bits.
+  std::uint32_t OuterLoop(double w_pos, double dt);
+  /// u from tau_d: (11), friction observer, K_D term, saturation; false if not finite.
+  bool InnerLoop(const Measurement& m, double w_pos, double dt);
   void Saturate(double dt, RefVectorX u);
+  void Emit(Command* cmd);  // u -> cmd, remembered for the rate limit
   void FillDiagnostics(const Measurement& m, double w_pos, bool model_tick, bool impedance_ran);
+  void FillTankDiagnostics();
   void EnterPosition();
   void EnterImpedance();
 
@@ -186,7 +199,7 @@ class ControlCascade : public Controller {
   VectorX q_d_, dq_d_, tau_ff_;
   // Scratch / state.
   VectorX q_full_, v_full_, q_hat_, dq_hat_, tau_d_pos_, tau_d_imp_, tau_d_, u_, u_c_, u_prev_,
-      kd_term_, zero_n_, u_max_, du_max_, tau_d_max_, posture_;
+      kd_term_, u_max_, du_max_, tau_d_max_, posture_;
   Eigen::Array<bool, Eigen::Dynamic, 1> saturated_;
 };
 

@@ -11,7 +11,8 @@
 //   P_out  = e_d^T (w x_t)_applied        (power the variable stiffness delivers; < 0 fills)
 // Valves (smooth, C^1, no torque jumps):
 //   sigma(T) = 1 below T_max - band, 1/2 (1 + cos(pi (T - T_max + band)/band)) up to T_max, 0 above
-//   gamma(T) = 0 at/below epsilon, 1/2 (1 - cos(pi (T - epsilon)/band)) up to epsilon + band, 1 above
+//   gamma(T) = 0 at/below epsilon, 1/2 (1 - cos(pi (T - epsilon)/band)) up to epsilon + band, 1
+//   above
 // T is capped at T_max (energy returned above it is dropped: a loss, so still passive).
 // The applied variable force is gamma * F_var with F_var = -A^T (K_c - K_c_const) e_x, and
 // gamma is further limited so that one tick can not draw T below epsilon (discrete bookkeeping).
@@ -24,10 +25,10 @@
 namespace orbitank {
 
 struct EnergyTankParams {
-  bool enabled = true;          ///< false: the variable stiffness is applied unconditionally (no passivity)
+  bool enabled = true;  ///< false: the variable stiffness is applied unconditionally (no passivity)
   double initial_energy = 2.0;  ///< T(0) [J], > epsilon
   double max_energy = 10.0;     ///< T_max [J]
-  double epsilon = 0.1;      ///< epsilon [J], > 0
+  double epsilon = 0.1;         ///< epsilon [J], > 0
   double band = 0.1;            ///< width of the smooth valves [J]
   double delta = 1.0;           ///< 0 < delta <= 1, share of the dissipation stored
 
@@ -60,21 +61,22 @@ class EnergyTank {
   /// the clamp at 0 would create is not hidden: it accumulates in deficit().
   void Integrate(double p_diss, double p_out, double dt);
 
-  double energy() const { return T_; }                 ///< T [J]
-  double state() const;                                ///< x_t = sqrt(2 T)
-  double last_inflow() const { return p_in_; }         ///< sigma delta P_diss [W]
-  double last_outflow() const { return p_out_; }       ///< P_out [W]
+  double energy() const { return T_; }            ///< T [J]
+  double state() const;                           ///< x_t = sqrt(2 T)
+  double last_inflow() const { return p_in_; }    ///< sigma delta P_diss [W]
+  double last_outflow() const { return p_out_; }  ///< P_out [W]
   double last_gamma() const { return gamma_; }
   double last_sigma() const { return sigma_; }
-  double energy_in() const { return E_in_; }           ///< integral of inflow [J]
-  double energy_out() const { return E_out_; }         ///< integral of outflow [J]
-  double deficit() const { return deficit_; }          ///< booked outflow T could not cover [J]
+  double energy_in() const { return E_in_; }    ///< integral of inflow [J]
+  double energy_out() const { return E_out_; }  ///< integral of outflow [J]
+  double deficit() const { return deficit_; }   ///< booked outflow T could not cover [J]
   void set_last_gamma(double g) { gamma_ = g; }
   const EnergyTankParams& params() const { return params_; }
 
  private:
   EnergyTankParams params_;
-  double T_ = 0.0, p_in_ = 0.0, p_out_ = 0.0, gamma_ = 1.0, sigma_ = 1.0, E_in_ = 0.0, E_out_ = 0.0, deficit_ = 0.0;
+  double T_ = 0.0, p_in_ = 0.0, p_out_ = 0.0, gamma_ = 1.0, sigma_ = 1.0, E_in_ = 0.0, E_out_ = 0.0,
+         deficit_ = 0.0;
 };
 
 }  // namespace orbitank

@@ -17,8 +17,8 @@ class FixedBaseLaw final : public CartesianLawModel {
   int held_dofs() const override { return held_dofs_; }
   void TaskModel(const Model& model, Data& data, const Matrix6X& J_full, const VectorX& b_theta,
                  MatrixX& M, Matrix6X& J) const override;
-  void BiasDrift(const Data& data, const VectorX& b, const Matrix6X& J_full,
-                 const Matrix6X& JMinv, VectorX& tmp_n, Vector6& xdd0) const override;
+  void BiasDrift(const Data& data, const VectorX& b, const Matrix6X& J_full, const Matrix6X& JMinv,
+                 VectorX& tmp_n, Vector6& xdd0) const override;
 
  private:
   int held_dofs_;

@@ -12,7 +12,8 @@
 // kConstant: K_c = K_d for all q; D_c = 2 Q^T diag(xi_i k_i) Q by double diagonalization on the
 //   current Lambda(q) (Q from the generalized eigenproblem at every model update). Passive
 //   without a tank (damping variation is always passive).
-// kLiteral: Table 2 numbers read as K_w^2 [s^-2], Q = Lambda^1/2: K_c = Lambda^1/2 K_w^2 Lambda^1/2.
+// kLiteral: Table 2 numbers read as K_w^2 [s^-2], Q = Lambda^1/2: K_c = Lambda^1/2 K_w^2
+// Lambda^1/2.
 //
 // K_c_const (eqs. (35)/(36), K_c_min of (8)): a constant SPD matrix the tank's storage V1 uses.
 //   Default: K_c_const = k_const_scale * K_c(q0) (scale 0.5), or the explicit matrix K_const.
@@ -39,7 +40,7 @@ struct ImpedanceGainParams {
   Vector6 stiffness = (Vector6() << 800, 800, 800, 200, 200, 200).finished();
   /// Table 2 "D_xi" row, 0 < xi.
   Vector6 damping_ratio = Vector6::Constant(0.7);
-  double k_const_scale = 0.5;      ///< K_c_const = scale * K_c(q0), 0 < scale
+  double k_const_scale = 0.5;  ///< K_c_const = scale * K_c(q0), 0 < scale
   bool use_explicit_K_const = false;
   Matrix6 K_const = Matrix6::Zero();  ///< used when use_explicit_K_const (SPD)
 
@@ -56,9 +57,9 @@ struct ImpedanceGainParams {
 /// The result of one gain update.
 struct ImpedanceGains {
   Matrix6 P = Matrix6::Identity(), Q = Matrix6::Identity();  ///< Lambda = P Q, P = Q^T
-  Matrix6 K_c = Matrix6::Zero();        ///< (7) stiffness
-  Matrix6 D_c = Matrix6::Zero();        ///< (7) damping
-  Vector6 K_w = Vector6::Zero();        ///< natural frequencies [rad/s]
+  Matrix6 K_c = Matrix6::Zero();                             ///< (7) stiffness
+  Matrix6 D_c = Matrix6::Zero();                             ///< (7) damping
+  Vector6 K_w = Vector6::Zero();                             ///< natural frequencies [rad/s]
 };
 
 class ImpedanceGainScheduler {

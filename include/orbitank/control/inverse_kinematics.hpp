@@ -19,10 +19,10 @@
 namespace orbitank {
 
 struct InverseKinematicsParams {
-  double damping = 0.05;        ///< lambda of the damped least squares [m-ish]
-  double task_gain = 20.0;      ///< K_ik [1/s]
-  double posture_gain = 1.0;    ///< k_0 [1/s]
-  VectorX q_posture;            ///< null-space posture; empty: q_ref at Reset
+  double damping = 0.05;      ///< lambda of the damped least squares [m-ish]
+  double task_gain = 20.0;    ///< K_ik [1/s]
+  double posture_gain = 1.0;  ///< k_0 [1/s]
+  VectorX q_posture;          ///< null-space posture; empty: q_ref at Reset
   /// |dq| limit per joint [rad/s]; empty: the robot's software velocity limits.
   VectorX max_joint_rate;
 
@@ -44,8 +44,7 @@ class InverseKinematics {
   void Reset(ConstRefVectorX q_ref);
   /// One IK step of length dt towards X_WD (twist V_D feed-forward, world axes) with the base at
   /// X_WB. Returns the new q_ref. Allocation-free.
-  const VectorX& Step(const Isometry3& X_WB, const Isometry3& X_WD, const Vector6& V_D,
-                      double dt);
+  const VectorX& Step(const Isometry3& X_WB, const Isometry3& X_WD, const Vector6& V_D, double dt);
 
   const VectorX& q_ref() const { return q_ref_; }
   const VectorX& dq_ref() const { return dq_ref_; }

@@ -13,10 +13,11 @@
 //   x_dd = J_gen M_sigma^-1 tau + x_dd0,   x_dd0 := x_dd at tau = 0,
 // and with tau = J_gen^T F + N tau_n (13a), J_gen M_sigma^-1 N = 0 (23):
 //   F = Lambda_sigma (x_dd - x_dd0)                                        (24)/(26)
-// i.e. the Phi terms of (26)/(27) are  -Lambda_c^T Lambda_b^-1 Phi_s1 + Phi_s2 = -Lambda_sigma x_dd0.
-// Under P.4 (29) (base held: x_b const, base twist and acceleration zero; law (30)/(36)) the same
-// reasoning on the arm alone, M + B_theta and J = J_m, gives (20)'s
-//   Phi_s2 = Lambda (J M^-1 C q_dot - J_dot q_dot) = -Lambda x_dd0,   x_dd0 = J_dot q_dot - J M^-1 C q_dot.
+// i.e. the Phi terms of (26)/(27) are  -Lambda_c^T Lambda_b^-1 Phi_s1 + Phi_s2 = -Lambda_sigma
+// x_dd0. Under P.4 (29) (base held: x_b const, base twist and acceleration zero; law (30)/(36)) the
+// same reasoning on the arm alone, M + B_theta and J = J_m, gives (20)'s
+//   Phi_s2 = Lambda (J M^-1 C q_dot - J_dot q_dot) = -Lambda x_dd0,   x_dd0 = J_dot q_dot - J M^-1
+//   C q_dot.
 //
 // Momentum: kFloatingBase27 uses the v it is given as it is (base twist included): x_dd0 is then
 // exact for any system momentum, the map J_gen M_sigma^-1 needs no momentum assumption. The
@@ -54,8 +55,8 @@ class TaskDrift {
   const Vector6& Compute(ConstRefVectorX q, ConstRefVectorX v);
 
   /// The same, reusing the caller's joint-space mass matrix: M_s must be Crba(model, ., q) at the
-  /// SAME q (nv x nv, both triangles, WITHOUT B_theta), e.g. the controller's data.M right after its
-  /// Crba. Saves the CRBA (about 0.5 us). Nothing else of the caller's Data is read or written.
+  /// SAME q (nv x nv, both triangles, WITHOUT B_theta), e.g. the controller's data.M right after
+  /// its Crba. Saves the CRBA (about 0.5 us). Nothing else of the caller's Data is read or written.
   /// Allocation-free. Returns drift().
   const Vector6& Compute(ConstRefVectorX q, ConstRefVectorX v, const MatrixX& M_s);
 
@@ -75,7 +76,8 @@ class TaskDrift {
   /// (drift zero) if not finite.
   ///   (27):  x_dd0 = J_dot v - J_b M_b^-1 b_b - J_gen M_sigma^-1 (b_m - M_c^T M_b^-1 b_b)
   ///   (36):  x_dd0 = J_dot q_dot - J_m (M + B_theta)^-1 b_m,     b = C_s v (16)
-  const Vector6& Compute(Data& data, ConstRefVectorX v, const Matrix6X& J_full, const Matrix6X& JMinv);
+  const Vector6& Compute(Data& data, ConstRefVectorX v, const Matrix6X& J_full,
+                         const Matrix6X& JMinv);
 
   /// x_dd0 of the last Compute (zero if it was not finite or the inertia was not positive
   /// definite; then ok() is false).
@@ -96,18 +98,18 @@ class TaskDrift {
   /// placements of data's last kinematics pass, and J_dot v_eff in world axes.
   Vector6 BiasAndJdotV(Data& data, ConstRefVectorX v);
 
-  Model model_;        ///< gravity-free copy of the nominal model
+  Model model_;  ///< gravity-free copy of the nominal model
   int frame_;
   int n_;
   CartesianLaw law_;
   std::unique_ptr<const CartesianLawModel> law_model_;  ///< the law's reduction (cartesian_law.hpp)
-  int held_;           ///< velocity rows the law holds at zero (the base under P.4)
+  int held_;  ///< velocity rows the law holds at zero (the base under P.4)
   Data data_;
   VectorX b_theta_;
-  VectorX v_eff_;      ///< v with the base twist zeroed under P.4
-  Matrix6X J_;         ///< 6 x nv world-aligned TCP Jacobian
+  VectorX v_eff_;  ///< v with the base twist zeroed under P.4
+  Matrix6X J_;     ///< 6 x nv world-aligned TCP Jacobian
   VectorX tmp_n_;
-  MatrixX M_eff_;      ///< M_s + diag(0, B_theta) (27) or M + B_theta (P.4)
+  MatrixX M_eff_;  ///< M_s + diag(0, B_theta) (27) or M + B_theta (P.4)
   Eigen::LLT<MatrixX> llt_;
   VectorX rhs_;
   VectorX vdot0_;
