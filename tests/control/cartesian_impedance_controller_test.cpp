@@ -8,20 +8,13 @@
 #include "orbitank/dynamics/algorithms.hpp"
 #include "orbitank/interface/controller.hpp"
 #include "orbitank/robot/robot_loader.hpp"
+#include "testing/builtin_robot.hpp"
 
 namespace orbitank {
 namespace {
 
-VectorX ShapedInertia(const Robot& r) {
-  const VectorX kT = (VectorX(7) << 1.590, 4.966, 4.461, 2.495, 2.709, 1.940, 1.521).finished();
-  return r.MotorInertia().cwiseQuotient(VectorX::Ones(7) + kT);
-}
-
-VectorX FullConfiguration(const Robot& r, const VectorX& joints) {
-  VectorX q = r.model.Neutral();
-  q.tail(7) = joints;
-  return q;
-}
+using testing::FullConfiguration;
+using testing::ShapedInertia;
 
 class ImpedanceOnRobot : public ::testing::TestWithParam<CartesianLaw> {};
 
@@ -57,10 +50,7 @@ TEST_P(ImpedanceOnRobot, TaskModelIsTheChosenLaws) {
   EXPECT_EQ(c.law().law(), GetParam());
   // Independent task models: M_sigma (22) / J_gen for (27), M + B_theta / J_m for (36).
   Data d(robot.model);
-  ForwardKinematics(robot.model, d, q);
-  Crba(robot.model, d, q);
-  Matrix6X J_full(6, robot.model.nv);
-  FrameJacobian(robot.model, d, robot.model.tcp_frame, ReferenceFrame::kWorld, J_full);
+  const Matrix6X J_full = testing::TcpJacobianAndMassMatrix(robot.model, d, q);
   const MatrixX Mb = d.M.topLeftCorner(6, 6), Mc = d.M.topRightCorner(6, 7);
   MatrixX M = d.M.bottomRightCorner(7, 7);
   M.diagonal() += bt;

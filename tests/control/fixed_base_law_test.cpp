@@ -4,8 +4,8 @@
 
 #include <gtest/gtest.h>
 
-#include "orbitank/dynamics/algorithms.hpp"
 #include "orbitank/robot/robot_loader.hpp"
+#include "testing/builtin_robot.hpp"
 
 namespace orbitank {
 namespace {
@@ -14,13 +14,9 @@ TEST(FixedBaseLaw, TaskModelIsTheArmBlockWithTheShapedMotorInertia) {
   const Robot robot = LoadBuiltinRobot();
   const Model& model = robot.model;
   Data data(model);
-  VectorX q = model.Neutral();
-  q.tail(7) = robot.q_home;
+  VectorX q = testing::FullConfiguration(robot, robot.q_home);
   q.head<3>() << 0.3, -0.2, 0.1;  // the base pose is kept, only its motion is held
-  ForwardKinematics(model, data, q);
-  Crba(model, data, q);
-  Matrix6X J_full(6, model.nv);
-  FrameJacobian(model, data, model.tcp_frame, ReferenceFrame::kWorld, J_full);
+  const Matrix6X J_full = testing::TcpJacobianAndMassMatrix(model, data, q);
   const VectorX b = VectorX::LinSpaced(7, 0.1, 0.7);
   const auto law = MakeCartesianLaw(CartesianLaw::kFixedBaseP4_36, model);
   EXPECT_EQ(law->law(), CartesianLaw::kFixedBaseP4_36);

@@ -4,28 +4,20 @@
 
 #include <gtest/gtest.h>
 
-#include "orbitank/dynamics/algorithms.hpp"
 #include "orbitank/robot/robot_loader.hpp"
+#include "testing/builtin_robot.hpp"
 
 namespace orbitank {
 namespace {
 
-VectorX ShapedInertia(const Robot& r) {
-  const VectorX kT = (VectorX(7) << 1.590, 4.966, 4.461, 2.495, 2.709, 1.940, 1.521).finished();
-  return r.MotorInertia().cwiseQuotient(VectorX::Ones(7) + kT);
-}
 
 TEST(FloatingBaseLaw, TaskModelIsTheSchurComplementAndTheGeneralizedJacobian) {
   const Robot robot = LoadBuiltinRobot();
   const Model& model = robot.model;
   Data data(model);
-  VectorX q = model.Neutral();
-  q.tail(7) = robot.q_home;
-  ForwardKinematics(model, data, q);
-  Crba(model, data, q);
-  Matrix6X J_full(6, model.nv);
-  FrameJacobian(model, data, model.tcp_frame, ReferenceFrame::kWorld, J_full);
-  const VectorX b = ShapedInertia(robot);
+  const VectorX q = testing::FullConfiguration(robot, robot.q_home);
+  const Matrix6X J_full = testing::TcpJacobianAndMassMatrix(model, data, q);
+  const VectorX b = testing::ShapedInertia(robot);
   MatrixX M;
   Matrix6X J;
   FloatingBaseLaw().TaskModel(model, data, J_full, b, M, J);

@@ -9,20 +9,13 @@
 #include "orbitank/common/error.hpp"
 #include "orbitank/control/cartesian_impedance_controller.hpp"
 #include "orbitank/robot/robot_loader.hpp"
+#include "testing/builtin_robot.hpp"
 
 namespace orbitank {
 namespace {
 
-VectorX ShapedInertia(const Robot& r) {
-  const VectorX kT = (VectorX(7) << 1.590, 4.966, 4.461, 2.495, 2.709, 1.940, 1.521).finished();
-  return r.MotorInertia().cwiseQuotient(VectorX::Ones(7) + kT);
-}
-
-VectorX FullConfiguration(const Robot& r, const VectorX& joints) {
-  VectorX q = r.model.Neutral();
-  q.tail(7) = joints;
-  return q;
-}
+using testing::FullConfiguration;
+using testing::ShapedInertia;
 
 // Matrix geometric mean A # B = A^1/2 (A^-1/2 B A^-1/2)^1/2 A^1/2 (independent reference).
 Matrix6 GeometricMean(const Matrix6& A, const Matrix6& B) {
