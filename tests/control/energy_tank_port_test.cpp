@@ -39,7 +39,11 @@ TEST(EnergyTankPort, BooksTheWorkOfTheHeldForcesOverTheMeasuredDisplacement) {
   EnergyTankPort port{EnergyTankParams()};
   port.Reset(Matrix6::Identity());
   const double k = 400.0;
-  const Tick t0 = At(Vector3(0.01, 0.0, 0.0), k);
+  const Vector3 dX(2e-4, -1e-4, 3e-4);
+  // The booking integrates the twist error over the tick (trapezoid of its ends, damping at the
+  // end): a constant twist dX / dt moves the TCP by exactly dX.
+  Tick t0 = At(Vector3(0.01, 0.0, 0.0), k);
+  t0.e_dot.head<3>() = dX / kDt;
   std::uint32_t status = 0;
   const Vector6 F_var = Wrench(-3.0, 0.5, 0.0);
   EXPECT_EQ(port.Gamma(t0.sample(), F_var, kDt, &status), 1.0);  // full tank: valve open
@@ -47,8 +51,8 @@ TEST(EnergyTankPort, BooksTheWorkOfTheHeldForcesOverTheMeasuredDisplacement) {
   const Vector6 scale = (Vector6() << 0.5, 0.5, 0.5, 1.0, 1.0, 1.0).finished();  // clamp active
   port.Report(t0.sample(), F_damp, F_var, F_const, 0.8, scale);
   const double T0 = port.tank().energy();
-  const Vector3 dX(2e-4, -1e-4, 3e-4);
-  const Tick t1 = At(t0.X_WT.translation() + dX, k);
+  Tick t1 = At(t0.X_WT.translation() + dX, k);
+  t1.e_dot = t0.e_dot;
   port.Gamma(t1.sample(), F_var, kDt, &status);
   // Independent evaluation of the bookings with the applied (scaled, valved) forces.
   const double p_diss = -0.5 * F_damp.head<3>().dot(dX) / kDt;
@@ -78,13 +82,18 @@ TEST(EnergyTankPort, AReferenceJumpIsNotChargedToTheTank) {
   EXPECT_EQ(port.tank().energy(), T0);
   // The same kind of motion of the reference, explained by its own twist, is booked.
   t1.V_D[0] = 1e-3 / kDt;
+  t1.e_dot[0] = -t1.V_D[0];  // TCP at rest, reference moving: e_dot = -V_D at both ends
   Tick t2 = t1;
   port.Report(t1.sample(), Wrench(-5, 0, 0), Wrench(-5, 0, 0), Wrench(-5, 0, 0), 1.0,
               Vector6::Ones());
   t2.X_WD.translation().x() += 1e-3;
   port.Gamma(t2.sample(), Vector6::Zero(), kDt, &status);
   EXPECT_NE(port.tank().energy(), T0);
-  EXPECT_NEAR(port.p_diss(), -(-5.0 * -1e-3) / kDt, 1e-9);  // relative motion -1 mm along x
+  // Relative motion -1 mm along x: the damping force's -F_damp.dX = -20 W is no dissipation;
+  // it is booked as outflow, with the springs' 40 W (tank_booking.hpp).
+  EXPECT_EQ(port.p_diss(), 0.0);
+  const double dX = -1e-3;  // relative displacement over the tick
+  EXPECT_NEAR(port.p_out(), ((-5.0 * dX) + (-5.0 - 5.0) * dX) / kDt, 1e-9);
 }
 
 TEST(EnergyTankPort, ATaskInertiaUpdateIsBookedAsHalfEdLambdaDotEd) {
@@ -137,13 +146,15 @@ TEST(EnergyTankPort, ValveClosesNearEpsilonAndReportsIt) {
 TEST(EnergyTankPort, ADeficitIsReported) {
   EnergyTankPort port{EnergyTankParams()};  // T(0) = 2 J
   port.Reset(Matrix6::Identity());
-  const Tick t0 = At(Vector3::Zero(), 0.0);
+  Tick t0 = At(Vector3::Zero(), 0.0);
+  t0.e_dot[0] = 1e-2 / kDt;
   std::uint32_t status = 0;
   port.Gamma(t0.sample(), Vector6::Zero(), kDt, &status);
   // A huge held constant force doing work against the motion: 1e5 N over 1 cm = 1 kJ out.
   port.Report(t0.sample(), Vector6::Zero(), Vector6::Zero(), Wrench(1e5, 0, 0), 1.0,
               Vector6::Ones());
-  const Tick t1 = At(Vector3(0.01, 0.0, 0.0), 0.0);
+  Tick t1 = At(Vector3(0.01, 0.0, 0.0), 0.0);
+  t1.e_dot = t0.e_dot;
   port.Gamma(t1.sample(), Vector6::Zero(), kDt, &status);
   EXPECT_NE(status & kControlTankDeficit, 0u);
   EXPECT_GT(port.tank().deficit(), 0.0);
