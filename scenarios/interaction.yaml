@@ -1,7 +1,8 @@
 # Interaction: approach and push a compliant wall (fixed in space) and a free-floating target
 # (a 20 kg sphere), pressing 1.5 cm beyond the surface, then slide along the wall and retract.
-# The stiffness K_c(q) varies with the configuration (nominal mode, D3); with the tank its
-# variation is paid from the tank (passive), without it K_c(q) is applied directly.
+# The stiffness K_c(q) varies with the configuration (nominal mode, docs/interpretation.md#table-2);
+# with the tank its variation is paid from the tank (passive), without it K_c(q) is applied
+# directly.
 # In orbit the contact force also pushes and spins the whole servicer (a 9 N push for 2 s, 1.5 m
 # from the system's centre of mass, spins the 800 kg base at ~4 deg/s, and the arm ends up
 # stretched into a singularity): the satellite holds its attitude during contact (P.4, "actively

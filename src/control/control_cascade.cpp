@@ -130,7 +130,8 @@ bool ControlCascade::MeasurementFinite(const Measurement& m) const {
 
 void ControlCascade::ComputeLinkEstimate(const Measurement& m) {
   if (params_.link_estimate == LinkEstimate::kDeflectionCorrected) {
-    q_hat_ = m.theta - K_inv_.cwiseProduct(m.tau);  // D6: q_hat = theta - K^-1 tau
+    q_hat_ = m.theta -
+             K_inv_.cwiseProduct(m.tau);  // interpretation.md#sensors: q_hat = theta - K^-1 tau
     dq_hat_ = m.dtheta - K_inv_.cwiseProduct(m.dtau);
   } else {
     q_hat_ = m.theta;
@@ -201,7 +202,8 @@ void ControlCascade::EnterPosition() {
 }
 
 void ControlCascade::EnterImpedance() {
-  // Activation of the impedance law at the current configuration (D3: gains fixed at q0).
+  // Activation of the impedance law at the current configuration (interpretation.md#table-2: gains
+  // fixed at q0).
   impedance_->Activate();
   if (posture_set_) impedance_->nullspace().SetPosture(posture_);
 }
@@ -346,7 +348,8 @@ std::uint32_t ControlCascade::OuterLoop(double w_pos, double dt) {
 }
 
 bool ControlCascade::InnerLoop(const Measurement& m, double w_pos, double dt) {
-  // Joint level: (11) + friction observer, and -K_D theta_dot in position mode (D2).
+  // Joint level: (11) + friction observer, and -K_D theta_dot in position mode
+  // (interpretation.md#table-1).
   const VectorX& tau_f_hat = friction_.Estimate(m.theta, m.dtheta);
   torque_.Compute(tau_d_, m.tau, tau_f_hat, u_);
   position_.MotorDamping(m.dtheta, kd_term_);

@@ -65,7 +65,8 @@ void EnergyTank::Integrate(double p_diss, double p_out, double dt) {
     deficit_ -= T_;
     T_ = 0.0;
   }
-  // Upper bound (D4): energy returned above T_max is dropped (a passive loss, never a gain).
+  // Upper bound (interpretation.md#tank): energy returned above T_max is dropped (a passive loss,
+  // never a gain).
   T_ = std::min(T_, params_.max_energy);
   E_in_ += dt * p_in_;
   E_out_ += dt * p_out_;

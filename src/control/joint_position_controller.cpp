@@ -62,7 +62,7 @@ void JointPositionController::Compute(
 }
 
 void JointPositionController::MotorDamping(ConstRefVectorX dtheta, RefVectorX u_add) const {
-  u_add = -params_.k_D.cwiseProduct(dtheta);  // -K_D theta_dot (D2)
+  u_add = -params_.k_D.cwiseProduct(dtheta);  // -K_D theta_dot (interpretation.md#table-1)
 }
 
 }  // namespace orbitank

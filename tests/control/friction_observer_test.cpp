@@ -1,5 +1,5 @@
-// Friction observer (model-and-control.md section 3.2): the estimate follows a friction step
-// through its designed filter.
+// Friction observer (docs/interpretation.md#friction-observer): the estimate follows a friction
+// step through its designed filter.
 #include "orbitank/control/friction_observer.hpp"
 
 #include <cmath>
@@ -43,7 +43,7 @@ double MaxDeviationFromFilter(FrictionObserverParams::Kind kind, double* final_v
       if (kind == FrictionObserverParams::Kind::kPIType) {
         y = 1.0 - std::exp(-w * s) * (1.0 - w * s);  // (2 w s + w^2)/(s + w)^2, zeta = 1
       } else {
-        y = 1.0 - std::exp(-w * s);                  // L/(s + L)
+        y = 1.0 - std::exp(-w * s);  // L/(s + L)
       }
       max_dev = std::max(max_dev, std::abs(est / tf_step - y));
     }

@@ -3,8 +3,8 @@
 // floating_base_law_test.cpp.
 #include "orbitank/control/impedance_gains.hpp"
 
-#include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
+#include <Eigen/Eigenvalues>
 
 #include "orbitank/common/error.hpp"
 #include "orbitank/control/cartesian_impedance_controller.hpp"
@@ -43,13 +43,14 @@ TEST_P(GainsOnRobot, NominalModeReproducesTable2AtActivationAndPQIsLambda) {
   const ImpedanceGains& g = c.gains().gains();
   const Matrix6 Lambda = c.state().Lambda;
   const Matrix6 K_table = (Vector6() << 800, 800, 800, 200, 200, 200).finished().asDiagonal();
-  EXPECT_LT((g.P * g.Q - Lambda).norm(), 1e-9 * Lambda.norm());           // Lambda = P Q
-  EXPECT_LT((g.K_c - K_table).norm(), 1e-8 * K_table.norm());             // K_c(q0) = Table 2
+  EXPECT_LT((g.P * g.Q - Lambda).norm(), 1e-9 * Lambda.norm());  // Lambda = P Q
+  EXPECT_LT((g.K_c - K_table).norm(), 1e-8 * K_table.norm());    // K_c(q0) = Table 2
   EXPECT_TRUE(Spd(g.D_c));
-  // Uniform xi: D_c = 2 xi (Lambda # K_c) (model-and-control.md section 4.3).
+  // Uniform xi: D_c = 2 xi (Lambda # K_c) (docs/interpretation.md#eq-7).
   EXPECT_LT((g.D_c - 2 * 0.7 * GeometricMean(Lambda, g.K_c)).norm(), 1e-8 * g.D_c.norm());
   // Lambda is the operational-space inertia of the law's model (independent inverse).
-  const Matrix6 Linv = c.task_jacobian() * c.task_inertia().inverse() * c.task_jacobian().transpose();
+  const Matrix6 Linv =
+      c.task_jacobian() * c.task_inertia().inverse() * c.task_jacobian().transpose();
   EXPECT_LT((Lambda * Linv - Matrix6::Identity()).norm(), 1e-8);
   // Elsewhere K_c follows Lambda(q), still with Lambda = P Q and SPD K_c, D_c.
   q.tail(7) += (VectorX(7) << 0.3, -0.2, 0.4, 0.25, -0.3, 0.2, 0.1).finished();
@@ -66,7 +67,8 @@ TEST_P(GainsOnRobot, NominalModeReproducesTable2AtActivationAndPQIsLambda) {
 }
 
 INSTANTIATE_TEST_SUITE_P(BothLaws, GainsOnRobot,
-                         ::testing::Values(CartesianLaw::kFixedBaseP4_36, CartesianLaw::kFloatingBase27));
+                         ::testing::Values(CartesianLaw::kFixedBaseP4_36,
+                                           CartesianLaw::kFloatingBase27));
 
 TEST(ImpedanceGains, ConstantAndLiteralModes) {
   Matrix6 G;

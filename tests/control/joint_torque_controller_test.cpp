@@ -1,12 +1,12 @@
-// Blocked-link torque loop (11) against the analytic design of model-and-control.md section 3.4.
+// Blocked-link torque loop (11) against the analytic design of docs/interpretation.md#table-1.
 #include "orbitank/control/joint_torque_controller.hpp"
 
 #include <cmath>
 #include <complex>
 #include <vector>
 
-#include <Eigen/Dense>
 #include <gtest/gtest.h>
+#include <Eigen/Dense>
 
 #include "orbitank/common/error.hpp"
 #include "orbitank/control/joint_position_controller.hpp"
@@ -15,7 +15,7 @@ namespace orbitank {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-// Drive estimates of D1 / section 1.2 (B [kg m^2], K [Nm/rad]).
+// Drive estimates of docs/interpretation.md#robot (B [kg m^2], K [Nm/rad]).
 const double kB[7] = {2.0, 2.0, 1.0, 1.0, 0.4, 0.4, 0.4};
 const double kK[7] = {3e4, 3e4, 2e4, 2e4, 1e4, 1e4, 1e4};
 // Section 3.4 table: f_c [Hz] and zeta (incl. K_D / K), as printed (rounded).
@@ -78,8 +78,8 @@ Identified PredictDiscrete(double B, double K, double kT, double kS, double kD, 
 }
 
 // Simulates the blocked-link step with the controller at rate 1/T, plant RK4 with fine substeps.
-std::vector<double> SimulateBlockedLink(int j, const JointTorqueControllerParams& p, double kD, double T,
-                                        double t_end, double tau_d_step) {
+std::vector<double> SimulateBlockedLink(int j, const JointTorqueControllerParams& p, double kD,
+                                        double T, double t_end, double tau_d_step) {
   JointTorqueController ctrl(7, p);
   double theta = 0.0, dtheta = 0.0;
   const double B = kB[j], K = kK[j];

@@ -7,9 +7,9 @@
 #include <random>
 #include <vector>
 
+#include <gtest/gtest.h>
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
-#include <gtest/gtest.h>
 
 #include "orbitank/control/control_cascade.hpp"
 #include "orbitank/dynamics/algorithms.hpp"
@@ -34,7 +34,7 @@ class IntervalMargin {
 };
 
 struct PlantPassivityCase {
-  unsigned seed = 1;              ///< random force profile (AddRandomForceProfile); 0: `wrenches` only
+  unsigned seed = 1;  ///< random force profile (AddRandomForceProfile); 0: `wrenches` only
   std::vector<ExternalWrenchScript> wrenches;
   bool tank = true;
   double tank_initial_energy = EnergyTankParams().initial_energy;  ///< T(0) [J]
@@ -46,25 +46,27 @@ struct PlantPassivityCase {
   // Plant / controller variants of the residual study.
   double control_rate = 4000.0;
   int substeps = 2;
-  double stiffness_scale = 1.0;   ///< joint stiffness K of plant AND controller model
+  double stiffness_scale = 1.0;  ///< joint stiffness K of plant AND controller model
   bool nullspace = true;
   int model_update_period = 3;
-  double k_S_scale = 1.0;         ///< torque-loop tau_dot gain K_S of (11) scaled
+  double k_S_scale = 1.0;  ///< torque-loop tau_dot gain K_S of (11) scaled
 };
 
 struct PlantPassivityResult {
-  double margin = 0.0;          ///< worst interval margin with V = V1 (38) (tank) or (31) (no tank)
-  double margin_spring = 0.0;   ///< the same with V + 1/2 tau^T K^-1 tau (joint springs)
-  double margin_drive = 0.0;    ///< ... + 1/2 dtheta^T B_theta dtheta - 1/2 dq^T B_theta dq (motors)
-  double margin_loop = 0.0;     ///< V as in `margin`, with the torque loop's -D_s tau_dot counted as a port
-  double min_T = 1e9;           ///< tank energy
+  double margin = 0.0;         ///< worst interval margin with V = V1 (38) (tank) or (31) (no tank)
+  double margin_spring = 0.0;  ///< the same with V + 1/2 tau^T K^-1 tau (joint springs)
+  double margin_drive = 0.0;   ///< ... + 1/2 dtheta^T B_theta dtheta - 1/2 dq^T B_theta dq (motors)
+  double margin_loop =
+      0.0;             ///< V as in `margin`, with the torque loop's -D_s tau_dot counted as a port
+  double min_T = 1e9;  ///< tank energy
   double max_kc_change = 0.0;   ///< max |K_c(t) - K_c(0)|_F / |K_c(0)|_F
   double max_spring = 0.0;      ///< max 1/2 tau^T K^-1 tau [J]
   double work = 0.0;            ///< integral e_dot^T F_ext at the end [J]
   double T_end = 0.0;           ///< tank energy at the end [J]
   double tank_out = 0.0;        ///< energy the tank paid to the variable stiffness [J]
   double min_lambda_inv = 1e9;  ///< min eig(J M^-1 J^T) seen (singularity measure) [1/kg]
-  Matrix6 K_move_start = Matrix6::Zero(), K_move_end = Matrix6::Zero();  ///< K_c when the reference starts / stops
+  Matrix6 K_move_start = Matrix6::Zero(),
+          K_move_end = Matrix6::Zero();  ///< K_c when the reference starts / stops
 };
 
 // Random seeded force profile: three ramps up and down with random directions, 10..40 N.
@@ -155,7 +157,9 @@ PlantPassivityResult RunPlantPassivity(const PlantPassivityCase& c) {
     if (c.tank) return d.V1;
     return d.V1_kinetic + 0.5 * d.e_x.dot(d.K_c * d.e_x);  // (31)
   };
-  auto Spring = [&]() { return 0.5 * plant.joint_torque().dot(plant.joint_torque().cwiseQuotient(K)); };
+  auto Spring = [&]() {
+    return 0.5 * plant.joint_torque().dot(plant.joint_torque().cwiseQuotient(K));
+  };
   auto Drive = [&]() {
     const VectorX& dth = plant.state().dtheta;
     const auto dq = plant.state().v.tail(n);
@@ -222,11 +226,11 @@ PlantPassivityResult RunPlantPassivity(const PlantPassivityCase& c) {
   return r;
 }
 
-// Energy pumping through the state-dependent stiffness K_c(q) (nominal mode, D3): a constant
-// force F is applied while the reference moves 0.3 m along +y, over which Lambda(q) and with it
-// K_c(q) grow along F; then F is released. Quasi-statically e = C F with the translational
-// compliance C = [K_c^-1]_xyz, and over the hold the port work is F^T (C_end - C_start) F while
-// (31) grows by 1/2 F^T (C_end - C_start) F: the margin of the cycle is
+// Energy pumping through the state-dependent stiffness K_c(q) (nominal mode,
+// interpretation.md#table-2): a constant force F is applied while the reference moves 0.3 m along
+// +y, over which Lambda(q) and with it K_c(q) grow along F; then F is released. Quasi-statically e
+// = C F with the translational compliance C = [K_c^-1]_xyz, and over the hold the port work is F^T
+// (C_end - C_start) F while (31) grows by 1/2 F^T (C_end - C_start) F: the margin of the cycle is
 //   work - dV = -1/2 F^T (C_start - C_end) F  < 0  when the arm got stiffer along F.
 PlantPassivityCase PumpingCase(bool tank, double T_move = 3.0) {
   PlantPassivityCase c;
@@ -237,7 +241,8 @@ PlantPassivityCase PumpingCase(bool tank, double T_move = 3.0) {
   c.t_move = 1.0;
   c.T_move = T_move;
   c.duration = c.t_move + T_move + 1.5;
-  AddHeldForce(40.0 * Vector3(0.67, 0.69, 0.29).normalized(), 0.2, c.t_move + T_move + 0.5, 0.5, &c.wrenches);
+  AddHeldForce(40.0 * Vector3(0.67, 0.69, 0.29).normalized(), 0.2, c.t_move + T_move + 0.5, 0.5,
+               &c.wrenches);
   return c;
 }
 
@@ -309,17 +314,64 @@ TEST(PlantPassivity, DISABLED_ResidualStudy) {
   };
   std::vector<Variant> vs;
   vs.push_back({"baseline (4 kHz, RK4 x2, K x1, null space on, model every 3rd)", {}});
-  { Variant v{"plant RK4 x8", {}}; v.c.substeps = 8; vs.push_back(v); }
-  { Variant v{"control 8 kHz", {}}; v.c.control_rate = 8000; vs.push_back(v); }
-  { Variant v{"control 16 kHz", {}}; v.c.control_rate = 16000; vs.push_back(v); }
-  { Variant v{"model every tick", {}}; v.c.model_update_period = 1; vs.push_back(v); }
-  { Variant v{"null space off", {}}; v.c.nullspace = false; vs.push_back(v); }
-  { Variant v{"K x10", {}}; v.c.stiffness_scale = 10; vs.push_back(v); }
-  { Variant v{"K x100, K_S x0.1, 16 kHz", {}}; v.c.stiffness_scale = 100; v.c.k_S_scale = 0.1; v.c.control_rate = 16000; vs.push_back(v); }
-  { Variant v{"K_S x0.5", {}}; v.c.k_S_scale = 0.5; vs.push_back(v); }
-  { Variant v{"K_S x2", {}}; v.c.k_S_scale = 2; vs.push_back(v); }
-  { Variant v{"reference at rest (L = 0)", {}}; v.c.L = 0.0; vs.push_back(v); }
-  { Variant v{"K x10, null space off", {}}; v.c.stiffness_scale = 10; v.c.nullspace = false; vs.push_back(v); }
+  {
+    Variant v{"plant RK4 x8", {}};
+    v.c.substeps = 8;
+    vs.push_back(v);
+  }
+  {
+    Variant v{"control 8 kHz", {}};
+    v.c.control_rate = 8000;
+    vs.push_back(v);
+  }
+  {
+    Variant v{"control 16 kHz", {}};
+    v.c.control_rate = 16000;
+    vs.push_back(v);
+  }
+  {
+    Variant v{"model every tick", {}};
+    v.c.model_update_period = 1;
+    vs.push_back(v);
+  }
+  {
+    Variant v{"null space off", {}};
+    v.c.nullspace = false;
+    vs.push_back(v);
+  }
+  {
+    Variant v{"K x10", {}};
+    v.c.stiffness_scale = 10;
+    vs.push_back(v);
+  }
+  {
+    Variant v{"K x100, K_S x0.1, 16 kHz", {}};
+    v.c.stiffness_scale = 100;
+    v.c.k_S_scale = 0.1;
+    v.c.control_rate = 16000;
+    vs.push_back(v);
+  }
+  {
+    Variant v{"K_S x0.5", {}};
+    v.c.k_S_scale = 0.5;
+    vs.push_back(v);
+  }
+  {
+    Variant v{"K_S x2", {}};
+    v.c.k_S_scale = 2;
+    vs.push_back(v);
+  }
+  {
+    Variant v{"reference at rest (L = 0)", {}};
+    v.c.L = 0.0;
+    vs.push_back(v);
+  }
+  {
+    Variant v{"K x10, null space off", {}};
+    v.c.stiffness_scale = 10;
+    v.c.nullspace = false;
+    vs.push_back(v);
+  }
   for (const Variant& v : vs) {
     for (unsigned seed = 0; seed <= 3; ++seed) {  // 0: the pumping profile with the tank
       PlantPassivityCase c = v.c;
@@ -335,8 +387,11 @@ TEST(PlantPassivity, DISABLED_ResidualStudy) {
       }
       c.seed = seed;
       const PlantPassivityResult r = RunPlantPassivity(c);
-      std::printf("%-44s seed %u: V1 %+.5f  +spring %+.5f  +motors %+.5f  loop as port %+.5f  max spring %.4f  dKc %.2f\n",
-                  v.name, seed, r.margin, r.margin_spring, r.margin_drive, r.margin_loop, r.max_spring, r.max_kc_change);
+      std::printf(
+          "%-44s seed %u: V1 %+.5f  +spring %+.5f  +motors %+.5f  loop as port %+.5f  max spring "
+          "%.4f  dKc %.2f\n",
+          v.name, seed, r.margin, r.margin_spring, r.margin_drive, r.margin_loop, r.max_spring,
+          r.max_kc_change);
       // What docs/controllers.md concludes from the table: the 0.05 J V1 tolerance and the 0.01 J
       // loop-as-port tolerance hold for every variant, not only at the default gains.
       EXPECT_GE(r.margin, -0.05) << v.name << ", seed " << seed;
@@ -346,13 +401,16 @@ TEST(PlantPassivity, DISABLED_ResidualStudy) {
 }
 
 // The residual of the pumping profile with the tank against the speed of the reference:
-//   orbitank_control_tests --gtest_also_run_disabled_tests --gtest_filter='*PumpingResidualVsSpeed*'
+//   orbitank_control_tests --gtest_also_run_disabled_tests
+//   --gtest_filter='*PumpingResidualVsSpeed*'
 TEST(PlantPassivity, DISABLED_PumpingResidualVsSpeed) {
   for (double T_move : {1.5, 3.0, 6.0, 12.0}) {
     const PlantPassivityCase c = PumpingCase(true, T_move);
     const PlantPassivityResult r = RunPlantPassivity(c);
-    std::printf("T_move %5.1f s: V1 %+.5f  loop as port %+.5f  tank paid %.3f J, min T %.3f J  (no-tank quasi-static %+.4f)\n",
-                T_move, r.margin, r.margin_loop, r.tank_out, r.min_T, QuasiStaticPumpingMargin(c, r));
+    std::printf(
+        "T_move %5.1f s: V1 %+.5f  loop as port %+.5f  tank paid %.3f J, min T %.3f J  (no-tank "
+        "quasi-static %+.4f)\n",
+        T_move, r.margin, r.margin_loop, r.tank_out, r.min_T, QuasiStaticPumpingMargin(c, r));
     // With Phi the residual no longer grows with the square of the reference speed.
     EXPECT_GE(r.margin, -0.005) << "T_move " << T_move;
   }
@@ -362,10 +420,16 @@ TEST(PlantPassivity, DISABLED_PumpingResidualVsSpeed) {
 // former singularity floor 1e-3 the loop rang and the tank was drained to 0; with 1e-2 the tank
 // stays in [epsilon, T_max] (the margins of a few J are the reference running away from an arm
 // that cannot follow, printed for the record):
-//   orbitank_control_tests --gtest_also_run_disabled_tests --gtest_filter='*OutwardTowardsTheStretchedArm*'
+//   orbitank_control_tests --gtest_also_run_disabled_tests
+//   --gtest_filter='*OutwardTowardsTheStretchedArm*'
 TEST(PlantPassivity, DISABLED_OutwardTowardsTheStretchedArm) {
-  const char* names[] = {"no tank", "tank", "tank, constant K_c", "tank, no force", "tank, 20 N",
-                         "tank, no force, L = 0.05 m", "tank, no force, L = 0.10 m"};
+  const char* names[] = {"no tank",
+                         "tank",
+                         "tank, constant K_c",
+                         "tank, no force",
+                         "tank, 20 N",
+                         "tank, no force, L = 0.05 m",
+                         "tank, no force, L = 0.10 m"};
   for (int variant = 0; variant < 7; ++variant) {
     const bool tank = variant != 0;
     PlantPassivityCase c = PumpingCase(tank);
@@ -377,8 +441,10 @@ TEST(PlantPassivity, DISABLED_OutwardTowardsTheStretchedArm) {
     if (variant >= 5) c.L = 0.05 * (variant - 4);
     AddHeldForce(f * Vector3(0.8, 0.5, 0.3).normalized(), 0.2, 4.5, 0.5, &c.wrenches);
     const PlantPassivityResult r = RunPlantPassivity(c);
-    std::printf("%-27s: margin %+.4f  min T %.4f  max |K_c - K_c(0)| / |K_c(0)| %.1f  min eig(J M^-1 J^T) %.2e\n",
-                names[variant], r.margin, r.min_T, r.max_kc_change, r.min_lambda_inv);
+    std::printf(
+        "%-27s: margin %+.4f  min T %.4f  max |K_c - K_c(0)| / |K_c(0)| %.1f  min eig(J M^-1 J^T) "
+        "%.2e\n",
+        names[variant], r.margin, r.min_T, r.max_kc_change, r.min_lambda_inv);
     if (tank) {
       EXPECT_GE(r.min_T, EnergyTankParams().epsilon - 1e-9) << names[variant];
     }

@@ -70,29 +70,33 @@ TEST(ScenarioYaml, ResolvedYamlRoundTrips) {
       EXPECT_EQ(s2.duration, s.duration);
       EXPECT_EQ(Cascade(s2).torque.k_S, Cascade(s).torque.k_S);
       EXPECT_EQ(s2.trajectory.position, s.trajectory.position);
-      EXPECT_EQ(s2.thresholds.max_position_error.has_value(), s.thresholds.max_position_error.has_value());
+      EXPECT_EQ(s2.thresholds.max_position_error.has_value(),
+                s.thresholds.max_position_error.has_value());
     }
   }
 }
 
 TEST(ScenarioYaml, DefaultsAndOverrides) {
-  const auto runs = LoadScenarioString("name: a\nduration: 2.5\ncontroller: {tank: {epsilon: 0.2}}\n", "t.yaml");
+  const auto runs =
+      LoadScenarioString("name: a\nduration: 2.5\ncontroller: {tank: {epsilon: 0.2}}\n", "t.yaml");
   ASSERT_EQ(runs.size(), 1u);
   const Scenario& s = runs[0];
   EXPECT_EQ(s.duration, 2.5);
   EXPECT_EQ(Cascade(s).impedance.tank.epsilon, 0.2);
-  EXPECT_EQ(Cascade(s).impedance.tank.initial_energy, 2.0);  // D4 default
-  EXPECT_EQ(Cascade(s).impedance.gains.stiffness[0], 800.0);      // Table 2
+  EXPECT_EQ(Cascade(s).impedance.tank.initial_energy, 2.0);   // interpretation.md#tank default
+  EXPECT_EQ(Cascade(s).impedance.gains.stiffness[0], 800.0);  // Table 2
   EXPECT_EQ(s.controller.rate_hz, 4000.0);
   EXPECT_EQ(Cascade(s).model_update_period, 3);
 
-  const auto o = LoadScenarioString("name: a\n", "t.yaml", "",
-                                    {"duration=1.5", "controller.mode=position", "trajectory.position=[0.1, 0, 0]"});
+  const auto o = LoadScenarioString(
+      "name: a\n", "t.yaml", "",
+      {"duration=1.5", "controller.mode=position", "trajectory.position=[0.1, 0, 0]"});
   EXPECT_EQ(o[0].duration, 1.5);
   EXPECT_EQ(Cascade(o[0]).initial_mode, ControlMode::kPosition);
   EXPECT_EQ(o[0].trajectory.position.x(), 0.1);
   // A scalar for a 6-vector sets every component.
-  EXPECT_EQ(Cascade(LoadScenarioString("controller: {damping_ratio: 1.0}\n", "t")[0]).impedance.gains.damping_ratio,
+  EXPECT_EQ(Cascade(LoadScenarioString("controller: {damping_ratio: 1.0}\n", "t")[0])
+                .impedance.gains.damping_ratio,
             Vector6::Constant(1.0));
 }
 
@@ -109,7 +113,8 @@ TEST(ScenarioYaml, VariantsAndExtends) {
   EXPECT_EQ(runs[1].duration, 2.0);
   // Inherited from point_to_point:
   EXPECT_EQ(runs[1].trajectory.kind, TrajectoryKind::kPointToPoint);
-  EXPECT_EQ(runs[1].trajectory.position, LoadBuiltinScenario("point_to_point")[0].trajectory.position);
+  EXPECT_EQ(runs[1].trajectory.position,
+            LoadBuiltinScenario("point_to_point")[0].trajectory.position);
 }
 
 TEST(ScenarioYaml, UnknownKeysAreErrorsWithFileLineAndPath) {
@@ -134,10 +139,13 @@ TEST(ScenarioYaml, WrongTypesAreErrors) {
   ExpectContains(ErrorOf("duration: abc\n"), "duration: expected a number, got 'abc'");
   ExpectContains(ErrorOf("duration: [1, 2]\n"), "duration: expected a number, got a list");
   ExpectContains(ErrorOf("seed: -3\n"), "seed: expected a non-negative integer");
-  ExpectContains(ErrorOf("controller: {model_divider: 2.5}\n"), "controller.model_divider: expected an integer");
+  ExpectContains(ErrorOf("controller: {model_divider: 2.5}\n"),
+                 "controller.model_divider: expected an integer");
   ExpectContains(ErrorOf("controller: {friction_observer: maybe}\n"), "expected true or false");
-  ExpectContains(ErrorOf("controller: {mode: fast}\n"), "expected one of impedance, position, got 'fast'");
-  ExpectContains(ErrorOf("trajectory: {position: [1, 2]}\n"), "trajectory.position: expected a list of 3 numbers, got 2 values");
+  ExpectContains(ErrorOf("controller: {mode: fast}\n"),
+                 "expected one of impedance, position, got 'fast'");
+  ExpectContains(ErrorOf("trajectory: {position: [1, 2]}\n"),
+                 "trajectory.position: expected a list of 3 numbers, got 2 values");
   ExpectContains(ErrorOf("controller: 5\n"), "controller: expected a map of keys");
   ExpectContains(ErrorOf("controller: {k_t: [1, x]}\n"), "controller.k_t[1]: expected a number");
   ExpectContains(ErrorOf("duration: inf\n"), "duration: must be finite");
@@ -148,21 +156,33 @@ TEST(ScenarioYaml, WrongTypesAreErrors) {
 
 TEST(ScenarioYaml, ImpossibleValuesAreErrors) {
   ExpectContains(ErrorOf("duration: -1\n"), "duration: must be in (0, 36000] s, got -1");
-  ExpectContains(ErrorOf("plant: {rate_hz: 6000}\n"), "plant.rate_hz: must be an integer multiple of controller.rate_hz");
-  ExpectContains(ErrorOf("output: {log_rate_hz: 3000}\n"), "output.log_rate_hz: must divide controller.rate_hz");
-  ExpectContains(ErrorOf("controller: {model_divider: 0}\n"), "controller.model_divider: must be in [1, 100]");
-  ExpectContains(ErrorOf("controller: {tank: {epsilon: 3}}\n"), "controller.tank.initial_energy: must exceed epsilon");
-  ExpectContains(ErrorOf("controller: {tank: {delta: 1.5}}\n"), "controller.tank.delta: must be in (0, 1]");
-  ExpectContains(ErrorOf("controller: {stiffness: [800, 800, -1, 200, 200, 200]}\n"), "controller.stiffness: component 2 must be > 0");
+  ExpectContains(ErrorOf("plant: {rate_hz: 6000}\n"),
+                 "plant.rate_hz: must be an integer multiple of controller.rate_hz");
+  ExpectContains(ErrorOf("output: {log_rate_hz: 3000}\n"),
+                 "output.log_rate_hz: must divide controller.rate_hz");
+  ExpectContains(ErrorOf("controller: {model_divider: 0}\n"),
+                 "controller.model_divider: must be in [1, 100]");
+  ExpectContains(ErrorOf("controller: {tank: {epsilon: 3}}\n"),
+                 "controller.tank.initial_energy: must exceed epsilon");
+  ExpectContains(ErrorOf("controller: {tank: {delta: 1.5}}\n"),
+                 "controller.tank.delta: must be in (0, 1]");
+  ExpectContains(ErrorOf("controller: {stiffness: [800, 800, -1, 200, 200, 200]}\n"),
+                 "controller.stiffness: component 2 must be > 0");
   ExpectContains(ErrorOf("controller: {k_t: [1, -2]}\n"), "controller.k_t: every K_T must be > -1");
-  ExpectContains(ErrorOf("trajectory: {kind: waypoints}\n"), "trajectory.waypoints: kind waypoints needs at least one waypoint");
+  ExpectContains(ErrorOf("trajectory: {kind: waypoints}\n"),
+                 "trajectory.waypoints: kind waypoints needs at least one waypoint");
   ExpectContains(ErrorOf("trajectory: {duration: 0}\n"), "trajectory.duration: must be > 0 s");
-  ExpectContains(ErrorOf("trajectory: {rotation: [4, 0, 0]}\n"), "trajectory.rotation: rotation angle must be below pi");
+  ExpectContains(ErrorOf("trajectory: {rotation: [4, 0, 0]}\n"),
+                 "trajectory.rotation: rotation angle must be below pi");
   ExpectContains(ErrorOf("sensors: {tau_noise: -0.1}\n"), "sensors.tau_noise: must be >= 0");
-  ExpectContains(ErrorOf("perturbation: {random_range: 0.95}\n"), "perturbation.random_range: must be in [0, 0.9)");
-  ExpectContains(ErrorOf("contacts: [{normal: [0, 0, 0]}]\n"), "contacts[0].normal: must not be zero");
-  ExpectContains(ErrorOf("wrenches: [{profile: ramp, duration: 0}]\n"), "wrenches[0].duration: a ramp needs a rise time > 0");
-  ExpectContains(ErrorOf("model: {builtin: hal9000}\n"), "model.builtin: unknown built-in model 'hal9000'");
+  ExpectContains(ErrorOf("perturbation: {random_range: 0.95}\n"),
+                 "perturbation.random_range: must be in [0, 0.9)");
+  ExpectContains(ErrorOf("contacts: [{normal: [0, 0, 0]}]\n"),
+                 "contacts[0].normal: must not be zero");
+  ExpectContains(ErrorOf("wrenches: [{profile: ramp, duration: 0}]\n"),
+                 "wrenches[0].duration: a ramp needs a rise time > 0");
+  ExpectContains(ErrorOf("model: {builtin: hal9000}\n"),
+                 "model.builtin: unknown built-in model 'hal9000'");
   ExpectContains(ErrorOf("name: 'a b'\n"), "name: must not contain");
   // The line of the offending value is named.
   ExpectContains(ErrorOf("name: x\nduration: -2\n"), "test.yaml:2:");
@@ -176,8 +196,10 @@ TEST(ScenarioYaml, MissingFilesAreErrors) {
   } catch (const ConfigError& e) {
     ExpectContains(e.what(), "/nonexistent/dir/scenario.yaml: scenario file not found");
   }
-  ExpectContains(ErrorOf("model: {urdf: nowhere.urdf, yaml: nowhere.yaml}\n"), "model.urdf: file not found: 'nowhere.urdf'");
-  ExpectContains(ErrorOf("model: {urdf: nowhere.urdf}\n"), "model.yaml: is required when model.urdf is set");
+  ExpectContains(ErrorOf("model: {urdf: nowhere.urdf, yaml: nowhere.yaml}\n"),
+                 "model.urdf: file not found: 'nowhere.urdf'");
+  ExpectContains(ErrorOf("model: {urdf: nowhere.urdf}\n"),
+                 "model.yaml: is required when model.urdf is set");
   ExpectContains(ErrorOf("extends: no_such_builtin\n"), "extends");
   ExpectContains(ErrorOf("extends: ./missing.yaml\n"), "file not found");
   try {
@@ -201,9 +223,7 @@ TEST(ScenarioYaml, FilesResolveRelativePaths) {
   EXPECT_EQ(runs[0].name, "base");
   EXPECT_EQ(runs[0].duration, 1.25);
   EXPECT_EQ(runs[0].seed, 7u);
-  {
-    std::ofstream(dir / "bad.yaml") << "name: bad\n\nplant:\n  rk5: true\n";
-  }
+  { std::ofstream(dir / "bad.yaml") << "name: bad\n\nplant:\n  rk5: true\n"; }
   try {
     LoadScenarioFile((dir / "bad.yaml").string());
     ADD_FAILURE();
@@ -216,9 +236,10 @@ TEST(ScenarioYaml, FilesResolveRelativePaths) {
 
 TEST(ScenarioYaml, SchemaListsEveryKey) {
   const std::string md = ScenarioSchemaMarkdown();
-  for (const char* key : {"`duration`", "`controller.tank.epsilon`", "`trajectory.waypoints[].hold`",
-                          "`contacts[].target_mass`", "`thresholds.min_passivity_margin`",
-                          "`perturbation.friction_scale`", "`plant.rate_hz`", "`sensors.tau_noise`"})
+  for (const char* key :
+       {"`duration`", "`controller.tank.epsilon`", "`trajectory.waypoints[].hold`",
+        "`contacts[].target_mass`", "`thresholds.min_passivity_margin`",
+        "`perturbation.friction_scale`", "`plant.rate_hz`", "`sensors.tau_noise`"})
     ExpectContains(md, key);
   ExpectContains(md, "| `controller.rate_hz` | number | `4000.0` | Hz |");
 }

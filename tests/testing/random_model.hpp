@@ -1,6 +1,6 @@
 #pragma once
-// Models built in code for the dynamics tests: the iiwa-like arm of D1 (design table 1.2) on an
-// 800 kg base, and random kinematic trees with physically valid inertias. Fixed seeds only.
+// Models built in code for the dynamics tests: the iiwa-like arm of docs/interpretation.md#robot on
+// an 800 kg base, and random kinematic trees with physically valid inertias. Fixed seeds only.
 #include <cstdint>
 #include <random>
 
@@ -12,15 +12,16 @@ namespace orbitank::testing {
 /// Fills nq, nv, njoints, idx_q, idx_v, default limits, from nbodies / parent / joint_type.
 void FinalizeModel(Model& model);
 
-/// 7-DOF iiwa 14 kinematics and inertials (drake URDF values, D1) on an 800 kg base with
-/// inertia diag(350, 400, 300), mount link merged, arm at (0.6, 0, 0.8); TCP frame "tcp" at the
-/// flange (0, 0, 0.045) of link 7. Floating base: no gravity; fixed base: gravity -9.81 z.
+/// 7-DOF iiwa 14 kinematics and inertials (drake URDF values, interpretation.md#robot) on an 800 kg
+/// base with inertia diag(350, 400, 300), mount link merged, arm at (0.6, 0, 0.8); TCP frame "tcp"
+/// at the flange (0, 0, 0.045) of link 7. Floating base: no gravity; fixed base: gravity -9.81 z.
 Model MakeIiwaLikeModel(BaseType base);
 
 struct RandomModelOptions {
   int njoints = 7;
   BaseType base = BaseType::kFloating;
-  double branch_probability = 0.3;     ///< chance a body hangs from a random earlier body, not the last one
+  double branch_probability =
+      0.3;  ///< chance a body hangs from a random earlier body, not the last one
   double prismatic_probability = 0.2;
   bool gravity = true;
 };

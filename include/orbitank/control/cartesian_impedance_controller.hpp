@@ -119,8 +119,8 @@ class CartesianImpedanceController {
   /// Model terms at the model rate (after UpdateKinematics): M, J, Lambda, P/Q, K_c, D_c, N.
   /// Returns false if a model value is not finite (the previous terms are kept). Allocation-free.
   bool UpdateModel();
-  /// Activation at the current state: model update, gains fixed at q0 (D3), tank and null-space
-  /// reset. Returns false if the model is not usable.
+  /// Activation at the current state: model update, gains fixed at q0 (interpretation.md#table-2),
+  /// tank and null-space reset. Returns false if the model is not usable.
   bool Activate();
   /// The law -> tau_d (size n), tank integration over dt. dq: joint rates (q_hat_dot) for (14).
   /// Returns ControlStatus bits. Allocation-free.

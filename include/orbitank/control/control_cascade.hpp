@@ -2,7 +2,7 @@
 // The complete control structure of Fig. 2 as one Controller:
 //
 //   sensors (theta, theta_dot, tau, tau_dot, base pose/twist from navigation)
-//     -> q_hat = theta - K^-1 tau, q_hat_dot = theta_dot - K^-1 tau_dot              (D6)
+//     -> q_hat = theta - K^-1 tau, q_hat_dot = theta_dot - K^-1 tau_dot (interpretation.md#sensors)
 //     -> [position mode]  joint reference (or Cartesian target -> inverse kinematics at the model
 //                         rate) -> joint position controller (integrator, anti-windup) -> tau_d
 //        [impedance mode] Cartesian impedance (27) or (36) + null space (13a)/(14)/(23)
@@ -10,9 +10,9 @@
 //     -> torque controller (11) + friction observer -> u, (- K_D theta_dot in position mode)
 //     -> torque and torque-rate saturation -> Command::u
 //
-// Rates (D6): Update runs at the control rate (4 kHz); model terms (M, J, Jdot v, Lambda, P/Q,
-// K_c, D_c, N) and the IK step every model_update_period-th tick (3: 4/3 kHz, held in between;
-// 1: every tick). Mode switches blend tau_d and the K_D term with a C^1 ramp over
+// Rates (interpretation.md#rates): Update runs at the control rate (4 kHz); model terms (M, J, Jdot
+// v, Lambda, P/Q, K_c, D_c, N) and the IK step every model_update_period-th tick (3: 4/3 kHz, held
+// in between; 1: every tick). Mode switches blend tau_d and the K_D term with a C^1 ramp over
 // mode_blend_time, and the position integrator is preloaded (bumpless), so u does not jump.
 //
 // Safety: a non-finite measurement (or model value) -> "hold with damping": u = -hold_damping *
@@ -44,7 +44,7 @@ constexpr EnumTable<ControlMode, 2> EnumNamesOf(ControlMode) {
 
 /// Which link-angle estimate feeds kinematics and the outer loops.
 enum class LinkEstimate {
-  kDeflectionCorrected,  ///< q_hat = theta - K^-1 tau (D6, default)
+  kDeflectionCorrected,  ///< q_hat = theta - K^-1 tau (interpretation.md#sensors, default)
   kMotor                 ///< q_bar = theta (the DLR motor-position form, g = 0)
 };
 constexpr EnumTable<LinkEstimate, 2> EnumNamesOf(LinkEstimate) {
@@ -53,31 +53,35 @@ constexpr EnumTable<LinkEstimate, 2> EnumNamesOf(LinkEstimate) {
 }
 
 struct CascadeParams {
-  JointTorqueControllerParams torque;      ///< Table 1 via D2
-  FrictionObserverParams friction;         ///< section 1.4
-  JointPositionControllerParams position;  ///< Table 1 K_D via D2, designed K_P/K_I/D_P
+  JointTorqueControllerParams torque;  ///< Table 1 via interpretation.md#table-1
+  FrictionObserverParams friction;     ///< section 1.4
+  JointPositionControllerParams
+      position;  ///< Table 1 K_D via interpretation.md#table-1, designed K_P/K_I/D_P
   InverseKinematicsParams ik;
-  CartesianImpedanceParams impedance;  ///< Table 2 via D3, tank defaults D4, law (36)
-  int model_update_period = 3;         ///< D6: 3 = 4/3 kHz at 4 kHz, 1 = every tick
+  CartesianImpedanceParams impedance;  ///< Table 2 via interpretation.md#table-2, tank defaults
+                                       ///< interpretation.md#tank, law (36)
+  int model_update_period = 3;  ///< interpretation.md#rates: 3 = 4/3 kHz at 4 kHz, 1 = every tick
   ControlMode initial_mode = ControlMode::kImpedance;
   LinkEstimate link_estimate = LinkEstimate::kDeflectionCorrected;
-  double mode_blend_time = 0.05;             ///< [s], >= 0
-  double hold_damping = 20.0;                ///< safe reaction gain [Nm s/rad], >= 0
-  VectorX max_motor_torque;                  ///< |u| limits; empty: robot drives
-  VectorX max_torque_rate;                   ///< |du/dt| limits [Nm/s]; empty: robot drives
-  VectorX max_link_torque;                   ///< |tau_d| limits; empty: model effort limits
-  std::string tcp_frame;                     ///< empty: model.tcp_frame
+  double mode_blend_time = 0.05;  ///< [s], >= 0
+  double hold_damping = 20.0;     ///< safe reaction gain [Nm s/rad], >= 0
+  VectorX max_motor_torque;       ///< |u| limits; empty: robot drives
+  VectorX max_torque_rate;        ///< |du/dt| limits [Nm/s]; empty: robot drives
+  VectorX max_link_torque;        ///< |tau_d| limits; empty: model effort limits
+  std::string tcp_frame;          ///< empty: model.tcp_frame
 
   /// The keys of `controller:` in a scenario (type cascade), flat as in docs/scenarios.md.
   void Visit(ParamVisitor& v) {
     v("mode", initial_mode, "", "impedance (safe interaction) or position (high accuracy)");
-    v("model_divider", model_update_period, "", "model terms every n-th tick (3: 4/3 kHz as in Sec. 5)");
+    v("model_divider", model_update_period, "",
+      "model terms every n-th tick (3: 4/3 kHz as in Sec. 5)");
     impedance.Visit(v);
     torque.Visit(v);
     position.Visit(v);
     ik.Visit(v);
     friction.Visit(v);
-    v("link_estimate", link_estimate, "", "deflection_corrected (theta - K^-1 tau) or motor (theta)");
+    v("link_estimate", link_estimate, "",
+      "deflection_corrected (theta - K^-1 tau) or motor (theta)");
     v("mode_blend_time", mode_blend_time, "s", "blend time of a mode switch");
     v("hold_damping", hold_damping, "Nm s/rad", "safe-hold damping on bad measurements");
   }

@@ -1,5 +1,5 @@
 #pragma once
-// Energy tank of eqs. (32)-(35) with the additions of D4 / model-and-control.md section 5.4.
+// Energy tank of eqs. (32)-(35) with the additions of docs/interpretation.md#tank.
 //
 //   T = x_t^2 / 2                                                              (32)
 //   Lambda e_dd + D_var e_d + K_c_const e_x - w x_t = F_ext                    (33), first row
@@ -18,7 +18,8 @@
 // gamma is further limited so that one tick can not draw T below epsilon (discrete bookkeeping).
 // Passivity claim (39): V1 = 1/2 e_d^T Lambda e_d + 1/2 e_x^T K_c_const e_x + T,
 //   V1(t) - V1(0) <= integral e_d^T F_ext dt (checked numerically in the tests).
-// Defaults (D4): T(0) = 2 J, T_max = 10 J, epsilon = 0.1 J, band = 0.1 J, delta = 1.
+// Defaults (interpretation.md#tank): T(0) = 2 J, T_max = 10 J, epsilon = 0.1 J, band = 0.1 J, delta
+// = 1.
 #include "orbitank/common/eigen_types.hpp"
 #include "orbitank/common/param_visitor.hpp"
 

@@ -1,6 +1,6 @@
 #pragma once
 // Friction observer in the style of Le Tien, Albu-Schaeffer, De Luca, Hirzinger (IROS 2008),
-// model-and-control.md section 3.2. It runs a nominal motor model inside the controller
+// docs/interpretation.md#friction-observer. It runs a nominal motor model inside the controller
 //
 //   B theta_n_dd + tau = u_c          (u_c = command without the friction estimate, tau measured)
 //
@@ -27,7 +27,7 @@ struct FrictionObserverParams {
   /// Observer bandwidth omega_o / 2 pi [Hz]: 15 Hz (25 Hz cost the position mode its 4-tick
   /// delay margin, docs/interpretation.md "Delay").
   double frequency_hz = 15.0;
-  double zeta_o = 1.0;         ///< observer damping ratio (PI-type)
+  double zeta_o = 1.0;  ///< observer damping ratio (PI-type)
   /// |tau_f_hat| limit per joint [Nm]; empty: 1.2 * stiction of the robot's drives.
   VectorX max_estimate;
   /// Nominal motor inertia B_hat per joint; empty: the robot's B.
@@ -47,8 +47,8 @@ struct FrictionObserverParams {
 };
 
 constexpr EnumTable<FrictionObserverParams::Kind, 2> EnumNamesOf(FrictionObserverParams::Kind) {
-  return {{{"p", FrictionObserverParams::Kind::kPType},
-           {"pi", FrictionObserverParams::Kind::kPIType}}};
+  return {
+      {{"p", FrictionObserverParams::Kind::kPType}, {"pi", FrictionObserverParams::Kind::kPIType}}};
 }
 
 class FrictionObserver {

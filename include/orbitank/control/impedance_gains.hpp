@@ -1,9 +1,10 @@
 #pragma once
-// Cartesian stiffness and damping of eq. (7), in the modes of D3:
+// Cartesian stiffness and damping of eq. (7), in the modes of interpretation.md#table-2:
 //
 //   Lambda = P Q,   K_c = P K_w^2 Q,   D_c = 2 P D_xi K_w Q                            (7)
 //
-// kNominal (default, D3): at activation (configuration q0) solve the generalized eigenproblem of
+// kNominal (default, interpretation.md#table-2): at activation (configuration q0) solve the
+// generalized eigenproblem of
 //   K_d = diag(stiffness) (Table 2: 800 N/m, 200 Nm/rad) against Lambda0 = Lambda(q0):
 //   L = chol(Lambda0), L^-1 K_d L^-T = U diag(k_w^2) U^T, Q0 = U^T L^T (so Q0^T Q0 = Lambda0,
 //   Q0^T K_w^2 Q0 = K_d). Fix K_w and the orthogonal R = Q0 Lambda0^-1/2. Online:
@@ -45,7 +46,8 @@ struct ImpedanceGainParams {
   Matrix6 K_const = Matrix6::Zero();  ///< used when use_explicit_K_const (SPD)
 
   void Visit(ParamVisitor& v) {
-    v("stiffness_mode", mode, "", "nominal, constant or literal reading of Table 2 (docs/interpretation.md)");
+    v("stiffness_mode", mode, "",
+      "nominal, constant or literal reading of Table 2 (docs/interpretation.md)");
     v("stiffness", stiffness, "N/m, Nm/rad", "Table 2 K_w read as desired stiffness [x y z r p y]");
     v("damping_ratio", damping_ratio, "", "Table 2 D_xi");
     v("k_const_scale", k_const_scale, "", "K_c_const = scale x K_c(q0), (35)-(36)");
@@ -90,7 +92,7 @@ class ImpedanceGainScheduler {
 /// Finite, symmetric (1e-9) and positive definite.
 bool IsSpd(const Matrix6& A);
 
-/// Double diagonalization (model-and-control.md section 4.3): Q with Q^T Q = Lambda,
+/// Double diagonalization (docs/interpretation.md#eq-7): Q with Q^T Q = Lambda,
 /// Q^T diag(k_w^2) Q = K; returns false if Lambda or K is not SPD. Allocation-free.
 bool DoubleDiagonalize(const Matrix6& Lambda, const Matrix6& K, Matrix6* Q, Vector6* k_w);
 

@@ -2,15 +2,15 @@
 // Joint position controller, the paper's high-accuracy tracking mode (Sec. 5, Fig. 2):
 // a state-feedback controller with position integrator on top of the torque loop (11).
 //
-//   e_q      = q_d - q_hat                       (q_hat = theta - K^-1 tau, D6)
-//   tau_d    = K_P e_q + K_I integral(e_q) + D_P (q_d_dot - q_hat_dot) + tau_ff        (outer loop)
-//   u        = (11)(tau_d) - K_D theta_dot                                              (D2)
+//   e_q      = q_d - q_hat                       (q_hat = theta - K^-1 tau,
+//   interpretation.md#sensors) tau_d    = K_P e_q + K_I integral(e_q) + D_P (q_d_dot - q_hat_dot) +
+//   tau_ff        (outer loop) u        = (11)(tau_d) - K_D theta_dot (interpretation.md#table-1)
 //
-// K_D is Table 1's motor-velocity gain [Nm s/rad] (D2, negative values are positive feedback that
-// cancel part of the K_S tau_dot damping / the viscous friction; used in this mode only).
-// The paper prints no K_P/K_I/D_P (model-and-control.md section 3.3), so they are designed per
-// joint from an inertia m_j (diagonal of M_sigma + (I+K_T)^-1 B at the configuration given to
-// Design):  K_P = m omega_p^2, D_P = 2 zeta_p m omega_p, K_I = K_P omega_i.
+// K_D is Table 1's motor-velocity gain [Nm s/rad] (interpretation.md#table-1, negative values are
+// positive feedback that cancel part of the K_S tau_dot damping / the viscous friction; used in
+// this mode only). The paper prints no K_P/K_I/D_P (docs/interpretation.md#position-gains), so they
+// are designed per joint from an inertia m_j (diagonal of M_sigma + (I+K_T)^-1 B at the
+// configuration given to Design):  K_P = m omega_p^2, D_P = 2 zeta_p m omega_p, K_I = K_P omega_i.
 // Anti-windup: the integral is clamped to |K_I integral| <= integral_limit and stops integrating
 // in the direction that would deepen an active output saturation (conditional integration).
 // Bumpless transfer: Preload(tau_d_now) sets the integral so that the first tau_d equals the
@@ -21,11 +21,11 @@
 namespace orbitank {
 
 struct JointPositionControllerParams {
-  /// Table 1 column "K_D" [Nm s/rad] (D2); added as -K_D theta_dot to u.
+  /// Table 1 column "K_D" [Nm s/rad] (interpretation.md#table-1); added as -K_D theta_dot to u.
   VectorX k_D = (VectorX(7) << -2.0, -4.0, -4.5, -2.0, -2.0, 0.0, 0.0).finished();
-  double bandwidth_hz = 2.0;                            ///< outer-loop bandwidth omega_p / 2 pi [Hz]
-  double zeta_p = 1.0;                                  ///< outer-loop damping ratio
-  double omega_i = 2.0;                                 ///< integrator corner K_I / K_P [1/s]
+  double bandwidth_hz = 2.0;  ///< outer-loop bandwidth omega_p / 2 pi [Hz]
+  double zeta_p = 1.0;        ///< outer-loop damping ratio
+  double omega_i = 2.0;       ///< integrator corner K_I / K_P [1/s]
   /// |K_I integral| limit per joint [Nm]; empty: 20 % of the link effort limit.
   VectorX integral_limit;
   /// Explicit gains; when non-empty they replace the designed ones (size n each).

@@ -3,14 +3,15 @@
 //
 //   u = K_T (tau_d - tau) - K_S tau_dot + tau_d + tau_f_hat                      (11)
 //
-// K_T: dimensionless diagonal ("K_T K^-1" column of Table 1, D2); K_S: diagonal in seconds
+// K_T: dimensionless diagonal ("K_T K^-1" column of Table 1, interpretation.md#table-1); K_S:
+// diagonal in seconds
 // ("K_S K^-1" column). tau_f_hat is the friction estimate of the observer (friction_observer.hpp),
 // 0 when the observer is off. Inserted into the motor dynamics B theta_dd + tau + tau_f = u (1)
 // it shapes the motor inertia:  B_theta theta_dd + tau + D_s tau_dot = tau_d with
 // B_theta = (I + K_T)^-1 B and D_s = (I + K_T)^-1 K_S, which is why (13)/(22) carry (I+K_T)^-1 B.
 // With the link blocked (q = const) the loop is (B/K) tau_dd + (K_S + K_D/K) tau_dot
 // + (1 + K_T) tau = (1 + K_T) tau_d: omega_c = sqrt((1+k_T) K / B),
-// zeta = (k_S K + k_D) / (2 sqrt((1+k_T) K B))  (model-and-control.md section 3.4; k_D is the
+// zeta = (k_S K + k_D) / (2 sqrt((1+k_T) K B))  (docs/interpretation.md#table-1; k_D is the
 // motor-velocity gain the position mode adds, joint_position_controller.hpp).
 //
 // tau_dot: the measured (filtered) Measurement::dtau by default, or, with
@@ -27,15 +28,16 @@ struct JointTorqueControllerParams {
   /// digit: zeta 0.06, delay margin 2.1 ticks) and joint 7 = 0. Joint 7's only elastic mode
   /// (510 Hz, link 7 with 0.001 kg m^2) is beyond what (11) can damp with more than 1.3 ticks
   /// of measurement delay, so its torque loop is off (docs/interpretation.md, "Delay").
-  VectorX k_S = (VectorX(7) << 0.0068798, 0.0182072, 0.0083539, 0.016764, 0.0221534, 0.0060800,
-                 0.0).finished();
+  VectorX k_S = (VectorX(7) << 0.0068798, 0.0182072, 0.0083539, 0.016764, 0.0221534, 0.0060800, 0.0)
+                    .finished();
   /// 0: use Measurement::dtau; > 0: differentiate tau here with this first-order cutoff [Hz].
   double dtau_filter_cutoff_hz = 0.0;
 
   void Visit(ParamVisitor& v) {
     v("k_t", k_T, "", "Table 1 K_T K^-1 per joint (dimensionless, > -1)");
     v("k_s", k_S, "s", "Table 1 K_S K^-1 per joint");
-    v("dtau_filter_hz", dtau_filter_cutoff_hz, "Hz", "0: measured torque rate; > 0: differentiate tau");
+    v("dtau_filter_hz", dtau_filter_cutoff_hz, "Hz",
+      "0: measured torque rate; > 0: differentiate tau");
   }
   /// Sizes against ctx.njoints, k_T > -1, k_S >= 0, 0 <= cutoff < control rate / 2.
   void Validate(const ParamPath& at, const ParamContext& ctx = {}) const;

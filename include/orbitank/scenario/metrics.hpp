@@ -1,9 +1,9 @@
 #pragma once
-// The metrics every scenario reports (design D7), accumulated online, one sample per control tick:
-// max and RMS Cartesian position / orientation error, overshoot and settling time of a step, min
-// tank energy, passivity margin min_t [int e_dot^T F_ext dt - (V1(t) - V1(0))], max |u|, max |tau|,
-// largest torque jump, base attitude drift and computation time per control step.
-// Add() allocates nothing.
+// The metrics every scenario reports (docs/interpretation.md#metrics), accumulated online, one
+// sample per control tick: max and RMS Cartesian position / orientation error, overshoot and
+// settling time of a step, min tank energy, passivity margin min_t [int e_dot^T F_ext dt - (V1(t) -
+// V1(0))], max |u|, max |tau|, largest torque jump, base attitude drift and computation time per
+// control step. Add() allocates nothing.
 #include <cmath>
 #include <limits>
 #include <string>
@@ -17,18 +17,18 @@ namespace orbitank {
 /// One control tick as the metrics see it (world frame).
 struct MetricSample {
   double t = 0.0;
-  Vector3 p_des = Vector3::Zero(), p = Vector3::Zero();   ///< TCP position desired / actual [m]
+  Vector3 p_des = Vector3::Zero(), p = Vector3::Zero();  ///< TCP position desired / actual [m]
   Quaternion q_des = Quaternion::Identity(), q = Quaternion::Identity();
-  const VectorX* u = nullptr;     ///< motor torques (n) [Nm]
-  const VectorX* tau = nullptr;   ///< link torques (n) [Nm]
+  const VectorX* u = nullptr;    ///< motor torques (n) [Nm]
+  const VectorX* tau = nullptr;  ///< link torques (n) [Nm]
   bool has_tank = false;
-  double tank_energy = 0.0;       ///< T [J]
-  double storage = 0.0;           ///< V1 of (38) (or V of (31) without tank) [J]
-  double port_power = 0.0;        ///< e_dot^T F_ext [W]
-  Vector6 F_ext = Vector6::Zero();///< external wrench at the TCP [N, Nm]
+  double tank_energy = 0.0;                    ///< T [J]
+  double storage = 0.0;                        ///< V1 of (38) (or V of (31) without tank) [J]
+  double port_power = 0.0;                     ///< e_dot^T F_ext [W]
+  Vector6 F_ext = Vector6::Zero();             ///< external wrench at the TCP [N, Nm]
   Quaternion q_base = Quaternion::Identity();  ///< base attitude
   Vector3 p_base = Vector3::Zero();
-  double compute_time = 0.0;      ///< controller Update wall time [s]
+  double compute_time = 0.0;  ///< controller Update wall time [s]
   /// The reference jumped since the last sample (a step of x_d): the jump of the storage it causes
   /// is energy put in by the reference, not through the port, and is taken out of the balance.
   bool reference_jump = false;
@@ -43,33 +43,34 @@ struct StepInfo {
 
 struct Metrics {
   static constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-  double max_position_error = 0.0;      ///< [m]
-  double rms_position_error = 0.0;      ///< [m]
-  double final_position_error = 0.0;    ///< at the end [m]
-  double max_orientation_error = 0.0;   ///< [rad]
-  double rms_orientation_error = 0.0;   ///< [rad]
-  double overshoot = kNaN;              ///< fraction of the step (step only)
-  double settling_time = kNaN;          ///< [s] after the step (step only; NaN = not settled)
-  double rise_time = kNaN;              ///< 10 % -> 90 % [s] (step only)
-  double min_tank_energy = kNaN;        ///< [J] (NaN without tank)
-  double final_tank_energy = kNaN;      ///< [J]
-  double passivity_margin = 0.0;        ///< min_t [int e_dot^T F_ext - (V1(t) - V1(0))] [J]
-  double max_motor_torque = 0.0;        ///< max_i,t |u_i| [Nm]
-  double max_link_torque = 0.0;         ///< max_i,t |tau_i| [Nm]
-  double max_torque_jump = 0.0;         ///< max_i,k |u_i(k) - u_i(k-1)| [Nm], not within metrics.jump_exclusion after a reference jump
-  double base_attitude_drift = 0.0;     ///< max rotation angle of the base from t=0 [rad]
-  double base_position_drift = 0.0;     ///< max base displacement [m]
-  double max_contact_force = 0.0;       ///< max |F_ext force| [N]
-  double compute_time_mean = 0.0;       ///< [s] per control step
-  double compute_time_max = 0.0;        ///< [s]
-  double simulated_time = 0.0;          ///< [s]
+  double max_position_error = 0.0;     ///< [m]
+  double rms_position_error = 0.0;     ///< [m]
+  double final_position_error = 0.0;   ///< at the end [m]
+  double max_orientation_error = 0.0;  ///< [rad]
+  double rms_orientation_error = 0.0;  ///< [rad]
+  double overshoot = kNaN;             ///< fraction of the step (step only)
+  double settling_time = kNaN;         ///< [s] after the step (step only; NaN = not settled)
+  double rise_time = kNaN;             ///< 10 % -> 90 % [s] (step only)
+  double min_tank_energy = kNaN;       ///< [J] (NaN without tank)
+  double final_tank_energy = kNaN;     ///< [J]
+  double passivity_margin = 0.0;       ///< min_t [int e_dot^T F_ext - (V1(t) - V1(0))] [J]
+  double max_motor_torque = 0.0;       ///< max_i,t |u_i| [Nm]
+  double max_link_torque = 0.0;        ///< max_i,t |tau_i| [Nm]
+  double max_torque_jump = 0.0;        ///< max_i,k |u_i(k) - u_i(k-1)| [Nm], not within
+                                       ///< metrics.jump_exclusion after a reference jump
+  double base_attitude_drift = 0.0;    ///< max rotation angle of the base from t=0 [rad]
+  double base_position_drift = 0.0;    ///< max base displacement [m]
+  double max_contact_force = 0.0;      ///< max |F_ext force| [N]
+  double compute_time_mean = 0.0;      ///< [s] per control step
+  double compute_time_max = 0.0;       ///< [s]
+  double simulated_time = 0.0;         ///< [s]
   long ticks = 0;
 };
 
 /// One threshold check.
 struct Check {
-  std::string metric;   ///< metric key (as in the JSON summary)
-  std::string op;       ///< "<=" or ">="
+  std::string metric;  ///< metric key (as in the JSON summary)
+  std::string op;      ///< "<=" or ">="
   double value = 0.0;
   double limit = 0.0;
   bool pass = false;
