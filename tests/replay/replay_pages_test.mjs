@@ -141,10 +141,16 @@ async function testPage(browser, file, shoot) {
     }
     worst = Math.max(worst, compareState(failures, csv, s, nq));
   }
-  // Between two replay samples (a CSV row 2 ms after one): the interpolated TCP within 1 mm.
-  const between = times[Math.floor(times.length / 2)] + 0.002;
+  // Between two replay samples (a CSV row 2 ms after one): the interpolated TCP within 1 mm,
+  // where the logged motion is one the replay's sample rate resolves (the TCP moves less than
+  // 5 mm between the two samples). A diverging run that vibrates faster is not checked here.
+  const mid = Math.floor(times.length / 2);
+  const between = times[mid] + 0.002;
+  const tcpAt = (t) => ['x', 'y', 'z'].map((a) => rowAt(csv, t)[csv.col(`p_${a}`)]);
+  const resolved = (a, b) => Math.hypot(...tcpAt(a).map((v, k) => v - tcpAt(b)[k])) < 5e-3;
   let betweenErr = NaN;
-  if (times.length > 2 && csv.rows.some((r) => Math.abs(r[csv.col('t')] - between) < 1e-9)) {
+  if (times.length > 2 && csv.rows.some((r) => Math.abs(r[csv.col('t')] - between) < 1e-9) &&
+      resolved(times[mid], times[mid + 1])) {
     const s = await page.evaluate((tt) => window.orbitankReplay.state(tt), between);
     const row = rowAt(csv, s.t);
     const p = ['x', 'y', 'z'].map((a) => row[csv.col(`p_${a}`)]);
