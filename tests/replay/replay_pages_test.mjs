@@ -142,12 +142,20 @@ async function testPage(browser, file, shoot) {
     worst = Math.max(worst, compareState(failures, csv, s, nq));
   }
   // Between two replay samples (a CSV row 2 ms after one): the interpolated TCP within 1 mm,
-  // where the logged motion is one the replay's sample rate resolves (the TCP moves less than
-  // 5 mm between the two samples). A diverging run that vibrates faster is not checked here.
+  // where the logged motion is one the replay's sample rate resolves: every logged TCP between
+  // the two samples within 1 mm of their chord. A diverging run that vibrates faster than the
+  // replay's 200 Hz is not checked here.
   const mid = Math.floor(times.length / 2);
   const between = times[mid] + 0.002;
-  const tcpAt = (t) => ['x', 'y', 'z'].map((a) => rowAt(csv, t)[csv.col(`p_${a}`)]);
-  const resolved = (a, b) => Math.hypot(...tcpAt(a).map((v, k) => v - tcpAt(b)[k])) < 5e-3;
+  const it = csv.col('t');
+  const tcpOf = (r) => ['x', 'y', 'z'].map((a) => r[csv.col(`p_${a}`)]);
+  const resolved = (a, b) => {
+    const pa = tcpOf(rowAt(csv, a)), pb = tcpOf(rowAt(csv, b));
+    return csv.rows.filter((r) => r[it] > a && r[it] < b).every((r) => {
+      const w = (r[it] - a) / (b - a);
+      return Math.hypot(...tcpOf(r).map((v, k) => v - (pa[k] + w * (pb[k] - pa[k])))) < TCP_TOL;
+    });
+  };
   let betweenErr = NaN;
   if (times.length > 2 && csv.rows.some((r) => Math.abs(r[csv.col('t')] - between) < 1e-9) &&
       resolved(times[mid], times[mid + 1])) {

@@ -41,7 +41,7 @@ mesh='<visual><geometry><mesh filename="link_7.stl"/></geometry></visual>'
 sed '/<visual>/,/<\/visual>/d' "$src/models/caesar_like.urdf" |
   sed "s|<link name=\"iiwa_link_7\">|&$mesh|" >"$tmp/bare/bare.urdf"
 cp "$src/models/caesar_like.yaml" "$tmp/bare/"
-printf 'name: bare_robot\nduration: 1.0\nmodel:\n  urdf: bare.urdf\n  yaml: caesar_like.yaml\n' \
+printf 'name: bare_robot\nduration: 1.0\ntrajectory:\n  kind: hold\nmodel:\n  urdf: bare.urdf\n  yaml: caesar_like.yaml\n' \
   >"$tmp/bare/bare.yaml"
 if ! "$cli" run --quiet --no-plots -o "$tmp/bare_out" "$tmp/bare/bare.yaml" \
   >"$tmp/bare.log" 2>&1; then
