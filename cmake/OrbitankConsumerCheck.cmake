@@ -21,3 +21,15 @@ message("${out}")
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "the consumer failed (${rc})")
 endif()
+# The installed Python module imports from the prefix alone (when the bindings are built).
+if(PYTHON AND PYTHON_DIR)
+  execute_process(COMMAND ${CMAKE_COMMAND} -E env "PYTHONPATH=${WORK_DIR}/prefix/${PYTHON_DIR}"
+                          ${PYTHON} -c "import orbitank, os; r = orbitank.builtin_robot(); \
+assert orbitank.__file__.startswith(os.path.realpath('${WORK_DIR}/prefix')), orbitank.__file__; \
+print('python:', r)"
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  message("${out}${err}")
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "importing the installed Python module failed (${rc})")
+  endif()
+endif()

@@ -26,3 +26,23 @@ if(ORBITANK_WITH_MUJOCO AND (ORBITANK_BUILD_TESTS OR ORBITANK_BUILD_BENCHMARKS))
   target_link_libraries(orbitank_mujoco INTERFACE ${MUJOCO_LIBRARY})
   target_include_directories(orbitank_mujoco SYSTEM INTERFACE ${MUJOCO_INCLUDE_DIR})
 endif()
+
+# Python bindings (python/): Debian's python3-dev and pybind11-dev. Off, with a note, when either
+# is missing. Debian's /usr/bin/python3 is preferred over an earlier python3 in PATH (pyenv, a
+# venv), because python3-numpy and python3-pytest belong to it; -DPython3_EXECUTABLE overrides.
+set(ORBITANK_HAVE_PYTHON OFF)
+if(ORBITANK_PYTHON)
+  if(NOT Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python3 COMPONENTS Interpreter Development.Module)
+  if(Python3_FOUND)
+    find_package(pybind11 CONFIG QUIET)
+  endif()
+  if(Python3_FOUND AND pybind11_FOUND)
+    set(ORBITANK_HAVE_PYTHON ON)
+    message(STATUS "Python bindings: pybind11 ${pybind11_VERSION}, ${Python3_EXECUTABLE}")
+  else()
+    message(STATUS "Python bindings off: needs python3-dev and pybind11-dev")
+  endif()
+endif()

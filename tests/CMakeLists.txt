@@ -29,6 +29,12 @@ endforeach()
 target_link_libraries(orbitank_report_tests PRIVATE orbitank_report)
 
 add_subdirectory(replay)
+if(ORBITANK_HAVE_PYTHON)
+  add_subdirectory(python)
+else()  # visible in ctest's summary as skipped
+  add_test(NAME python_bindings COMMAND ${CMAKE_COMMAND} -E echo "pybind11 or python3-dev missing")
+  set_tests_properties(python_bindings PROPERTIES LABELS python SKIP_REGULAR_EXPRESSION "missing")
+endif()
 
 # The worked example of docs/adding_a_controller.md: compiled into the scenario tests, which
 # register it (its one registration line) and run it from a scenario.
@@ -43,5 +49,7 @@ add_test(NAME install_and_consume
     -DBUILD_DIR=${PROJECT_BINARY_DIR}
     -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
     -DWORK_DIR=${PROJECT_BINARY_DIR}/consumer_check
+    "-DPYTHON=$<$<BOOL:${ORBITANK_HAVE_PYTHON}>:${Python3_EXECUTABLE}>"
+    "-DPYTHON_DIR=$<$<BOOL:${ORBITANK_HAVE_PYTHON}>:${ORBITANK_PYTHON_INSTALL_DIR}>"
     -P ${PROJECT_SOURCE_DIR}/cmake/OrbitankConsumerCheck.cmake)
 set_tests_properties(install_and_consume PROPERTIES LABELS install TIMEOUT 600)
