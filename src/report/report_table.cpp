@@ -17,6 +17,15 @@ constexpr double kDeg = 180.0 / M_PI;
 
 std::string Fmt(double v, double scale, int prec) { return FormatFixed(v, scale, prec); }
 
+/// Ticks in the exceptional states, as "sat / sing / empty / deficit / hold / limit" (a clean
+/// run: all 0; docs/scenarios.md, "Verdict").
+std::string StatusTicks(const RunResult& r) {
+  const StatusCounts& c = r.status_counts;
+  return std::to_string(c.saturated) + " / " + std::to_string(c.singular) + " / " +
+         std::to_string(c.tank_empty) + " / " + std::to_string(c.tank_deficit) + " / " +
+         std::to_string(c.bad_input) + " / " + std::to_string(c.joint_limit);
+}
+
 }  // namespace
 
 const std::vector<Column>& MetricColumns() {
@@ -28,12 +37,15 @@ const std::vector<Column>& MetricColumns() {
       {"overshoot [%]", [](R r) { return Fmt(r.metrics.overshoot, 100.0, 1); }},
       {"settling 2% [s]", [](R r) { return Fmt(r.metrics.settling_time, 1.0, 2); }},
       {"min T [J]", [](R r) { return Fmt(r.metrics.min_tank_energy, 1.0, 3); }},
-      {"passivity margin [J]", [](R r) { return Fmt(r.metrics.passivity_margin, 1.0, 4); }},
+      // Worst-interval margins (docs/controllers.md, "Passivity margins of a run").
+      {"interval margin V1 [J]", [](R r) { return Fmt(r.passivity.ctrl_interval, 1.0, 4); }},
+      {"true-energy margin [J]", [](R r) { return Fmt(r.passivity.true_energy, 1.0, 4); }},
       {"max abs(u) [Nm]", [](R r) { return Fmt(r.metrics.max_motor_torque, 1.0, 1); }},
       {"max abs(tau) [Nm]", [](R r) { return Fmt(r.metrics.max_link_torque, 1.0, 1); }},
       {"max du/tick [Nm]", [](R r) { return Fmt(r.metrics.max_torque_jump, 1.0, 3); }},
       {"base drift [deg]", [](R r) { return Fmt(r.metrics.base_attitude_drift, kDeg, 3); }},
       {"max contact force [N]", [](R r) { return Fmt(r.metrics.max_contact_force, 1.0, 1); }},
+      {"ticks sat/sing/empty/deficit/hold/limit", StatusTicks},
       {"ctrl time mean/max [us]",
        [](R r) {
          return Fmt(r.metrics.compute_time_mean, 1e6, 1) + " / " +

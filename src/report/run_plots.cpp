@@ -67,7 +67,7 @@ void AddTrackingPlots(const Scenario& s, const std::string& csv, std::vector<Plo
   plots->push_back(rot);
 }
 
-/// The tank (32)-(35) and the passivity margin of (39).
+/// The tank (32)-(35) and the cumulative generated energy (the balance (39)).
 void AddEnergyPlots(const Scenario& s, const std::string& csv, std::vector<PlotSpec>* plots) {
   const std::string tag = " - " + s.full_name();
   PlotSpec tank = Plot("tank_energy.png", "Energy tank (32)-(35)" + tag, "tank energy T [J]");
@@ -78,13 +78,15 @@ void AddEnergyPlots(const Scenario& s, const std::string& csv, std::vector<PlotS
   tank.extra = line.str();
   tank.series.push_back({csv, TimeSeries("tank_T"), "T (dashed red: epsilon)"});
   plots->push_back(tank);
-  PlotSpec margin = Plot("passivity_margin.png",
-                         "Passivity margin: int e_dot^T F_ext dt - (V1(t) - V1(0)), (39)" + tag,
-                         "[J] (>= 0: passive)");
-  margin.series.push_back({csv, TimeSeries("passivity_margin"), "margin"});
-  margin.series.push_back(
-      {csv, TimeSeries("port_work"), "int e_dot^T F_ext dt", "lines lw 1.2 dt 2"});
-  plots->push_back(margin);
+  // -m(t): energy the loop generated since t = 0, net of what it dissipated; its largest rise
+  // is the worst-interval margin (docs/controllers.md, "Passivity margins of a run").
+  PlotSpec gen =
+      Plot("generated_energy.png", "Cumulative generated energy -(W(0,t) - (S(t) - S(0)))" + tag,
+           "[J] (a rise: energy generated)");
+  gen.series.push_back({csv, TimeSeries("passivity_margin", -1.0), "against V1 (controller)"});
+  gen.series.push_back({csv, TimeSeries("true_energy_margin", -1.0), "against the true energy",
+                        "lines lw 1.2 dt 2"});
+  plots->push_back(gen);
 }
 
 /// Base attitude, joint and motor torques, and the external wrench.
@@ -159,7 +161,8 @@ std::vector<std::string> WriteComparisonPlots(const std::vector<const RunResult*
       kDeg);
   add("compare_base_attitude.png", "Base attitude change, variants", "[deg]", "base_rot_angle",
       kDeg);
-  add("compare_passivity_margin.png", "Passivity margin, variants", "[J]", "passivity_margin", 1.0);
+  add("compare_generated_energy.png", "Cumulative generated energy against V1, variants",
+      "[J] (a rise: energy generated)", "passivity_margin", -1.0);
   if (any_tank) add("compare_tank_energy.png", "Tank energy T, variants", "[J]", "tank_T", 1.0);
   if (any_env)
     add("compare_contact_force.png", "Contact force F_ext x, variants", "[N]", "F_ext_fx", 1.0);

@@ -41,8 +41,10 @@ std::string MetricsLine(const RunResult& r) {
       << FormatFixed(m.settling_time, 1.0, 2) << " s";
   if (std::isfinite(m.min_tank_energy))
     o << ", min T " << FormatFixed(m.min_tank_energy, 1.0, 3) << " J";
-  if (std::isfinite(m.passivity_margin))
-    o << ", margin " << FormatFixed(m.passivity_margin, 1.0, 4) << " J";
+  const PassivityMargins& p = r.passivity;
+  if (std::isfinite(p.ctrl_interval))  // worst intervals (passivity_margin.hpp)
+    o << ", margin V1 " << FormatFixed(p.ctrl_interval, 1.0, 4) << " J, true "
+      << FormatFixed(p.true_energy, 1.0, 4) << " J";
   o << ", max|u| " << FormatFixed(m.max_motor_torque, 1.0, 1) << " Nm, base "
     << FormatFixed(m.base_attitude_drift, kDeg, 3) << " deg, "
     << FormatFixed(m.compute_time_mean, 1e6, 1) << " us/step";

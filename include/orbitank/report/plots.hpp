@@ -2,8 +2,8 @@
 // The plots of runs (gnuplot, PNG), part of the orbitank_report library, not of the core:
 //   <run dir>/*.png          per run: TCP position / step response (Fig. 3), desired trajectory
 //                            (Fig. 4), translation errors (Fig. 5), orientation error, tank energy,
-//                            passivity margin, base attitude, joint and motor torques, contact
-//                            force
+//                            cumulative generated energy, base attitude, joint and motor torques,
+//                            contact force
 //   <scenario>/compare_*.png variants of one scenario overlaid (e.g. law (27) vs (36))
 // If gnuplot is missing the plots are skipped with a warning; a run never fails because of it.
 #include <string>
