@@ -311,11 +311,19 @@ bool ControlCascade::UpdateModelTerms(const Measurement& m, double dt) {
   if (!impedance_->UpdateModel()) return false;
   gravity_.Update(q_full_);
   if (mode_ == ControlMode::kPosition && cartesian_target_) {
-    ik_->Step(m.X_WB, cart_ref_.X_WD, cart_ref_.V_D, dt * params_.model_update_period);
-    q_d_ = ik_->q_ref();
-    dq_d_ = ik_->dq_ref();
+    ik_->Step(m.X_WB, cart_ref_.X_WD, cart_ref_.V_D, dt * params_.model_update_period, m.V_B);
+    ik_age_ = 0;
   }
   return true;
+}
+
+void ControlCascade::InterpolateIkReference(double dt) {
+  // The IK's q_ref belongs to the end of its step (one model period ahead): between IK steps the
+  // joint reference runs along dq_ref, so it is neither ahead nor stepwise.
+  const double ahead = dt * (params_.model_update_period - ik_age_);
+  q_d_ = ik_->q_ref() - ahead * ik_->dq_ref();
+  dq_d_ = ik_->dq_ref();
+  ++ik_age_;
 }
 
 double ControlCascade::PositionWeight(double dt) {
@@ -371,6 +379,7 @@ std::uint32_t ControlCascade::Update(const Measurement& m, double dt, Command* c
   ++tick_;
   if (model_tick && !UpdateModelTerms(m, dt)) return SafeHold(m, dt, cmd);
   torque_.UpdateTorqueRate(m.tau, m.dtau, dt);
+  if (mode_ == ControlMode::kPosition && cartesian_target_) InterpolateIkReference(dt);
 
   const double w_pos = PositionWeight(dt);  // mode blend
   std::uint32_t status = OuterLoop(w_pos, dt);

@@ -44,8 +44,12 @@ void JointPositionControllerParams::Validate(const ParamPath& at, const ParamCon
 
 void InverseKinematicsParams::Validate(const ParamPath& at, const ParamContext& ctx) const {
   at.CheckPositive("ik_damping", damping);
+  at.CheckPositive("ik_singular_region", singular_region);
   at.CheckPositive("ik_gain", task_gain);
   at.CheckAtLeast("ik_posture_gain", posture_gain, 0.0);
+  at.Check(std::isfinite(limit_margin) && limit_margin >= 0.0 && limit_margin < 0.5,
+           "ik_limit_margin", "must be in [0, 0.5), got ", limit_margin);
+  at.CheckAtLeast("ik_limit_gain", limit_gain, 0.0);
   at.CheckPerJoint("q_posture", q_posture, ctx, true);
   at.CheckPerJoint("max_joint_rate", max_joint_rate, ctx, true);
   for (double v : max_joint_rate) at.Check(v > 0.0, "max_joint_rate", "must be > 0, got ", v);

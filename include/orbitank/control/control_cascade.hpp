@@ -169,6 +169,8 @@ class ControlCascade : public Controller {
   void ComputeLinkEstimate(const Measurement& m);
   /// Model-rate terms of the impedance law and the IK step; false if the model is unusable.
   bool UpdateModelTerms(const Measurement& m, double dt);
+  /// Position mode with a Cartesian target: q_d, dq_d from the IK, interpolated to this tick.
+  void InterpolateIkReference(double dt);
   /// Weight of the position-mode tau_d, advancing the mode blend by dt.
   double PositionWeight(double dt);
   /// tau_d of the outer loop(s), blended and clamped; returns status bits.
@@ -199,6 +201,7 @@ class ControlCascade : public Controller {
   bool active_ = false, need_reactivate_ = false, cartesian_target_ = false;
   bool cart_ref_set_ = false, joint_ref_set_ = false, first_tick_ = true, posture_set_ = false;
   long tick_ = 0;
+  int ik_age_ = 0;  // control ticks since the last IK step
   CartesianReference cart_ref_;
   VectorX q_d_, dq_d_, tau_ff_;
   // Scratch / state.
