@@ -3,6 +3,13 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(urdfdom REQUIRED)
 find_package(Threads REQUIRED)
+# Optional: campaigns across machines (mpirun); Debian's libopenmpi-dev.
+find_package(MPI COMPONENTS CXX QUIET)
+if(MPI_CXX_FOUND)
+  message(STATUS "MPI found: orbitank campaign runs under mpirun")
+else()
+  message(STATUS "MPI not found: orbitank campaign runs on one machine only (--jobs, --shard)")
+endif()
 
 if(ORBITANK_BUILD_APPS)
   find_package(CLI11 REQUIRED)

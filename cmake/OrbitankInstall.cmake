@@ -1,15 +1,16 @@
 # Install rules and the exported targets orbitank::orbitank (core) and orbitank::orbitank_report
-# (plots and report) for find_package(orbitank).
+# (plots and report) and orbitank::orbitank_campaign (campaigns) for find_package(orbitank).
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
-install(TARGETS orbitank orbitank_report EXPORT orbitankTargets
+install(TARGETS orbitank orbitank_report orbitank_campaign EXPORT orbitankTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY include/orbitank DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(DIRECTORY models scenarios DESTINATION ${CMAKE_INSTALL_DATADIR}/orbitank)
+install(DIRECTORY models scenarios campaigns DESTINATION ${CMAKE_INSTALL_DATADIR}/orbitank)
 install(EXPORT orbitankTargets NAMESPACE orbitank:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/orbitank)
+set(ORBITANK_CONFIG_WITH_MPI ${MPI_CXX_FOUND})
 configure_package_config_file(cmake/orbitankConfig.cmake.in
   "${PROJECT_BINARY_DIR}/orbitankConfig.cmake"
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/orbitank)

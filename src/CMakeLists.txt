@@ -1,13 +1,15 @@
 # The orbitank core library: one target, sources grouped by module folder (common, model,
 # dynamics, robot, plant, control, scenario, log). New .cpp files are picked up automatically.
-# report/ is its own library (orbitank_report: gnuplot, HTML), built below.
+# report/ is its own library (orbitank_report: gnuplot, HTML), and so is campaign/
+# (orbitank_campaign: Monte Carlo, sweeps, MPI), both built below.
 file(GLOB_RECURSE ORBITANK_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
-list(FILTER ORBITANK_SOURCES EXCLUDE REGEX "/src/report/")
+list(FILTER ORBITANK_SOURCES EXCLUDE REGEX "/src/(report|campaign)/")
 
 # Built-in robot (models/) embedded in the binary so nothing needs a path at run time.
 set(ORBITANK_EMBED_DIR "${CMAKE_CURRENT_BINARY_DIR}/embedded")
 file(GLOB ORBITANK_MODEL_FILES CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/models/*.urdf"
-     "${PROJECT_SOURCE_DIR}/models/*.yaml" "${PROJECT_SOURCE_DIR}/scenarios/*.yaml")
+     "${PROJECT_SOURCE_DIR}/models/*.yaml" "${PROJECT_SOURCE_DIR}/scenarios/*.yaml"
+     "${PROJECT_SOURCE_DIR}/campaigns/*.yaml")
 add_custom_command(
   OUTPUT "${ORBITANK_EMBED_DIR}/embedded_files.cpp"
   COMMAND ${CMAKE_COMMAND} -DOUT=${ORBITANK_EMBED_DIR}/embedded_files.cpp
@@ -26,4 +28,5 @@ target_link_libraries(orbitank PUBLIC Eigen3::Eigen
 orbitank_set_warnings(orbitank)
 set_target_properties(orbitank PROPERTIES EXPORT_NAME orbitank)
 
+add_subdirectory(campaign)
 add_subdirectory(report)

@@ -6,6 +6,7 @@
 //   orbitank list
 //   orbitank show NAME          (print a built-in scenario file, to copy and edit)
 //   orbitank schema             (every scenario key with default and unit, Markdown)
+//   orbitank campaign SPEC ...  (Monte Carlo and sweeps; campaign_command.hpp)
 //
 // Exit codes: 0 all runs completed and met their thresholds (check: all files valid);
 // 1 bad input (message names file, line, key and problem); 2 a run failed a threshold or
@@ -27,6 +28,7 @@
 #include <unistd.h>
 #include <vector>
 
+#include "campaign_command.hpp"
 #include "orbitank/common/embedded_files.hpp"
 #include "orbitank/common/error.hpp"
 #include "orbitank/report/report.hpp"
@@ -248,6 +250,7 @@ int main(int argc, char** argv) {
   auto* show = app.add_subcommand("show", "Print a built-in scenario file (to copy and edit)");
   show->add_option("name", show_name, "built-in scenario name")->required();
   app.add_subcommand("schema", "Print every scenario key with type, default and unit (Markdown)");
+  orbitank::cli::CampaignCommand campaign(app);
 
   try {
     app.parse(argc, argv);
@@ -265,6 +268,7 @@ int main(int argc, char** argv) {
     }
     if (app.got_subcommand("check")) return CmdCheck(check_files, check_sets, print);
     if (app.got_subcommand("run")) return CmdRun(run_args, out, sets, !no_plots, quiet, command);
+    if (campaign.parsed()) return campaign.Run(command);
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 1;

@@ -3,7 +3,7 @@
 file(GLOB ORBITANK_REPORT_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
 add_library(orbitank_report ${ORBITANK_REPORT_SOURCES})
 add_library(orbitank::orbitank_report ALIAS orbitank_report)
-target_link_libraries(orbitank_report PUBLIC orbitank)
+target_link_libraries(orbitank_report PUBLIC orbitank orbitank_campaign)
 orbitank_set_warnings(orbitank_report)
 set_target_properties(orbitank_report PROPERTIES EXPORT_NAME orbitank_report)
 

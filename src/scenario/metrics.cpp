@@ -105,6 +105,31 @@ Metrics MetricsAccumulator::Result() const {
   return r;
 }
 
+std::vector<NamedMetric> MetricValues(const Metrics& m) {
+  return {
+      {"simulated_time", m.simulated_time},
+      {"max_position_error", m.max_position_error},
+      {"rms_position_error", m.rms_position_error},
+      {"final_position_error", m.final_position_error},
+      {"max_orientation_error", m.max_orientation_error},
+      {"rms_orientation_error", m.rms_orientation_error},
+      {"overshoot", m.overshoot},
+      {"settling_time", m.settling_time},
+      {"rise_time", m.rise_time},
+      {"min_tank_energy", m.min_tank_energy},
+      {"final_tank_energy", m.final_tank_energy},
+      {"passivity_margin", m.passivity_margin},
+      {"max_motor_torque", m.max_motor_torque},
+      {"max_link_torque", m.max_link_torque},
+      {"max_torque_jump", m.max_torque_jump},
+      {"base_attitude_drift", m.base_attitude_drift},
+      {"base_position_drift", m.base_position_drift},
+      {"max_contact_force", m.max_contact_force},
+      {"compute_time_mean", m.compute_time_mean},
+      {"compute_time_max", m.compute_time_max},
+  };
+}
+
 std::vector<Check> EvaluateThresholds(const ThresholdConfig& th, const Metrics& m) {
   std::vector<Check> out;
   auto upper = [&](const char* name, const std::optional<double>& lim, double v) {

@@ -101,31 +101,10 @@ std::string SummaryJson(const RunResult& r) {
   o << "],\n";
   o << "  \"csv_rows\": " << r.csv_rows << ",\n";
   o << "  \"metrics\": {\n";
-  const std::pair<const char*, double> rows[] = {
-      {"simulated_time", m.simulated_time},
-      {"max_position_error", m.max_position_error},
-      {"rms_position_error", m.rms_position_error},
-      {"final_position_error", m.final_position_error},
-      {"max_orientation_error", m.max_orientation_error},
-      {"rms_orientation_error", m.rms_orientation_error},
-      {"overshoot", m.overshoot},
-      {"settling_time", m.settling_time},
-      {"rise_time", m.rise_time},
-      {"min_tank_energy", m.min_tank_energy},
-      {"final_tank_energy", m.final_tank_energy},
-      {"passivity_margin", m.passivity_margin},
-      {"max_motor_torque", m.max_motor_torque},
-      {"max_link_torque", m.max_link_torque},
-      {"max_torque_jump", m.max_torque_jump},
-      {"base_attitude_drift", m.base_attitude_drift},
-      {"base_position_drift", m.base_position_drift},
-      {"max_contact_force", m.max_contact_force},
-      {"compute_time_mean", m.compute_time_mean},
-      {"compute_time_max", m.compute_time_max},
-  };
-  for (std::size_t i = 0; i < std::size(rows); ++i)
-    o << "    " << JsonString(rows[i].first) << ": " << Json(rows[i].second)
-      << (i + 1 < std::size(rows) ? ",\n" : "\n");
+  const std::vector<NamedMetric> rows = MetricValues(m);
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    o << "    " << JsonString(rows[i].name) << ": " << Json(rows[i].value)
+      << (i + 1 < rows.size() ? ",\n" : "\n");
   o << "  },\n" << VerdictJson(r.passivity, r.status_counts) << "  \"checks\": [";
   for (std::size_t i = 0; i < r.checks.size(); ++i) {
     const auto& c = r.checks[i];

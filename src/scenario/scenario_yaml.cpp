@@ -236,6 +236,8 @@ std::vector<Scenario> LoadScenario(const std::string& path_or_name,
   return LoadBuiltinScenario(path_or_name, overrides);
 }
 
+std::string YamlNumber(double v) { return FormatDouble(v); }
+
 std::string ScenarioToYaml(const Scenario& scenario) {
   Scenario s = scenario;
   YAML::Emitter out;

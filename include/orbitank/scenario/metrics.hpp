@@ -108,6 +108,15 @@ class MetricsAccumulator {
   double t10_ = Metrics::kNaN, t90_ = Metrics::kNaN;
 };
 
+/// A metric by its key (the key of summary.json).
+struct NamedMetric {
+  const char* name;
+  double value;
+};
+
+/// Every metric of m by key, in the order of summary.json.
+std::vector<NamedMetric> MetricValues(const Metrics& m);
+
 /// Evaluates the scenario's thresholds (only those that are set).
 std::vector<Check> EvaluateThresholds(const ThresholdConfig& th, const Metrics& m);
 

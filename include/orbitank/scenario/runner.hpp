@@ -51,6 +51,8 @@ struct RunResult {
   double omega_max_h = 0.0;     ///< omega_max x RK4 step
   int plant_substeps = 0;       ///< RK4 steps per control period
   std::vector<std::string> warnings;  ///< e.g. a plant step beyond RK4's accurate range
+  /// What the plant and controller were built with, read back from them (applied_values.hpp).
+  std::vector<std::pair<std::string, double>> applied;
   std::string motion_problem;   ///< why the motion cannot be executed (only when allowed; motion_check.hpp)
   std::string out_dir, csv_path, summary_path, scenario_path;
   long csv_rows = 0;

@@ -54,6 +54,9 @@ ParamPath ScenarioPath(const Scenario& scenario);
 /// same scenario (the variant becomes part of the name-less values, `variant:` is not written).
 std::string ScenarioToYaml(const Scenario& scenario);
 
+/// v as YAML text that reads back as exactly v (shortest such decimal), e.g. for `--set`.
+std::string YamlNumber(double v);
+
 /// Every key with type, default, unit and description, as a Markdown table.
 std::string ScenarioSchemaMarkdown();
 

@@ -1,0 +1,25 @@
+#pragma once
+// What a run's plant and controller were built with, read back from the built objects rather
+// than from the scenario: the proof that a varied key reached the simulation (a campaign tests
+// the sample statistics of these, docs/campaigns.md#proof). Ratios are plant / nominal robot.
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "orbitank/interface/controller.hpp"
+#include "orbitank/plant/plant.hpp"
+#include "orbitank/robot/robot.hpp"
+
+namespace orbitank {
+
+/// The names AppliedValues returns, always all of them in this order (NaN where not defined).
+const std::vector<std::string>& AppliedValueNames();
+
+/// plant.*_scale: mass-weighted ratios of the links (and the base), means over the joints of
+/// stiffness, motor inertia and friction; sensors.*: the plant's sensor options; contact and
+/// wrench: the first wall's stiffness and the first scripted wrench's start and force; tank and
+/// mode: the cascade's parameters (NaN for another controller).
+std::vector<std::pair<std::string, double>> AppliedValues(const Robot& nominal, const Plant& plant,
+                                                          const Controller& controller);
+
+}  // namespace orbitank
