@@ -13,7 +13,7 @@ if(TARGET orbitank_mujoco)
 endif()
 orbitank_set_warnings(orbitank_testing)
 
-foreach(module common dynamics robot plant control scenario report)
+foreach(module common dynamics robot plant control scenario report campaign)
   file(GLOB srcs CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${module}/*_test.cpp")
   if(srcs)
     add_executable(orbitank_${module}_tests ${srcs})
@@ -27,6 +27,7 @@ foreach(module common dynamics robot plant control scenario report)
 endforeach()
 
 target_link_libraries(orbitank_report_tests PRIVATE orbitank_report)
+target_link_libraries(orbitank_campaign_tests PRIVATE orbitank_campaign)
 
 add_subdirectory(replay)
 if(ORBITANK_HAVE_PYTHON)

@@ -211,7 +211,8 @@ void ReadTop(const Reader& r, const YAML::Node& root, const std::string& base_di
     for (const auto& kv : root["grid"])
       s->grid.push_back({kv.first.Scalar(), ValueList(r, kv.second, "grid." + kv.first.Scalar())});
   }
-  if (root["group_by"]) s->group_by = ValueList(r, root["group_by"], "group_by");
+  if (root["group_by"] && !(root["group_by"].IsSequence() && root["group_by"].size() == 0))
+    s->group_by = ValueList(r, root["group_by"], "group_by");
   if (root["worst"]) ReadWorst(r, root["worst"], s);
   if (root["keep_series"]) {
     const std::string k = r.Text(root["keep_series"], "keep_series");
@@ -242,9 +243,10 @@ void CheckKeys(const Reader& r, const CampaignSpec& s) {
       throw ConfigError(r.file + ": " + k + ": a variable no `set` value uses as ${" +
                         k.substr(1) + "}");
   for (auto at = sets.find("${"); at != std::string::npos; at = sets.find("${", at + 2)) {
-    const std::string name = "$" + sets.substr(at + 2, sets.find('}', at) - at - 2);
-    if (!seen.count(name))
-      throw ConfigError(r.file + ": set: ${" + name.substr(1) + "} is not a variable (" + name +
+    const auto end = sets.find('}', at);
+    const std::string var = sets.substr(at + 2, end == std::string::npos ? 0 : end - at - 2);
+    if (!seen.count(std::string(1, '$').append(var)))
+      throw ConfigError(r.file + ": set: ${" + var + "} is not a variable ($" + var +
                         " under parameters or grid)");
   }
 }
@@ -323,20 +325,22 @@ std::string Items(const std::vector<std::string>& v) {
 }
 
 std::string Distribution(const ParameterSpec& p) {
-  const std::string range = "[" + YamlNumber(p.min) + ", " + YamlNumber(p.max) + "]";
-  switch (p.kind) {
-    case DistributionKind::kUniform: return "{uniform: " + range + "}";
-    case DistributionKind::kLogUniform: return "{log_uniform: " + range + "}";
-    case DistributionKind::kInteger: return "{integer: " + range + "}";
-    case DistributionKind::kChoice: return "{choice: " + Items(p.values) + "}";
-    case DistributionKind::kNormal: {
-      std::string o = "{normal: {mean: " + YamlNumber(p.mean) + ", stddev: " + YamlNumber(p.stddev);
-      if (std::isfinite(p.min)) o += ", min: " + YamlNumber(p.min);
-      if (std::isfinite(p.max)) o += ", max: " + YamlNumber(p.max);
-      return o + "}}";
-    }
+  std::ostringstream o;
+  const char* name = p.kind == DistributionKind::kUniform      ? "uniform"
+                     : p.kind == DistributionKind::kLogUniform ? "log_uniform"
+                     : p.kind == DistributionKind::kInteger    ? "integer"
+                                                               : nullptr;
+  if (name != nullptr) {
+    o << "{" << name << ": [" << YamlNumber(p.min) << ", " << YamlNumber(p.max) << "]}";
+  } else if (p.kind == DistributionKind::kChoice) {
+    o << "{choice: " << Items(p.values) << "}";
+  } else {
+    o << "{normal: {mean: " << YamlNumber(p.mean) << ", stddev: " << YamlNumber(p.stddev);
+    if (std::isfinite(p.min)) o << ", min: " << YamlNumber(p.min);
+    if (std::isfinite(p.max)) o << ", max: " << YamlNumber(p.max);
+    o << "}}";
   }
-  return "";
+  return o.str();
 }
 
 }  // namespace
