@@ -29,6 +29,19 @@ endforeach()
 target_link_libraries(orbitank_report_tests PRIVATE orbitank_report)
 target_link_libraries(orbitank_campaign_tests PRIVATE orbitank_campaign)
 
+# The campaign command killed and resumed, and (with MPI) under mpirun -np 2, against --jobs 1.
+if(TARGET orbitank_cli)
+  set(campaign_cli_mpi "")
+  if(MPI_CXX_FOUND)
+    set(campaign_cli_mpi mpi)
+  endif()
+  add_test(NAME campaign_cli
+    COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/campaign/campaign_cli_test.sh" $<TARGET_FILE:orbitank_cli>
+            "${CMAKE_CURRENT_SOURCE_DIR}/data/campaign/small.yaml"
+            "${PROJECT_BINARY_DIR}/campaign_cli_test" ${campaign_cli_mpi})
+  set_tests_properties(campaign_cli PROPERTIES LABELS campaign TIMEOUT 600)
+endif()
+
 add_subdirectory(replay)
 if(ORBITANK_HAVE_PYTHON)
   add_subdirectory(python)
