@@ -42,9 +42,9 @@ class ProgressPrinter {
     const double eta = rate > 0 ? (p.total - p.done) / rate : 0.0;
     if (tty_) {
       const int width = 30, fill = p.total ? static_cast<int>(width * p.done / p.total) : width;
-      std::fprintf(stderr, "\r[%.*s%*s] %ld/%ld runs  %.2f runs/s  ETA %.0f s  %ld failed   ",
-                   fill, "##############################", width - fill, "", p.done, p.total,
-                   rate, eta, p.failed);
+      std::fprintf(stderr, "\r[%.*s%*s] %ld/%ld runs  %.2f runs/s  ETA %.0f s  %ld failed   ", fill,
+                   "##############################", width - fill, "", p.done, p.total, rate, eta,
+                   p.failed);
       if (last) std::fprintf(stderr, "\n");
     } else {
       std::fprintf(stderr, "campaign: %ld/%ld runs, %.2f runs/s, ETA %.0f s, %ld failed\n", p.done,
@@ -71,11 +71,13 @@ void PrintSummary(const CampaignSummary& s, const std::string& out) {
 }  // namespace
 
 CampaignCommand::CampaignCommand(CLI::App& app) {
-  cmd_ = app.add_subcommand("campaign", "Run a campaign: Monte Carlo and sweeps over scenario keys "
-                                        "(docs/campaigns.md)");
+  cmd_ = app.add_subcommand("campaign",
+                            "Run a campaign: Monte Carlo and sweeps over scenario keys "
+                            "(docs/campaigns.md)");
   cmd_->add_option("spec", spec_, "campaign file or built-in campaign (orbitank campaign list)");
-  cmd_->add_option("-o,--out", out_, "campaign folder (default campaign_<name>); a rerun into "
-                                     "it continues");
+  cmd_->add_option("-o,--out", out_,
+                   "campaign folder (default campaign_<name>); a rerun into "
+                   "it continues");
   cmd_->add_option("-j,--jobs", jobs_, "threads (default: all cores; under mpirun 1 per rank)");
   cmd_->add_option("--shard", shard_, "run the i-th of N shares (i/N, 0-based; job arrays)");
   cmd_->add_option("--runs", runs_, "override the spec's sample count (per grid point)");
@@ -111,14 +113,16 @@ int CampaignCommand::Merge() {
   CampaignOutcome out = MergeCampaigns(merge_dirs_, out_);
   const CampaignSpec spec = LoadCampaignSpec(out_ + "/spec.yaml");
   RerunKeptRuns(spec, out_, jobs_, &g_stop, &out);
-  for (const auto& w : WriteCampaignPage(spec, out, out_, !no_plots_)) std::cout << "warning: " << w << "\n";
+  for (const auto& w : WriteCampaignPage(spec, out, out_, !no_plots_))
+    std::cout << "warning: " << w << "\n";
   PrintSummary(out.summary, out_);
   return 0;
 }
 
 int CampaignCommand::RunSpec() {
   if (spec_.empty()) {
-    std::cerr << "error: campaign: give a campaign file or built-in name (orbitank campaign list)\n";
+    std::cerr
+        << "error: campaign: give a campaign file or built-in name (orbitank campaign list)\n";
     return 1;
   }
   std::unique_ptr<MpiSession> mpi;

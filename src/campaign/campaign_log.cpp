@@ -102,8 +102,8 @@ CampaignLog::CampaignLog(const std::string& dir, const CampaignSpec& spec, const
   if (fs::exists(head)) {
     const std::string old = ReadText(head);
     ORBITANK_THROW_UNLESS(old == header, dir, ": holds another campaign or shard (",
-                          old.substr(0, old.size() - 1), "; this one: ",
-                          header.substr(0, header.size() - 1),
+                          old.substr(0, old.size() - 1),
+                          "; this one: ", header.substr(0, header.size() - 1),
                           "): use another --out folder or delete it");
   } else {
     WriteFileAtomic((fs::path(dir) / "spec.yaml").string(), spec.ToYaml());

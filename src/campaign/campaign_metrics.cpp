@@ -31,8 +31,7 @@ bool IsCampaignMetric(const std::string& name) {
 bool HigherIsWorse(const std::string& name) {
   // Margins and energies left in the tank are worse when small; a short simulated time means
   // the run stopped early.
-  return !(name.ends_with("_margin") || name.ends_with("tank_energy") ||
-           name == "simulated_time");
+  return !(name.ends_with("_margin") || name.ends_with("tank_energy") || name == "simulated_time");
 }
 
 NamedValues CampaignMetrics(const RunResult& r) {

@@ -45,8 +45,8 @@ std::string StopReason(const StopRule& rule, const std::map<long, RunRow>& rows,
     const Interval ci = QuantileInterval(x, rule.percentile);
     if (!(ci.halfwidth() <= rule.metric_halfwidth)) return "";
     o << (o.tellp() > 0 ? "; " : "") << rule.metric << " p" << 100.0 * rule.percentile
-      << " 95 % interval [" << JsonNumber(ci.lo, 4) << ", " << JsonNumber(ci.hi, 4)
-      << "] within +-" << rule.metric_halfwidth << " after " << n << " runs";
+      << " 95 % interval [" << JsonNumber(ci.lo, 4) << ", " << JsonNumber(ci.hi, 4) << "] within +-"
+      << rule.metric_halfwidth << " after " << n << " runs";
   }
   return o.str();
 }
@@ -197,7 +197,8 @@ void RerunKeptRuns(const CampaignSpec& spec, const std::string& dir, int jobs,
     const auto it = std::find_if(out->rows.begin(), out->rows.end(),
                                  [&](const RunRow& r) { return r.index == kept[k]; });
     if (it != out->rows.end() && !SameResults(*it, again[k]))
-      out->warnings.push_back(RunId(kept[k]) + ": the rerun with time series differs from the "
+      out->warnings.push_back(RunId(kept[k]) +
+                              ": the rerun with time series differs from the "
                               "logged run (not reproducible)");
   }
 }

@@ -38,8 +38,7 @@ struct Reader {
     try {
       const double v = n.as<double>();
       if (std::isfinite(v)) return v;
-    } catch (const YAML::Exception&) {
-    }
+    } catch (const YAML::Exception&) {}
     Fail(n, key, "expected a finite number");
   }
   long Integer(const YAML::Node& n, const std::string& key) const {
@@ -90,8 +89,9 @@ ParameterSpec ReadParameter(const Reader& r, const std::string& key, const YAML:
   p.key = key;
   const std::string at = "parameters." + key;
   if (!n.IsMap() || n.size() != 1)
-    r.Fail(n, at, "expected one of {uniform: [a, b]}, {normal: {mean, stddev, min, max}}, "
-                  "{log_uniform: [a, b]}, {integer: [a, b]}, {choice: [...]}");
+    r.Fail(n, at,
+           "expected one of {uniform: [a, b]}, {normal: {mean, stddev, min, max}}, "
+           "{log_uniform: [a, b]}, {integer: [a, b]}, {choice: [...]}");
   const std::string kind = n.begin()->first.Scalar();
   const YAML::Node v = n.begin()->second;
   if (kind == "uniform") {
@@ -122,8 +122,8 @@ ParameterSpec ReadParameter(const Reader& r, const std::string& key, const YAML:
     if (!(p.min < p.max) || p.max < p.mean - 3.0 * p.stddev || p.min > p.mean + 3.0 * p.stddev)
       r.Fail(v, at + ".normal", "min < max must overlap mean +- 3 stddev");
   } else {
-    r.Fail(n.begin()->first, at, "unknown distribution '" + kind +
-                                     "' (uniform, normal, log_uniform, integer, choice)");
+    r.Fail(n.begin()->first, at,
+           "unknown distribution '" + kind + "' (uniform, normal, log_uniform, integer, choice)");
   }
   return p;
 }
@@ -187,8 +187,9 @@ std::string ResolveBase(const Reader& r, const YAML::Node& n, const std::string&
 
 void ReadTop(const Reader& r, const YAML::Node& root, const std::string& base_dir,
              CampaignSpec* s) {
-  r.Keys(root, "", {"name", "description", "base", "variant", "set", "runs", "seed",
-                    "parameters", "grid", "group_by", "worst", "keep_series", "stop", "rates"});
+  r.Keys(root, "",
+         {"name", "description", "base", "variant", "set", "runs", "seed", "parameters", "grid",
+          "group_by", "worst", "keep_series", "stop", "rates"});
   if (root["name"]) s->name = r.Text(root["name"], "name");
   if (root["description"]) s->description = r.Text(root["description"], "description");
   if (!root["base"]) r.Fail(root, "base", "missing (a built-in scenario name or a file)");
@@ -196,7 +197,8 @@ void ReadTop(const Reader& r, const YAML::Node& root, const std::string& base_di
   if (root["variant"]) s->variant = r.Text(root["variant"], "variant");
   if (root["set"]) {
     if (!root["set"].IsMap()) r.Fail(root["set"], "set", "expected a map key.path -> value");
-    for (const auto& kv : root["set"]) s->sets.push_back(kv.first.Scalar() + "=" + ValueText(kv.second));
+    for (const auto& kv : root["set"])
+      s->sets.push_back(kv.first.Scalar() + "=" + ValueText(kv.second));
   }
   if (root["runs"]) s->runs = r.Integer(root["runs"], "runs");
   if (s->runs < 1) r.Fail(root["runs"], "runs", "expected >= 1");
@@ -216,10 +218,14 @@ void ReadTop(const Reader& r, const YAML::Node& root, const std::string& base_di
   if (root["worst"]) ReadWorst(r, root["worst"], s);
   if (root["keep_series"]) {
     const std::string k = r.Text(root["keep_series"], "keep_series");
-    if (k == "none") s->keep_series = KeepSeries::kNone;
-    else if (k == "worst") s->keep_series = KeepSeries::kWorst;
-    else if (k == "worst_and_failing") s->keep_series = KeepSeries::kWorstAndFailing;
-    else r.Fail(root["keep_series"], "keep_series", "expected none, worst or worst_and_failing");
+    if (k == "none")
+      s->keep_series = KeepSeries::kNone;
+    else if (k == "worst")
+      s->keep_series = KeepSeries::kWorst;
+    else if (k == "worst_and_failing")
+      s->keep_series = KeepSeries::kWorstAndFailing;
+    else
+      r.Fail(root["keep_series"], "keep_series", "expected none, worst or worst_and_failing");
   }
   if (root["stop"]) ReadStop(r, root["stop"], &s->stop);
   if (root["rates"]) ReadRates(r, root["rates"], &s->rates);
@@ -240,8 +246,8 @@ void CheckKeys(const Reader& r, const CampaignSpec& s) {
   for (const auto& t : s.sets) sets += t + "\n";
   for (const auto& k : seen)
     if (k.starts_with("$") && sets.find("${" + k.substr(1) + "}") == std::string::npos)
-      throw ConfigError(r.file + ": " + k + ": a variable no `set` value uses as ${" +
-                        k.substr(1) + "}");
+      throw ConfigError(r.file + ": " + k + ": a variable no `set` value uses as ${" + k.substr(1) +
+                        "}");
   for (auto at = sets.find("${"); at != std::string::npos; at = sets.find("${", at + 2)) {
     const auto end = sets.find('}', at);
     const std::string var = sets.substr(at + 2, end == std::string::npos ? 0 : end - at - 2);
@@ -277,7 +283,8 @@ CampaignSpec LoadCampaignSpecString(const std::string& yaml, const std::string& 
   return s;
 }
 
-CampaignSpec LoadCampaignSpec(const std::string& path_or_name, const std::vector<std::string>& sets) {
+CampaignSpec LoadCampaignSpec(const std::string& path_or_name,
+                              const std::vector<std::string>& sets) {
   CampaignSpec s;
   const bool file = fs::exists(path_or_name) || path_or_name.find('/') != std::string::npos ||
                     path_or_name.ends_with(".yaml");
@@ -290,8 +297,8 @@ CampaignSpec LoadCampaignSpec(const std::string& path_or_name, const std::vector
     s = LoadCampaignSpecString(text.str(), path_or_name, dir.empty() ? "." : dir);
   } else {
     const auto text = EmbeddedFile("campaigns/" + path_or_name + ".yaml");
-    ORBITANK_THROW_UNLESS(text.has_value(), "no campaign file or built-in campaign '",
-                          path_or_name, "' (built-in: see orbitank campaign --list)");
+    ORBITANK_THROW_UNLESS(text.has_value(), "no campaign file or built-in campaign '", path_or_name,
+                          "' (built-in: see orbitank campaign --list)");
     s = LoadCampaignSpecString(std::string(*text), "builtin:" + path_or_name, "");
   }
   s.sets.insert(s.sets.end(), sets.begin(), sets.end());
@@ -365,8 +372,9 @@ std::string CampaignSpec::ToYaml() const {
   for (const auto& a : grid) o << "\n  " << JsonString(a.key) << ": " << Items(a.values);
   o << "\ngroup_by: " << Items(group_by) << "\nworst: {count: " << worst_count
     << ", metrics: " << Items(worst_metrics) << "}\nkeep_series: "
-    << (keep_series == KeepSeries::kNone ? "none"
-        : keep_series == KeepSeries::kWorst ? "worst" : "worst_and_failing")
+    << (keep_series == KeepSeries::kNone    ? "none"
+        : keep_series == KeepSeries::kWorst ? "worst"
+                                            : "worst_and_failing")
     << "\n";
   if (stop.active()) {
     o << "stop: {min_runs: " << stop.min_runs << ", every: " << stop.every;

@@ -36,7 +36,8 @@ MetricSummary SummarizeMetric(const std::string& name, const std::vector<const R
   m.p50 = Quantile(x, 0.50);
   m.p95 = Quantile(x, 0.95);
   m.p99 = Quantile(x, 0.99);
-  m.mean = x.empty() ? kNaN : std::accumulate(x.begin(), x.end(), 0.0) / static_cast<double>(x.size());
+  m.mean =
+      x.empty() ? kNaN : std::accumulate(x.begin(), x.end(), 0.0) / static_cast<double>(x.size());
   // Worst first; ties by the lower index.
   std::stable_sort(v.begin(), v.end(), [&](const auto& a, const auto& b) {
     if (a.first != b.first) return HigherIsWorse(name) ? a.first > b.first : a.first < b.first;
@@ -70,8 +71,8 @@ std::string Json(double v) { return JsonNumber(v, 9); }
 void MetricJson(std::ostream& o, const MetricSummary& m, const char* indent) {
   o << indent << JsonString(m.name) << ": {\"count\": " << m.count << ", \"min\": " << Json(m.min)
     << ", \"p05\": " << Json(m.p05) << ", \"p50\": " << Json(m.p50) << ", \"p95\": " << Json(m.p95)
-    << ", \"p99\": " << Json(m.p99) << ", \"max\": " << Json(m.max) << ", \"mean\": "
-    << Json(m.mean) << ", \"worst\": [";
+    << ", \"p99\": " << Json(m.p99) << ", \"max\": " << Json(m.max)
+    << ", \"mean\": " << Json(m.mean) << ", \"worst\": [";
   for (std::size_t i = 0; i < m.worst.size(); ++i) o << (i ? ", " : "") << m.worst[i];
   o << "]}";
 }
@@ -101,9 +102,12 @@ CampaignSummary Summarize(const CampaignSpec& spec, const std::vector<RunRow>& r
     if (!Counts(r)) continue;
     counted.push_back(&r);
     ++s.runs;
-    if (r.passed) ++s.passed;
-    else if (r.status == "diverged") ++s.diverged;
-    else ++s.failed;
+    if (r.passed)
+      ++s.passed;
+    else if (r.status == "diverged")
+      ++s.diverged;
+    else
+      ++s.failed;
   }
   s.complete = static_cast<long>(rows.size()) == planned;
   s.pass_interval = WilsonInterval(s.passed, s.runs);
@@ -119,7 +123,8 @@ CampaignSummary Summarize(const CampaignSpec& spec, const std::vector<RunRow>& r
     std::map<std::string, std::vector<const RunRow*>> groups;
     for (const RunRow* r : counted) {
       std::string label;
-      for (const auto& k : spec.group_by) label += (label.empty() ? "" : ", ") + k + "=" + r->ParamText(k);
+      for (const auto& k : spec.group_by)
+        label += (label.empty() ? "" : ", ") + k + "=" + r->ParamText(k);
       groups[label].push_back(r);
     }
     for (const auto& [label, members] : groups) {
@@ -198,13 +203,14 @@ std::string CampaignSummaryMarkdown(const CampaignSpec& spec, const CampaignSumm
     << ", rejected configurations " << s.errors << "\n";
   o << "- pass rate " << Json(s.runs ? double(s.passed) / s.runs : kNaN) << ", 95 % interval ["
     << Json(s.pass_interval.lo) << ", " << Json(s.pass_interval.hi) << "]\n";
-  o << "- success probability >= " << Json(s.success_90) << " at 90 % confidence, >= "
-    << Json(s.success_95) << " at 95 %\n\n";
+  o << "- success probability >= " << Json(s.success_90)
+    << " at 90 % confidence, >= " << Json(s.success_95) << " at 95 %\n\n";
   o << "| metric | runs | min | p05 | p50 | p95 | p99 | max | worst runs |\n"
     << "|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& m : s.metrics) {
     o << "| " << m.name << " | " << m.count << " | " << Json(m.min) << " | " << Json(m.p05) << " | "
-      << Json(m.p50) << " | " << Json(m.p95) << " | " << Json(m.p99) << " | " << Json(m.max) << " |";
+      << Json(m.p50) << " | " << Json(m.p95) << " | " << Json(m.p99) << " | " << Json(m.max)
+      << " |";
     for (const long w : m.worst) o << " " << RunId(w);
     o << " |\n";
   }

@@ -88,7 +88,8 @@ std::vector<std::string> RunPlan::Overrides(const CampaignSpec& spec) const {
     for (const auto& p : params) {
       if (!p.key.starts_with("$")) continue;
       const std::string ref = "${" + p.key.substr(1) + "}";
-      for (auto at = text.find(ref); at != std::string::npos; at = text.find(ref, at + p.value.size()))
+      for (auto at = text.find(ref); at != std::string::npos;
+           at = text.find(ref, at + p.value.size()))
         text.replace(at, ref.size(), p.value);
     }
   o.push_back("seed=" + std::to_string(seed));

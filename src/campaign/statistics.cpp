@@ -72,8 +72,7 @@ Interval QuantileInterval(const std::vector<double>& sorted, double q, double z)
   const double sd = std::sqrt(n * q * (1.0 - q));
   const long l = static_cast<long>(std::floor(n * q - z * sd));  // 1-based ranks
   const long u = static_cast<long>(std::ceil(n * q + z * sd)) + 1;
-  if (l < 1 || u > static_cast<long>(sorted.size()))
-    return {-HUGE_VAL, HUGE_VAL};
+  if (l < 1 || u > static_cast<long>(sorted.size())) return {-HUGE_VAL, HUGE_VAL};
   return {sorted[static_cast<std::size_t>(l - 1)], sorted[static_cast<std::size_t>(u - 1)]};
 }
 

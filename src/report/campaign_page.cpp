@@ -39,8 +39,8 @@ std::string RunLink(long index, const std::string& dir) {
 
 void Overview(const CampaignSpec& spec, const CampaignSummary& s, std::ostream& h) {
   h << "<h1>Campaign " << HtmlEscape(s.name) << "</h1>\n<p>" << HtmlEscape(spec.description)
-    << "</p>\n<p>Base scenario <code>" << HtmlEscape(spec.base) << "</code>, " << s.runs
-    << " of " << s.planned << " runs" << (s.complete ? "" : " (incomplete)");
+    << "</p>\n<p>Base scenario <code>" << HtmlEscape(spec.base) << "</code>, " << s.runs << " of "
+    << s.planned << " runs" << (s.complete ? "" : " (incomplete)");
   if (!s.stop_reason.empty()) h << ", stopped early: " << HtmlEscape(s.stop_reason);
   h << ". Files: <a href=\"runs.csv\">runs.csv</a>, <a href=\"runs.jsonl\">runs.jsonl</a>, "
        "<a href=\"summary.json\">summary.json</a>, <a href=\"summary.md\">summary.md</a>, "
@@ -121,8 +121,8 @@ std::vector<std::string> WriteCampaignPage(const CampaignSpec& spec, CampaignOut
   if (!out.kept.empty()) {
     h << "<h2>Kept runs (time series, 3D replay)</h2>\n<p>";
     for (const auto& r : out.kept)
-      h << "<a href=\"" << RelPath(r.out_dir, dir) << "/\">" << HtmlEscape(fs::path(r.out_dir).filename().string())
-        << "</a> (" << Verdict(r) << ") ";
+      h << "<a href=\"" << RelPath(r.out_dir, dir) << "/\">"
+        << HtmlEscape(fs::path(r.out_dir).filename().string()) << "</a> (" << Verdict(r) << ") ";
     h << "</p>\n";
   }
   if (!pngs.empty()) {

@@ -28,7 +28,8 @@ void Distribution(const std::string& metric, const std::vector<double>& x, const
                   std::vector<PlotSpec>* plots) {
   const double lo = x.front(), hi = x.back(), w = (hi > lo ? hi - lo : 1.0) / 20.0;
   std::vector<long> count(20, 0);
-  for (const double v : x) ++count[std::min<std::size_t>(19, static_cast<std::size_t>((v - lo) / w))];
+  for (const double v : x)
+    ++count[std::min<std::size_t>(19, static_cast<std::size_t>((v - lo) / w))];
   {
     std::ofstream h(pd / ("hist_" + metric + ".csv"));
     h << "x,count\n";
@@ -38,11 +39,17 @@ void Distribution(const std::string& metric, const std::vector<double>& x, const
     for (std::size_t i = 0; i < x.size(); ++i)
       e << JsonNumber(x[i], 12) << "," << JsonNumber((i + 1.0) / x.size(), 9) << "\n";
   }
-  plots->push_back({"hist_" + metric + ".png", metric + ": histogram (" + std::to_string(x.size()) +
-                        " runs)", metric, "runs",
-                    {{(pd / ("hist_" + metric + ".csv")).string(), "1:2", "count",
-                      "boxes fill solid 0.5"}}, "set boxwidth " + JsonNumber(0.9 * w, 6) + "\n"});
-  plots->push_back({"ecdf_" + metric + ".png", metric + ": empirical CDF", metric, "fraction of runs",
+  plots->push_back(
+      {"hist_" + metric + ".png",
+       metric + ": histogram (" + std::to_string(x.size()) + " runs)",
+       metric,
+       "runs",
+       {{(pd / ("hist_" + metric + ".csv")).string(), "1:2", "count", "boxes fill solid 0.5"}},
+       "set boxwidth " + JsonNumber(0.9 * w, 6) + "\n"});
+  plots->push_back({"ecdf_" + metric + ".png",
+                    metric + ": empirical CDF",
+                    metric,
+                    "fraction of runs",
                     {{(pd / ("ecdf_" + metric + ".csv")).string(), "1:2", "ECDF", "steps lw 1.5"}},
                     "set yrange [0:1]\n"});
 }
@@ -54,9 +61,9 @@ std::vector<std::string> NumericKeys(const CampaignSpec& spec, const std::vector
   for (const auto& p : spec.parameters) keys.push_back(p.key);
   std::vector<std::string> out;
   for (const auto& k : keys) {
-    const bool numeric = !rows.empty() && std::all_of(rows.begin(), rows.end(), [&](const RunRow& r) {
-      return std::isfinite(r.Param(k));
-    });
+    const bool numeric =
+        !rows.empty() && std::all_of(rows.begin(), rows.end(),
+                                     [&](const RunRow& r) { return std::isfinite(r.Param(k)); });
     if (numeric) out.push_back(k);
   }
   return out;
@@ -85,11 +92,16 @@ void GridMap(const CampaignSpec& spec, const std::vector<RunRow>& rows, const fs
   tics += ")\nset ytics (";
   for (std::size_t i = 0; i < ay.values.size(); ++i)
     tics += (i ? ", \"" : "\"") + ay.values[i] + "\" " + std::to_string(i);
-  tics += ")\nset cbrange [0:1]\nset palette defined (0 '#b00000', 0.5 '#f0c000', 1 '#008000')\n"
-          "set offsets 0.5, 0.5, 0.5, 0.5\n";
-  plots->push_back({"grid_map.png", "pass rate over the grid", ax.key, ay.key,
-                    {{(pd / "grid_map.csv").string(), "1:2:3", "pass rate",
-                      "points pt 5 ps 6 lc palette"}}, tics});
+  tics +=
+      ")\nset cbrange [0:1]\nset palette defined (0 '#b00000', 0.5 '#f0c000', 1 '#008000')\n"
+      "set offsets 0.5, 0.5, 0.5, 0.5\n";
+  plots->push_back(
+      {"grid_map.png",
+       "pass rate over the grid",
+       ax.key,
+       ay.key,
+       {{(pd / "grid_map.csv").string(), "1:2:3", "pass rate", "points pt 5 ps 6 lc palette"}},
+       tics});
 }
 
 }  // namespace
@@ -103,7 +115,8 @@ std::vector<std::string> WriteCampaignPlots(const CampaignSpec& spec, const Camp
   std::vector<PlotSpec> plots;
   std::vector<std::string> metrics = spec.worst_metrics;
   for (const auto& r : spec.rates)
-    if (std::find(metrics.begin(), metrics.end(), r.metric) == metrics.end()) metrics.push_back(r.metric);
+    if (std::find(metrics.begin(), metrics.end(), r.metric) == metrics.end())
+      metrics.push_back(r.metric);
   const std::string csv = (fs::path(dir) / "runs.csv").string();
   const auto keys = NumericKeys(spec, out.rows);
   for (const auto& m : metrics) {
@@ -111,9 +124,13 @@ std::vector<std::string> WriteCampaignPlots(const CampaignSpec& spec, const Camp
     if (x.empty()) continue;
     Distribution(m, x, pd, &plots);
     for (const auto& k : keys)
-      plots.push_back({"sens_" + m + "_" + k + ".png", m + " against " + k, k, m,
-                       {{csv, "(column(\"" + k + "\")):(column(\"" + m + "\"))", "runs",
-                         "points pt 7 ps 0.6"}}, ""});
+      plots.push_back(
+          {"sens_" + m + "_" + k + ".png",
+           m + " against " + k,
+           k,
+           m,
+           {{csv, "(column(\"" + k + "\")):(column(\"" + m + "\"))", "runs", "points pt 7 ps 0.6"}},
+           ""});
   }
   if (spec.grid.size() == 2) GridMap(spec, out.rows, pd, &plots);
   if (plots.empty()) return pngs;

@@ -37,13 +37,23 @@ double MassRatio(const Robot& nominal, const Robot& plant, int from, int to) {
 }  // namespace
 
 const std::vector<std::string>& AppliedValueNames() {
-  static const std::vector<std::string> names = {
-      "plant.link_mass_scale", "plant.base_mass_scale", "plant.stiffness_scale",
-      "plant.motor_inertia_scale", "plant.friction_scale", "plant.substeps",
-      "sensors.delay_ticks", "sensors.theta_noise", "sensors.tau_noise",
-      "sensors.base_attitude_noise", "contact.stiffness", "wrench.start", "wrench.force",
-      "controller.impedance", "controller.tank.enabled", "controller.tank.epsilon",
-      "controller.tank.initial_energy"};
+  static const std::vector<std::string> names = {"plant.link_mass_scale",
+                                                 "plant.base_mass_scale",
+                                                 "plant.stiffness_scale",
+                                                 "plant.motor_inertia_scale",
+                                                 "plant.friction_scale",
+                                                 "plant.substeps",
+                                                 "sensors.delay_ticks",
+                                                 "sensors.theta_noise",
+                                                 "sensors.tau_noise",
+                                                 "sensors.base_attitude_noise",
+                                                 "contact.stiffness",
+                                                 "wrench.start",
+                                                 "wrench.force",
+                                                 "controller.impedance",
+                                                 "controller.tank.enabled",
+                                                 "controller.tank.epsilon",
+                                                 "controller.tank.initial_energy"};
   return names;
 }
 

@@ -41,7 +41,7 @@ CampaignSpec Small() {
 }
 
 CampaignOutcome RunInto(const CampaignSpec& spec, const std::string& dir, int jobs,
-                    Shard shard = {}) {
+                        Shard shard = {}) {
   CampaignOptions o;
   o.out_dir = dir;
   o.jobs = jobs;
@@ -117,8 +117,7 @@ TEST_F(CampaignRunner, ATornLogResumesToTheSameSummary) {
 TEST_F(CampaignRunner, AnotherSpecIsRefusedInAUsedFolder) {
   CampaignSpec other = *spec_;
   other.seed += 1;
-  EXPECT_THROW(RunInto(other, Path("whole").string(), 1),
-               ConfigError);
+  EXPECT_THROW(RunInto(other, Path("whole").string(), 1), ConfigError);
 }
 
 TEST_F(CampaignRunner, ThreeShardsMergeToTheWholeCampaign) {
@@ -203,7 +202,8 @@ TEST(CampaignSpec, ProblemsNameTheFileAndKey) {
             std::string::npos);
   // A key the scenario does not have fails when the spec is loaded (run 0 is resolved).
   const std::string bad = dir + "/bad_key.yaml";
-  std::ofstream(bad) << "base: base.yaml\nparameters: {perturbation.mass_scale: {uniform: [1, 2]}}\n";
+  std::ofstream(bad)
+      << "base: base.yaml\nparameters: {perturbation.mass_scale: {uniform: [1, 2]}}\n";
   EXPECT_THROW(LoadCampaignSpec(bad), ConfigError);
   fs::remove(bad);
 }

@@ -15,6 +15,16 @@ namespace {
 
 constexpr int kDraws = 20000;
 
+ParameterSpec Param(const std::string& key, DistributionKind kind, double min = 0.0,
+                    double max = 0.0) {
+  ParameterSpec p;
+  p.key = key;
+  p.kind = kind;
+  p.min = min;
+  p.max = max;
+  return p;
+}
+
 std::vector<double> Draws(const ParameterSpec& p, std::uint64_t seed = 11) {
   std::vector<double> x;
   for (long i = 0; i < kDraws; ++i) x.push_back(std::stod(DrawValue(p, SubSeed(seed, p.key, i))));
@@ -35,7 +45,7 @@ double KolmogorovSmirnov(std::vector<double> x, F cdf) {
 const double kKs = 1.63 / std::sqrt(double(kDraws));
 
 TEST(Sampling, UniformMatchesItsCdf) {
-  ParameterSpec p{"a", DistributionKind::kUniform, 0.8, 1.2};
+  ParameterSpec p = Param("a", DistributionKind::kUniform, 0.8, 1.2);
   const auto x = Draws(p);
   EXPECT_GE(*std::min_element(x.begin(), x.end()), 0.8);
   EXPECT_LT(*std::max_element(x.begin(), x.end()), 1.2);
@@ -43,7 +53,7 @@ TEST(Sampling, UniformMatchesItsCdf) {
 }
 
 TEST(Sampling, TruncatedNormalMatchesItsCdf) {
-  ParameterSpec p{"b", DistributionKind::kNormal, 0.0, 0.1};
+  ParameterSpec p = Param("b", DistributionKind::kNormal, 0.0, 0.1);
   p.mean = 0.05;
   p.stddev = 0.02;
   const auto x = Draws(p);
@@ -56,14 +66,15 @@ TEST(Sampling, TruncatedNormalMatchesItsCdf) {
 }
 
 TEST(Sampling, LogUniformIsUniformInTheLogarithm) {
-  ParameterSpec p{"c", DistributionKind::kLogUniform, 0.01, 1.0};
+  ParameterSpec p = Param("c", DistributionKind::kLogUniform, 0.01, 1.0);
   const auto x = Draws(p);
-  EXPECT_LT(KolmogorovSmirnov(x, [](double v) { return (std::log(v) - std::log(0.01)) / std::log(100.0); }),
+  EXPECT_LT(KolmogorovSmirnov(
+                x, [](double v) { return (std::log(v) - std::log(0.01)) / std::log(100.0); }),
             kKs);
 }
 
 TEST(Sampling, IntegerAndChoiceHitEveryValueEqually) {
-  ParameterSpec p{"d", DistributionKind::kInteger, 0.0, 2.0};
+  ParameterSpec p = Param("d", DistributionKind::kInteger, 0.0, 2.0);
   std::map<std::string, int> count;
   for (long i = 0; i < kDraws; ++i) ++count[DrawValue(p, SubSeed(3, p.key, i))];
   ASSERT_EQ(count.size(), 3u);
@@ -72,7 +83,7 @@ TEST(Sampling, IntegerAndChoiceHitEveryValueEqually) {
   EXPECT_LT(chi2, 9.21);  // chi-square, 2 degrees of freedom, 1 %
   EXPECT_TRUE(count.count("0") && count.count("1") && count.count("2"));
 
-  ParameterSpec q{"e", DistributionKind::kChoice};
+  ParameterSpec q = Param("e", DistributionKind::kChoice);
   q.values = {"impedance", "position"};
   int imp = 0;
   for (long i = 0; i < kDraws; ++i) imp += DrawValue(q, SubSeed(3, q.key, i)) == "impedance";
@@ -81,8 +92,8 @@ TEST(Sampling, IntegerAndChoiceHitEveryValueEqually) {
 
 TEST(Sampling, ParametersAreIndependentAndDrawsAreNotCorrelated) {
   // Two parameters of the same run draw from different sub-seeds: uncorrelated.
-  ParameterSpec a{"perturbation.link_mass_scale", DistributionKind::kUniform, 0.0, 1.0};
-  ParameterSpec b{"perturbation.stiffness_scale", DistributionKind::kUniform, 0.0, 1.0};
+  ParameterSpec a = Param("perturbation.link_mass_scale", DistributionKind::kUniform, 0.0, 1.0);
+  ParameterSpec b = Param("perturbation.stiffness_scale", DistributionKind::kUniform, 0.0, 1.0);
   const auto x = Draws(a), y = Draws(b);
   double sxy = 0.0;
   for (int i = 0; i < kDraws; ++i) sxy += (x[i] - 0.5) * (y[i] - 0.5);
@@ -95,15 +106,16 @@ CampaignSpec TwoParameterSpec() {
   s.base = "point_to_point";
   s.runs = 50;
   s.seed = 5;
-  s.parameters = {{"perturbation.link_mass_scale", DistributionKind::kUniform, 0.8, 1.2},
-                  {"perturbation.stiffness_scale", DistributionKind::kUniform, 0.8, 1.2}};
+  s.parameters = {Param("perturbation.link_mass_scale", DistributionKind::kUniform, 0.8, 1.2),
+                  Param("perturbation.stiffness_scale", DistributionKind::kUniform, 0.8, 1.2)};
   return s;
 }
 
 TEST(Sampling, AddingAParameterLeavesTheOthersDrawsAlone) {
   CampaignSpec s = TwoParameterSpec();
   CampaignSpec t = s;
-  t.parameters.insert(t.parameters.begin(), {"sensors.delay_ticks", DistributionKind::kInteger, 0, 2});
+  t.parameters.insert(t.parameters.begin(),
+                      Param("sensors.delay_ticks", DistributionKind::kInteger, 0, 2));
   for (long i = 0; i < s.total_runs(); ++i) {
     const RunPlan a = PlanRun(s, i), b = PlanRun(t, i);
     EXPECT_EQ(a.seed, b.seed);
@@ -127,7 +139,8 @@ TEST(Sampling, ARunDependsOnlyOnTheSpecAndItsIndex) {
 TEST(Sampling, GridPointsInterleaveAndEachGetsItsRuns) {
   CampaignSpec s = TwoParameterSpec();
   s.runs = 3;
-  s.grid = {{"controller.mode", {"impedance", "position"}}, {"sensors.delay_ticks", {"0", "1", "2"}}};
+  s.grid = {{"controller.mode", {"impedance", "position"}},
+            {"sensors.delay_ticks", {"0", "1", "2"}}};
   ASSERT_EQ(s.total_runs(), 18);
   std::map<std::string, int> count;
   for (long i = 0; i < s.total_runs(); ++i) {
@@ -146,7 +159,7 @@ TEST(Sampling, VariablesFillTheSetValues) {
   CampaignSpec s;
   s.base = "tank_worth";
   s.sets = {"wrenches=[{profile: step, wrench: [0, ${load}, 0, 0, 0, -${load}]}]"};
-  s.parameters = {{"$load", DistributionKind::kUniform, 10.0, 20.0}};
+  s.parameters = {Param("$load", DistributionKind::kUniform, 10.0, 20.0)};
   const RunPlan p = PlanRun(s, 0);
   const auto o = p.Overrides(s);
   const std::string v = p.params[0].value;

@@ -26,23 +26,23 @@ struct CampaignProgress {
 
 struct CampaignOptions {
   std::string out_dir = "campaign";
-  int jobs = 0;                  ///< threads (<= 0: all cores; under MPI: 1 per rank)
+  int jobs = 0;  ///< threads (<= 0: all cores; under MPI: 1 per rank)
   Shard shard;
-  bool retry_failed = false;     ///< rerun the logged runs that failed or were rejected
-  bool mpi = false;              ///< distribute over the MPI ranks (mpi_driver.hpp)
+  bool retry_failed = false;  ///< rerun the logged runs that failed or were rejected
+  bool mpi = false;           ///< distribute over the MPI ranks (mpi_driver.hpp)
   const std::atomic<bool>* interrupt = nullptr;
   std::function<void(const CampaignProgress&)> progress;  ///< after each finished run
 };
 
 struct CampaignOutcome {
-  bool writer = true;            ///< false on MPI ranks > 0 (they write nothing)
-  std::vector<RunRow> rows;      ///< the counted rows, by index
+  bool writer = true;        ///< false on MPI ranks > 0 (they write nothing)
+  std::vector<RunRow> rows;  ///< the counted rows, by index
   CampaignSummary summary;
-  std::vector<RunResult> kept;   ///< reruns of the kept runs, with time series
+  std::vector<RunResult> kept;  ///< reruns of the kept runs, with time series
   std::vector<std::string> warnings;
   bool interrupted = false;
   long executed = 0;
-  double wall = 0.0;             ///< [s] of the runs (without the kept reruns)
+  double wall = 0.0;  ///< [s] of the runs (without the kept reruns)
 };
 
 /// One run of the campaign: resolved, simulated (with its time series when out_dir is set),

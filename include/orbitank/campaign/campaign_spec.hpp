@@ -24,7 +24,8 @@
 //
 // A varied name starting with `$` is a variable, not a key: its value replaces `${name}` in the
 // `set` values (to vary a value inside a list, e.g. one wrench: `wrenches: "[{..., wrench: [0,
-// ${load}, 0, 0, 0, 0]}]"`). Unknown keys, wrong types and impossible values throw ConfigError "<file>:<line>: <key>: ...".
+// ${load}, 0, 0, 0, 0]}]"`). Unknown keys, wrong types and impossible values throw ConfigError
+// "<file>:<line>: <key>: ...".
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -38,9 +39,9 @@ enum class DistributionKind { kUniform, kNormal, kLogUniform, kInteger, kChoice 
 struct ParameterSpec {
   std::string key;  ///< scenario key path ("perturbation.link_mass_scale") or "variant"
   DistributionKind kind = DistributionKind::kUniform;
-  double min = 0.0, max = 0.0;         ///< uniform, log-uniform, integer (inclusive); normal bounds
-  double mean = 0.0, stddev = 0.0;     ///< normal
-  std::vector<std::string> values;     ///< choice: YAML values as text
+  double min = 0.0, max = 0.0;      ///< uniform, log-uniform, integer (inclusive); normal bounds
+  double mean = 0.0, stddev = 0.0;  ///< normal
+  std::vector<std::string> values;  ///< choice: YAML values as text
 };
 
 /// One axis of a full-factorial grid.
@@ -73,10 +74,10 @@ enum class KeepSeries { kNone, kWorst, kWorstAndFailing };
 struct CampaignSpec {
   std::string name = "campaign";
   std::string description;
-  std::string base;        ///< built-in scenario name or absolute path
-  std::string variant;     ///< fixed variant of the base ("" = none or sampled)
+  std::string base;               ///< built-in scenario name or absolute path
+  std::string variant;            ///< fixed variant of the base ("" = none or sampled)
   std::vector<std::string> sets;  ///< "key=value" overrides of every run
-  long runs = 1;           ///< samples per grid point
+  long runs = 1;                  ///< samples per grid point
   std::uint64_t seed = 1;
   std::vector<ParameterSpec> parameters;
   std::vector<GridAxis> grid;
@@ -86,7 +87,7 @@ struct CampaignSpec {
   KeepSeries keep_series = KeepSeries::kWorstAndFailing;
   StopRule stop;
   std::vector<RateSpec> rates;
-  std::string source;      ///< spec file or "builtin:NAME"
+  std::string source;  ///< spec file or "builtin:NAME"
 
   /// Grid points (1 without a grid).
   long grid_points() const;

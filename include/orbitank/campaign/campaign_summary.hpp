@@ -23,8 +23,8 @@ struct MetricSummary {
 struct RateSummary {
   std::string name;
   long hits = 0, runs = 0;
-  Interval interval;   ///< 95 % Wilson
-  double mean_hit = 0; ///< mean metric value of the runs that hit (the size), NaN if none
+  Interval interval;    ///< 95 % Wilson
+  double mean_hit = 0;  ///< mean metric value of the runs that hit (the size), NaN if none
 };
 
 struct GroupSummary {
@@ -37,7 +37,7 @@ struct GroupSummary {
 
 struct CampaignSummary {
   std::string name, hash;
-  long planned = 0;   ///< runs of the spec (after an early stop: the stop point)
+  long planned = 0;  ///< runs of the spec (after an early stop: the stop point)
   long runs = 0, passed = 0, failed = 0, diverged = 0, errors = 0;
   Interval pass_interval;
   double success_90 = 0, success_95 = 0;  ///< lower bounds on the success probability
@@ -46,7 +46,7 @@ struct CampaignSummary {
   std::vector<MetricSummary> metrics;
   std::vector<GroupSummary> groups;
   std::vector<RateSummary> rates;
-  std::vector<long> kept;   ///< runs whose time series and replay were kept
+  std::vector<long> kept;  ///< runs whose time series and replay were kept
 };
 
 /// rows: sorted by index, only those that count (after an early stop: index < planned).

@@ -18,13 +18,13 @@ struct RunRow {
   std::string id;
   std::uint64_t seed = 0;
   std::vector<RunParameter> params;
-  NamedValues applied;   ///< applied_values.hpp
-  NamedValues metrics;   ///< campaign_metrics.hpp
-  std::string status;    ///< completed, diverged, interrupted or error (rejected configuration)
-  bool passed = false;   ///< completed and every threshold met
+  NamedValues applied;  ///< applied_values.hpp
+  NamedValues metrics;  ///< campaign_metrics.hpp
+  std::string status;   ///< completed, diverged, interrupted or error (rejected configuration)
+  bool passed = false;  ///< completed and every threshold met
   std::string message;
   std::vector<std::string> failed_checks;  ///< metric names
-  double wall_time = 0.0;  ///< [s] (the one field that differs between reruns)
+  double wall_time = 0.0;                  ///< [s] (the one field that differs between reruns)
 
   /// NaN if absent.
   double Metric(const std::string& name) const;

@@ -21,10 +21,10 @@ struct RunParameter {
 
 struct RunPlan {
   long index = 0;
-  std::string id;              ///< "r000042"
-  std::uint64_t seed = 0;      ///< the run's scenario seed (noise, random perturbation)
+  std::string id;                    ///< "r000042"
+  std::uint64_t seed = 0;            ///< the run's scenario seed (noise, random perturbation)
   std::vector<RunParameter> params;  ///< grid keys, then the sampled ones, in spec order
-  std::string variant;         ///< of the base scenario ("" = none)
+  std::string variant;               ///< of the base scenario ("" = none)
 
   /// The `--set` overrides of this run: the spec's, the seed, then the drawn values.
   std::vector<std::string> Overrides(const CampaignSpec& spec) const;
