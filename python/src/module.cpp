@@ -21,7 +21,8 @@ void CheckShape(const char* name, Eigen::Index rows, Eigen::Index cols, Eigen::I
 
 Matrix4 ToMatrix4(const Isometry3& X) { return X.matrix(); }
 
-Isometry3 ToIsometry(const Matrix4& T, const char* name) {
+Isometry3 ToIsometry(const MatrixXR& T, const char* name) {
+  CheckShape(name, T.rows(), T.cols(), 4, 4);
   const Matrix3 R = T.topLeftCorner<3, 3>();
   const bool rigid = T.allFinite() && (R.transpose() * R - Matrix3::Identity()).norm() < 1e-9 &&
                      std::abs(R.determinant() - 1.0) < 1e-9 &&
@@ -43,4 +44,8 @@ PYBIND11_MODULE(_orbitank, m) {
   BindErrors(m);
   BindModel(m);
   BindDynamics(m);
+  BindInterface(m);
+  BindControl(m);
+  BindPlant(m);
+  BindRollout(m);
 }

@@ -24,6 +24,7 @@ using MatrixXR = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::Ro
 void BindErrors(py::module_& m);
 void BindModel(py::module_& m);
 void BindDynamics(py::module_& m);
+void BindInterface(py::module_& m);
 void BindControl(py::module_& m);
 void BindPlant(py::module_& m);
 void BindRollout(py::module_& m);
@@ -36,8 +37,9 @@ void CheckShape(const char* name, Eigen::Index rows, Eigen::Index cols, Eigen::I
                 Eigen::Index want_cols);
 
 Matrix4 ToMatrix4(const Isometry3& X);
-/// A 4x4 rigid transform; raises ValueError unless its rotation is orthonormal (1e-9).
-Isometry3 ToIsometry(const Matrix4& T, const char* name);
+/// A 4x4 rigid transform; raises ValueError unless its rotation is orthonormal (1e-9). Taken as a
+/// dynamic matrix: pybind11's fixed-size caster trips -Wmaybe-uninitialized.
+Isometry3 ToIsometry(const MatrixXR& T, const char* name);
 
 /// The value of a named enum spelled as in the scenario files; ValueError listing the names.
 template <NamedEnum E>
@@ -47,6 +49,20 @@ E ParseEnum(const std::string& name, const char* what) {
   std::string known;
   for (const auto& [n, v] : EnumNamesOf(E{})) known += (known.empty() ? "" : ", ") + std::string(n);
   throw py::value_error(std::string(what) + ": expected one of " + known + ", got '" + name + "'");
+}
+
+/// A writable numpy-view property of a VectorX member. Assigning copies into it; with
+/// fixed_size the size must stay (views of it then stay valid), else it may change.
+template <class C>
+void VectorProperty(py::class_<C>& cls, const char* name, VectorX C::*member, const char* doc,
+                    bool fixed_size = true) {
+  cls.def_property(
+      name, [member](C& c) -> VectorX& { return c.*member; },
+      [member, name, fixed_size](C& c, ConstRefVectorX x) {
+        if (fixed_size) CheckSize(name, x.size(), (c.*member).size());
+        c.*member = x;
+      },
+      py::return_value_policy::reference_internal, doc);
 }
 
 }  // namespace orbitank::python

@@ -1,0 +1,170 @@
+// Controllers from Python: ControlCascade (Fig. 2) and any registered controller type, built from
+// a dict of the keys of a scenario's `controller:` section (py_scenario_dict.hpp), with the same
+// validation and messages as a scenario file; a step API (activate, update) and the cascade's
+// references, mode and diagnostics.
+#include <type_traits>
+
+#include "orbitank/common/error.hpp"
+#include "orbitank/scenario/controller_registry.hpp"
+#include "py_common.hpp"
+#include "py_controller.hpp"
+#include "py_params.hpp"
+#include "py_scenario_dict.hpp"
+
+namespace orbitank::python {
+namespace {
+
+template <class T>
+std::unique_ptr<T> MakeController(const Robot& robot, py::handle params) {
+  const ControllerSection section = ControllerFromDict(params, robot.model.njoints);
+  auto out = std::make_unique<T>();
+  out->controller = ControllerRegistry::Global().Get(section.type).create(robot, section.params());
+  out->cascade = dynamic_cast<ControlCascade*>(out->controller.get());
+  if (std::is_same_v<T, PyCascade> && out->cascade == nullptr)
+    throw ConfigError(std::string(kDictSource) + ": controller.type: ControlCascade needs type " +
+                      "cascade, got '" + section.type + "' (make_controller builds any type)");
+  out->type = section.type;
+  out->rate_hz = section.rate_hz;
+  out->cmd.Resize(robot.model.njoints);
+  return out;
+}
+
+ControlCascade& CascadeOf(PyController& c) {
+  if (c.cascade == nullptr) throw py::type_error("not a cascade controller (" + c.type + ")");
+  return *c.cascade;
+}
+
+void BindDiagnostics(py::module_& m) {
+  py::class_<CascadeDiagnostics>(m, "CascadeDiagnostics",
+                                 "What the cascade computed in its last update (read-only views).")
+      .def_readonly("t", &CascadeDiagnostics::t)
+      .def_property_readonly("mode", [](const CascadeDiagnostics& d) { return EnumName(d.mode); })
+      .def_readonly("status", &CascadeDiagnostics::status)
+      .def_readonly("model_updated", &CascadeDiagnostics::model_updated)
+      .def_property_readonly(
+          "X_WT", [](const CascadeDiagnostics& d) { return ToMatrix4(d.X_WT); },
+          "estimated TCP pose (4x4)")
+      .def_property_readonly(
+          "X_WD", [](const CascadeDiagnostics& d) { return ToMatrix4(d.X_WD); },
+          "desired TCP pose (4x4)")
+      .def_readonly("e_x", &CascadeDiagnostics::e_x, "[p - p_d; 2 eps] (6)")
+      .def_readonly("e_dot", &CascadeDiagnostics::e_dot)
+      .def_readonly("position_error", &CascadeDiagnostics::position_error)
+      .def_readonly("orientation_error", &CascadeDiagnostics::orientation_error)
+      .def_readonly("q_hat", &CascadeDiagnostics::q_hat)
+      .def_readonly("dq_hat", &CascadeDiagnostics::dq_hat)
+      .def_readonly("q_ref", &CascadeDiagnostics::q_ref)
+      .def_readonly("tau_d", &CascadeDiagnostics::tau_d)
+      .def_readonly("u", &CascadeDiagnostics::u)
+      .def_readonly("tau_f_hat", &CascadeDiagnostics::tau_f_hat)
+      .def_readonly("F_c", &CascadeDiagnostics::F_c)
+      .def_readonly("K_c", &CascadeDiagnostics::K_c)
+      .def_readonly("D_c", &CascadeDiagnostics::D_c)
+      .def_readonly("K_c_const", &CascadeDiagnostics::K_c_const)
+      .def_readonly("lambda_inv_min", &CascadeDiagnostics::lambda_inv_min)
+      .def_readonly("tank_energy", &CascadeDiagnostics::tank_energy)
+      .def_readonly("tank_inflow", &CascadeDiagnostics::tank_inflow)
+      .def_readonly("tank_outflow", &CascadeDiagnostics::tank_outflow)
+      .def_readonly("tank_deficit", &CascadeDiagnostics::tank_deficit)
+      .def_readonly("gamma", &CascadeDiagnostics::gamma)
+      .def_readonly("sigma", &CascadeDiagnostics::sigma)
+      .def_readonly("V1", &CascadeDiagnostics::V1)
+      .def_readonly("power_applied", &CascadeDiagnostics::power_applied);
+}
+
+void BindControllerClass(py::module_& m) {
+  py::class_<PyController>(m, "Controller",
+                           "A controller of the registry (controller.type) with its rate. "
+                           "update() returns the command u as a view of its own buffer: the next "
+                           "update overwrites it (copy() to keep).")
+      .def_readonly("type", &PyController::type)
+      .def_readonly("rate_hz", &PyController::rate_hz)
+      .def_property_readonly("dt", [](const PyController& c) { return 1.0 / c.rate_hz; })
+      .def_readonly("status", &PyController::status, "ControlStatus bits of the last update")
+      .def(
+          "activate",
+          [](PyController& c, const Measurement& meas) { c.controller->Activate(meas); },
+          py::arg("measurement"), "Resets the internal states to the measured state.")
+      .def(
+          "update",
+          [](PyController& c, const Measurement& meas, std::optional<double> dt) -> VectorX& {
+            CheckSize("measurement.theta", meas.theta.size(), c.cmd.u.size());
+            c.status = c.controller->Update(meas, dt.value_or(1.0 / c.rate_hz), &c.cmd);
+            return c.cmd.u;
+          },
+          py::arg("measurement"), py::arg("dt") = py::none(),
+          py::return_value_policy::reference_internal,
+          "One control tick (dt: 1 / rate_hz): the motor torques u (n), a view (see the class).")
+      .def_property_readonly(
+          "command", [](PyController& c) -> Command& { return c.cmd; },
+          py::return_value_policy::reference_internal, "the Command the updates write")
+      .def("__repr__", [](const PyController& c) {
+        return "<orbitank.Controller type='" + c.type + "' rate_hz=" + std::to_string(c.rate_hz) +
+               ">";
+      });
+  m.def("make_controller", &MakeController<PyController>, py::arg("robot"),
+        py::arg("params") = py::none(),
+        "The controller of params['type'] (default 'cascade') for this robot; params are the keys "
+        "of a scenario's controller: section.");
+}
+
+void BindCascadeClass(py::module_& m) {
+  py::class_<PyCascade, PyController>(
+      m, "ControlCascade",
+      "The control structure of Fig. 2 (control/control_cascade.hpp). params: the keys of a "
+      "scenario's controller: section (mode, model_divider, law, gains, tank, ...; "
+      "docs/scenarios.md), checked as in a scenario file.")
+      .def(py::init(&MakeController<PyCascade>), py::arg("robot"), py::arg("params") = py::none())
+      .def_property_readonly("mode", [](PyController& c) { return EnumName(CascadeOf(c).mode()); })
+      .def(
+          "set_mode",
+          [](PyController& c, const std::string& mode) {
+            CascadeOf(c).SetMode(ParseEnum<ControlMode>(mode, "mode"));
+          },
+          py::arg("mode"), "'impedance' or 'position', blended without a torque jump.")
+      .def(
+          "set_cartesian_reference",
+          [](PyController& c, const MatrixXR& X_WD, std::optional<VectorX> V_D,
+             std::optional<VectorX> A_D) {
+            CartesianReference ref;
+            ref.X_WD = ToIsometry(X_WD, "X_WD");
+            if (V_D) CheckSize("V_D", V_D->size(), 6), ref.V_D = *V_D;
+            if (A_D) CheckSize("A_D", A_D->size(), 6), ref.A_D = *A_D;
+            CascadeOf(c).SetCartesianReference(ref);
+          },
+          py::arg("X_WD"), py::arg("V_D") = py::none(), py::arg("A_D") = py::none(),
+          "Desired TCP pose (4x4), twist and acceleration ([linear; angular], world).")
+      .def(
+          "set_joint_reference",
+          [](PyController& c, ConstRefVectorX q, std::optional<VectorX> dq,
+             std::optional<VectorX> tau_ff) {
+            CascadeOf(c).SetJointReference(q, dq.value_or(VectorX()), tau_ff.value_or(VectorX()));
+          },
+          py::arg("q"), py::arg("dq") = py::none(), py::arg("tau_ff") = py::none(),
+          "Joint reference of position mode (n each).")
+      .def(
+          "set_nullspace_posture",
+          [](PyController& c, ConstRefVectorX q_n) {
+            CheckSize("q_n", q_n.size(), c.cmd.u.size());
+            CascadeOf(c).SetNullspacePosture(q_n);
+          },
+          py::arg("q_n"))
+      .def_property_readonly(
+          "diagnostics",
+          [](PyController& c) -> const CascadeDiagnostics& { return CascadeOf(c).diagnostics(); },
+          py::return_value_policy::reference_internal)
+      .def("__repr__", [](PyController& c) {
+        return "<orbitank.ControlCascade mode='" + std::string(EnumName(CascadeOf(c).mode())) +
+               "' rate_hz=" + std::to_string(c.rate_hz) + ">";
+      });
+}
+
+}  // namespace
+
+void BindControl(py::module_& m) {
+  BindDiagnostics(m);
+  BindControllerClass(m);
+  BindCascadeClass(m);
+}
+
+}  // namespace orbitank::python
