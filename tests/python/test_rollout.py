@@ -62,8 +62,8 @@ def test_a_failing_run_keeps_the_others():
     assert out["u"].shape == (5, STEPS, robot.njoints) and out["t"].shape == (5, STEPS)
     # The runs differ as their inputs do: initial joint 1 and the reference height.
     ok = [0, 1, 2, 4]
-    np.testing.assert_allclose(out["q"][ok, 0, 7],
-                               robot.q_home[0] + np.linspace(-0.05, 0.05, 5)[ok], rtol=0, atol=1e-15)
+    q1 = robot.q_home[0] + np.linspace(-0.05, 0.05, 5)[ok]
+    np.testing.assert_allclose(out["q"][ok, 0, 7], q1, rtol=0, atol=1e-15)
     assert out["tcp"][4, -1, 2] > out["tcp"][0, -1, 2]
 
 
