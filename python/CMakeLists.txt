@@ -5,7 +5,7 @@
 include(GNUInstallDirs)
 file(GLOB ORBITANK_PY_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp")
 pybind11_add_module(orbitank_python MODULE NO_EXTRAS ${ORBITANK_PY_SOURCES})
-target_link_libraries(orbitank_python PRIVATE orbitank::orbitank yaml-cpp)
+target_link_libraries(orbitank_python PRIVATE orbitank::orbitank orbitank::orbitank_campaign yaml-cpp)
 # The dict -> parameter reader reuses the scenario module's YAML reader (src/scenario/).
 target_include_directories(orbitank_python PRIVATE "${PROJECT_SOURCE_DIR}/src/scenario"
                                                    "${CMAKE_CURRENT_SOURCE_DIR}/src")

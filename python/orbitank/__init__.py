@@ -7,6 +7,8 @@ are [linear; angular]. Poses are 4x4 homogeneous matrices. Guide: docs/python.md
 """
 from ._orbitank import *  # noqa: F401,F403
 from ._orbitank import ConfigError
+from .scenarios import (CampaignResult, ScenarioResult, read_timeseries,  # noqa: F401
+                        run_campaign, run_scenario, run_scenarios)
 
 ConfigError.__module__ = "orbitank"
 

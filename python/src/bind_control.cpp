@@ -2,7 +2,8 @@
 // a dict of the keys of a scenario's `controller:` section (py_scenario_dict.hpp), with the same
 // validation and messages as a scenario file; a step API (activate, update) and the cascade's
 // references, mode and diagnostics.
-#include <type_traits>
+#include <algorithm>
+#include <cmath>
 
 #include "orbitank/common/error.hpp"
 #include "orbitank/scenario/controller_registry.hpp"
@@ -14,20 +15,57 @@
 namespace orbitank::python {
 namespace {
 
-template <class T>
-std::unique_ptr<T> MakeController(const Robot& robot, py::handle params) {
-  const ControllerSection section = ControllerFromDict(params, robot.model.njoints);
-  auto out = std::make_unique<T>();
-  out->controller = ControllerRegistry::Global().Get(section.type).create(robot, section.params());
-  out->cascade = dynamic_cast<ControlCascade*>(out->controller.get());
-  if (std::is_same_v<T, PyCascade> && out->cascade == nullptr)
+std::unique_ptr<PyController> MakeFromDict(const Robot& robot, py::handle params) {
+  return MakePyController(robot, ControllerFromDict(params, robot.model.njoints));
+}
+
+std::unique_ptr<PyCascade> MakeCascade(const Robot& robot, py::handle params) {
+  std::unique_ptr<PyController> c = MakeFromDict(robot, params);
+  if (c->cascade == nullptr)
     throw ConfigError(std::string(kDictSource) + ": controller.type: ControlCascade needs type " +
-                      "cascade, got '" + section.type + "' (make_controller builds any type)");
+                      "cascade, got '" + c->type + "' (make_controller builds any type)");
+  return std::unique_ptr<PyCascade>(static_cast<PyCascade*>(c.release()));
+}
+
+/// A reference from a 4x4 pose, or a row [p (3), quat xyzw (4), V_D (6), A_D (6)] of 7, 13 or
+/// 19 numbers (Trajectory.evaluate); the quaternion as the runner converts it.
+CartesianReference ReferenceOf(const MatrixXR& pose) {
+  CartesianReference ref;
+  if (pose.rows() == 4 && pose.cols() == 4) {
+    ref.X_WD = ToIsometry(pose, "X_WD");
+    return ref;
+  }
+  const Eigen::Index k = pose.size();
+  if (std::min(pose.rows(), pose.cols()) != 1 || (k != 7 && k != 13 && k != 19))
+    throw py::value_error("X_WD: expected a 4x4 pose or 7, 13 or 19 numbers");
+  const Eigen::Map<const VectorX> r(pose.data(), k);
+  const Quaternion q(r[6], r[3], r[4], r[5]);
+  if (!(std::abs(q.norm() - 1.0) < 1e-9)) throw py::value_error("X_WD: quaternion not unit");
+  ref.X_WD.linear() = q.toRotationMatrix();
+  ref.X_WD.translation() = r.head<3>();
+  if (k >= 13) ref.V_D = r.segment<6>(7);
+  if (k >= 19) ref.A_D = r.segment<6>(13);
+  return ref;
+}
+
+}  // namespace
+
+std::unique_ptr<PyController> MakePyController(const Robot& robot,
+                                               const ControllerSection& section) {
+  std::unique_ptr<Controller> controller =
+      ControllerRegistry::Global().Get(section.type).create(robot, section.params());
+  auto* cascade = dynamic_cast<ControlCascade*>(controller.get());
+  std::unique_ptr<PyController> out =
+      cascade != nullptr ? std::make_unique<PyCascade>() : std::make_unique<PyController>();
+  out->controller = std::move(controller);
+  out->cascade = cascade;
   out->type = section.type;
   out->rate_hz = section.rate_hz;
   out->cmd.Resize(robot.model.njoints);
   return out;
 }
+
+namespace {
 
 ControlCascade& CascadeOf(PyController& c) {
   if (c.cascade == nullptr) throw py::type_error("not a cascade controller (" + c.type + ")");
@@ -102,8 +140,7 @@ void BindControllerClass(py::module_& m) {
         return "<orbitank.Controller type='" + c.type + "' rate_hz=" + std::to_string(c.rate_hz) +
                ">";
       });
-  m.def("make_controller", &MakeController<PyController>, py::arg("robot"),
-        py::arg("params") = py::none(),
+  m.def("make_controller", &MakeFromDict, py::arg("robot"), py::arg("params") = py::none(),
         "The controller of params['type'] (default 'cascade') for this robot; params are the keys "
         "of a scenario's controller: section.");
 }
@@ -114,7 +151,7 @@ void BindCascadeClass(py::module_& m) {
       "The control structure of Fig. 2 (control/control_cascade.hpp). params: the keys of a "
       "scenario's controller: section (mode, model_divider, law, gains, tank, ...; "
       "docs/scenarios.md), checked as in a scenario file.")
-      .def(py::init(&MakeController<PyCascade>), py::arg("robot"), py::arg("params") = py::none())
+      .def(py::init(&MakeCascade), py::arg("robot"), py::arg("params") = py::none())
       .def_property_readonly("mode", [](PyController& c) { return EnumName(CascadeOf(c).mode()); })
       .def(
           "set_mode",
@@ -126,14 +163,14 @@ void BindCascadeClass(py::module_& m) {
           "set_cartesian_reference",
           [](PyController& c, const MatrixXR& X_WD, std::optional<VectorX> V_D,
              std::optional<VectorX> A_D) {
-            CartesianReference ref;
-            ref.X_WD = ToIsometry(X_WD, "X_WD");
+            CartesianReference ref = ReferenceOf(X_WD);
             if (V_D) CheckSize("V_D", V_D->size(), 6), ref.V_D = *V_D;
             if (A_D) CheckSize("A_D", A_D->size(), 6), ref.A_D = *A_D;
             CascadeOf(c).SetCartesianReference(ref);
           },
           py::arg("X_WD"), py::arg("V_D") = py::none(), py::arg("A_D") = py::none(),
-          "Desired TCP pose (4x4), twist and acceleration ([linear; angular], world).")
+          "Desired TCP pose (4x4, or a row [p, quat xyzw(, V_D(, A_D))] of 7, 13 or 19 numbers "
+          "as Trajectory.evaluate gives), twist and acceleration ([linear; angular], world).")
       .def(
           "set_joint_reference",
           [](PyController& c, ConstRefVectorX q, std::optional<VectorX> dq,

@@ -4,6 +4,7 @@
 // through ParallelFor, returning (runs x steps x width) arrays. Runs share nothing, so the results
 // are bit-identical whatever the thread count; a run that fails (bad parameters, diverged plant)
 // reports its message and NaN rows, the other runs are kept.
+#include <cmath>
 #include <limits>
 #include <optional>
 
@@ -57,6 +58,16 @@ std::optional<Array> TickArray(py::handle obj, const char* name, long steps, int
         std::string(name) + ": expected shape (" + (batched ? "[runs,] " : "") +
         std::to_string(steps) + ", " +
         (want_width < 0 ? std::string("7, 13 or 19") : std::to_string(want_width)) + ")");
+  if (want_width < 0) {  // Cartesian references: unit quaternions (converted as the runner does)
+    const py::ssize_t width = a.shape(lead + 1), rows = a.size() / width;
+    for (py::ssize_t i = 0; i < rows; ++i) {
+      const double* q = a.data() + i * width + 3;
+      if (!(std::abs(std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]) - 1.0) <
+            1e-9))
+        throw py::value_error(std::string(name) + ": row " + std::to_string(i) +
+                              " has no unit quaternion");
+    }
+  }
   if (lead) {
     if (*runs >= 0 && *runs != a.shape(0))
       throw py::value_error(std::string(name) + ": " + std::to_string(a.shape(0)) +

@@ -48,4 +48,5 @@ PYBIND11_MODULE(_orbitank, m) {
   BindControl(m);
   BindPlant(m);
   BindRollout(m);
+  BindScenario(m);
 }

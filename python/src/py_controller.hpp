@@ -7,10 +7,12 @@
 
 #include "orbitank/control/control_cascade.hpp"
 #include "orbitank/interface/controller.hpp"
+#include "orbitank/scenario/scenario.hpp"
 
 namespace orbitank::python {
 
 struct PyController {
+  virtual ~PyController() = default;  // polymorphic: pybind11 hands out a PyCascade as one
   std::unique_ptr<Controller> controller;
   ControlCascade* cascade = nullptr;  ///< the same object when it is the cascade
   std::string type;                   ///< controller.type
@@ -21,5 +23,10 @@ struct PyController {
 
 /// A cascade-typed PyController (Python class ControlCascade).
 struct PyCascade : PyController {};
+
+/// The controller of `section` (controller.type from the registry) for `robot`: a PyCascade
+/// when it is the cascade.
+std::unique_ptr<PyController> MakePyController(const Robot& robot,
+                                               const ControllerSection& section);
 
 }  // namespace orbitank::python

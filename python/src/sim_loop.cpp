@@ -31,7 +31,7 @@ void SetReference(const TickInputs& in, long k, ControlCascade* cascade) {
   const double* r = in.reference + k * in.ref_width;
   CartesianReference ref;
   ref.X_WD.translation() = Vector3(r[0], r[1], r[2]);
-  ref.X_WD.linear() = Quaternion(r[6], r[3], r[4], r[5]).normalized().toRotationMatrix();
+  ref.X_WD.linear() = Quaternion(r[6], r[3], r[4], r[5]).toRotationMatrix();  // unit: checked
   if (in.ref_width >= 13) ref.V_D = Eigen::Map<const Vector6>(r + 7);
   if (in.ref_width >= 19) ref.A_D = Eigen::Map<const Vector6>(r + 13);
   cascade->SetCartesianReference(ref);
