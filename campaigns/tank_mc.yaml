@@ -1,7 +1,8 @@
 # The tank's worth as a statistic: random load-carrying tasks, some of them ending in contact,
-# each run once with the tank and once without (grid). The arm carries a load of 10-35 N (on the
-# TCP, along +y, ramped on and off) 0.15-0.25 m sideways and back; a compliant wall 0.2-0.35 m
-# away (stiffness 1-20 kN/m) stops the longer moves. The nominal-mode K_c(q) pumps energy into
+# each run once with the tank and once without (grid). As in the tank_worth scenario, the arm
+# carries a load (10-35 N along tank_worth's direction, on the TCP with its reaction on the bus,
+# ramped on before the move and off after it) 0.15-0.3 m sideways and back; a compliant wall
+# 0.18-0.33 m away (stiffness 1-20 kN/m) stops the longer moves. The nominal-mode K_c(q) pumps energy into
 # such cycles (docs/controllers.md, "The tank's worth"); the rate `violation` counts the runs
 # whose worst-interval margin of the controller's energy goes below -15 mJ (the tolerance of
 # the tank_worth scenario), and its mean size.
@@ -14,14 +15,19 @@ grid:
   variant: [tank, no_tank]
 parameters:
   $load: {uniform: [10.0, 35.0]}       # [N]
-  $dy: {uniform: [0.15, 0.25]}         # [m]
-  $wall: {uniform: [0.2, 0.35]}        # [m]
+  $dy: {uniform: [0.15, 0.3]}          # [m]
+  $wall: {uniform: [0.18, 0.33]}       # [m]
   $k: {log_uniform: [1000.0, 20000.0]} # [N/m]
 set:
   duration: 7.5
   thresholds.max_position_error: 0.15
   trajectory.waypoints: "[{position: [0.0, ${dy}, 0.0], duration: 2.5, hold: 0.8}, {position: [0.0, 0.0, 0.0], duration: 2.5, hold: 0.5}]"
-  wrenches: "[{profile: ramp, start: 0.2, duration: 0.5, wrench: [0.0, ${load}, 0.0, 0.0, 0.0, 0.0]}, {profile: ramp, start: 4.3, duration: 0.5, wrench: [0.0, -${load}, 0.0, 0.0, 0.0, 0.0]}]"
+  # Per newton of load: the TCP force [0.6672, 0.6868, 0.2888] and on the bus the opposite force
+  # with the pair's moment [0.9284, -0.576, -0.7744] (tank_worth's wrenches / 25 N).
+  wrenches: "[{profile: ramp, start: 0.2, duration: 0.5, wrench: [${load*0.6672}, ${load*0.6868}, ${load*0.2888}, 0, 0, 0]},
+    {profile: ramp, start: 4.3, duration: 0.5, wrench: [${load*-0.6672}, ${load*-0.6868}, ${load*-0.2888}, 0, 0, 0]},
+    {profile: ramp, start: 0.2, duration: 0.5, frame: satellite_bus, wrench: [${load*-0.6672}, ${load*-0.6868}, ${load*-0.2888}, ${load*0.9284}, ${load*-0.576}, ${load*-0.7744}]},
+    {profile: ramp, start: 4.3, duration: 0.5, frame: satellite_bus, wrench: [${load*0.6672}, ${load*0.6868}, ${load*0.2888}, ${load*-0.9284}, ${load*0.576}, ${load*0.7744}]}]"
   contacts: "[{kind: wall, offset: [0.0, ${wall}, 0.0], normal: [0.0, -1.0, 0.0], stiffness: ${k}, damping: 30.0, friction: 0.1}]"
 group_by: [variant]
 worst: {count: 3, metrics: [interval_margin, max_contact_force, max_position_error]}

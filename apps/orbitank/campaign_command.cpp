@@ -6,6 +6,7 @@
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 
@@ -84,7 +85,9 @@ CampaignCommand::CampaignCommand(CLI::App& app) {
   cmd_->add_option("-s,--set", sets_, "override a key of every run (as for run)")
       ->allow_extra_args(false);
   cmd_->add_option("--print-run", print_run_, "print the resolved scenario of run I and exit");
+  cmd_->add_option("--worst", worst_, "override the spec's worst runs kept per metric");
   cmd_->add_flag("--retry-failed", retry_, "rerun the logged runs that failed");
+  cmd_->add_flag("--restart", restart_, "delete the folder's run log first (start over)");
   cmd_->add_flag("--mpi", mpi_, "distribute over MPI ranks (automatic under mpirun)");
   cmd_->add_flag("--no-plots", no_plots_, "skip the gnuplot PNGs");
   cmd_->add_flag("-q,--quiet", quiet_, "no progress output");
@@ -136,12 +139,16 @@ int CampaignCommand::RunSpec() {
   const bool writer = mpi == nullptr || mpi->rank() == 0;
   CampaignSpec spec = LoadCampaignSpec(spec_, sets_);
   if (runs_ > 0) spec.runs = runs_;
+  if (worst_ >= 0) spec.worst_count = static_cast<int>(worst_);
   if (print_run_ >= 0) {
     if (writer) std::cout << ScenarioToYaml(ResolveRun(spec, PlanRun(spec, print_run_)));
     return 0;
   }
   CampaignOptions opt;
   opt.out_dir = out_.empty() ? "campaign_" + spec.name : out_;
+  if (restart_ && writer)
+    for (const char* f : {"campaign.json", "spec.yaml", "runs.jsonl"})
+      std::filesystem::remove(std::filesystem::path(opt.out_dir) / f);
   opt.jobs = jobs_;
   opt.shard = ParseShard(shard_);
   opt.retry_failed = retry_;

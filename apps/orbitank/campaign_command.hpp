@@ -23,9 +23,9 @@ class CampaignCommand {
   CLI::App *merge_, *size_, *list_;
   std::string spec_, out_, shard_ = "0/1";
   std::vector<std::string> sets_, merge_dirs_;
-  long runs_ = 0, print_run_ = -1;
+  long runs_ = 0, print_run_ = -1, worst_ = -1;
   int jobs_ = 0;
-  bool retry_ = false, no_plots_ = false, quiet_ = false, mpi_ = false;
+  bool retry_ = false, restart_ = false, no_plots_ = false, quiet_ = false, mpi_ = false;
   double success_ = 0.99, confidence_ = 0.9;
 };
 

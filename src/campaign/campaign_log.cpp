@@ -106,9 +106,10 @@ CampaignLog::CampaignLog(const std::string& dir, const CampaignSpec& spec, const
                           "; this one: ", header.substr(0, header.size() - 1),
                           "): use another --out folder or delete it");
   } else {
-    WriteFileAtomic((fs::path(dir) / "spec.yaml").string(), spec.ToYaml());
     WriteFileAtomic(head.string(), header);
   }
+  // The summary's settings may change between sessions (not the hash): the latest count.
+  WriteFileAtomic((fs::path(dir) / "spec.yaml").string(), spec.ToYaml());
   std::size_t good = 0;
   if (fs::exists(log)) {
     rows_ = ReadRows(log, &good, &dropped_);

@@ -242,18 +242,22 @@ void CheckKeys(const Reader& r, const CampaignSpec& s) {
   for (const auto& g : s.group_by)
     if (!seen.count(g))
       throw ConfigError(r.file + ": group_by: '" + g + "' is not a grid key or parameter");
+  // Every variable is used, and every ${...} names one: substituted with dummy values.
   std::string sets;
   for (const auto& t : s.sets) sets += t + "\n";
+  std::vector<RunParameter> dummy;
   for (const auto& k : seen)
-    if (k.starts_with("$") && sets.find("${" + k.substr(1) + "}") == std::string::npos)
-      throw ConfigError(r.file + ": " + k + ": a variable no `set` value uses as ${" + k.substr(1) +
-                        "}");
-  for (auto at = sets.find("${"); at != std::string::npos; at = sets.find("${", at + 2)) {
-    const auto end = sets.find('}', at);
-    const std::string var = sets.substr(at + 2, end == std::string::npos ? 0 : end - at - 2);
-    if (!seen.count(std::string(1, '$').append(var)))
-      throw ConfigError(r.file + ": set: ${" + var + "} is not a variable ($" + var +
-                        " under parameters or grid)");
+    if (k.starts_with("$")) {
+      if (sets.find("${" + k.substr(1) + "}") == std::string::npos &&
+          sets.find("${" + k.substr(1) + "*") == std::string::npos)
+        throw ConfigError(r.file + ": " + k + ": a variable no `set` value uses as ${" +
+                          k.substr(1) + "}");
+      dummy.push_back({k, "1"});
+    }
+  try {
+    Substitute(sets, dummy);
+  } catch (const ConfigError& e) {
+    throw ConfigError(r.file + ": set: " + e.what());
   }
 }
 
@@ -352,11 +356,9 @@ std::string Distribution(const ParameterSpec& p) {
 
 }  // namespace
 
-std::string CampaignSpec::ToYaml() const {
-  // Loadable by LoadCampaignSpec: `campaign merge` reads a folder's spec.yaml back.
+std::string CampaignSpec::RunsYaml() const {
   std::ostringstream o;
-  o << "name: " << JsonString(name) << "\ndescription: " << JsonString(description)
-    << "\nbase: " << JsonString(base) << "\n";
+  o << "base: " << JsonString(base) << "\n";
   if (!variant.empty()) o << "variant: " << JsonString(variant) << "\n";
   o << "set: {";
   for (std::size_t i = 0; i < sets.size(); ++i) {
@@ -370,6 +372,14 @@ std::string CampaignSpec::ToYaml() const {
   o << "\ngrid:";
   if (grid.empty()) o << " {}";
   for (const auto& a : grid) o << "\n  " << JsonString(a.key) << ": " << Items(a.values);
+  return o.str();
+}
+
+std::string CampaignSpec::ToYaml() const {
+  // Loadable by LoadCampaignSpec: `campaign merge` reads a folder's spec.yaml back.
+  std::ostringstream o;
+  o << "name: " << JsonString(name) << "\ndescription: " << JsonString(description) << "\n"
+    << RunsYaml();
   o << "\ngroup_by: " << Items(group_by) << "\nworst: {count: " << worst_count
     << ", metrics: " << Items(worst_metrics) << "}\nkeep_series: "
     << (keep_series == KeepSeries::kNone    ? "none"
@@ -396,10 +406,11 @@ std::string CampaignSpec::ToYaml() const {
 }
 
 std::string CampaignSpec::Hash() const {
-  // The results of a run depend on the runs' definition (ToYaml) and on the base scenario as
-  // this binary resolves it (a changed built-in scenario starts a new log).
-  std::string text = ToYaml();
-  for (const auto& sc : LoadScenario(base, sets)) text += ScenarioToYaml(sc);
+  // The results of the runs depend on their definition (RunsYaml) and on the base scenario as
+  // this binary resolves it (a changed built-in scenario starts a new log); the summary's
+  // settings (worst, groups, rates, stop) do not, and may change between sessions.
+  std::string text = "name: " + name + "\n" + RunsYaml();
+  for (const auto& sc : LoadScenario(base)) text += ScenarioToYaml(sc);  // sets: in RunsYaml
   char b[20];
   std::snprintf(b, sizeof(b), "%016llx", static_cast<unsigned long long>(Fnv1a(text)));
   return b;

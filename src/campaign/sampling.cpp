@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
 #include "orbitank/common/error.hpp"
 #include "orbitank/scenario/scenario_yaml.hpp"
@@ -34,6 +35,36 @@ double DrawNormal(const ParameterSpec& p, SplitMix64* g) {
 }
 
 }  // namespace
+
+std::string Substitute(const std::string& text, const std::vector<RunParameter>& params) {
+  std::string out;
+  std::size_t pos = 0;
+  for (auto at = text.find("${"); at != std::string::npos; at = text.find("${", pos)) {
+    const auto end = text.find('}', at);
+    if (end == std::string::npos) break;
+    const std::string ref = text.substr(at + 2, end - at - 2);
+    const auto star = ref.find('*');
+    std::string name = "$";
+    name += ref.substr(0, star);
+    const auto p = std::find_if(params.begin(), params.end(),
+                                [&](const RunParameter& x) { return x.key == name; });
+    ORBITANK_THROW_UNLESS(p != params.end(), "${", ref, "}: no variable ", name);
+    std::string value = p->value;
+    if (star != std::string::npos) {
+      char* e1 = nullptr;
+      char* e2 = nullptr;
+      const double x = std::strtod(p->value.c_str(), &e1);
+      const std::string factor = ref.substr(star + 1);
+      const double k = std::strtod(factor.c_str(), &e2);
+      ORBITANK_THROW_UNLESS(*e1 == '\0' && *e2 == '\0' && !factor.empty(), "${", ref,
+                            "}: expected ${name*number} with a numeric variable");
+      value = YamlNumber(x * k);
+    }
+    out += text.substr(pos, at - pos) + value;
+    pos = end + 1;
+  }
+  return out + text.substr(pos);
+}
 
 std::uint64_t Fnv1a(std::string_view s) {
   std::uint64_t h = 0xcbf29ce484222325ULL;
@@ -84,14 +115,7 @@ std::vector<std::string> RunPlan::Overrides(const CampaignSpec& spec) const {
   std::vector<std::string> o = spec.sets;
   // Variables ($name) are not keys: their values fill ${name} in the spec's `set` values (for
   // values inside lists, e.g. one wrench of several).
-  for (auto& text : o)
-    for (const auto& p : params) {
-      if (!p.key.starts_with("$")) continue;
-      const std::string ref = "${" + p.key.substr(1) + "}";
-      for (auto at = text.find(ref); at != std::string::npos;
-           at = text.find(ref, at + p.value.size()))
-        text.replace(at, ref.size(), p.value);
-    }
+  for (auto& text : o) text = Substitute(text, params);
   o.push_back("seed=" + std::to_string(seed));
   for (const auto& p : params)
     if (p.key != "variant" && !p.key.starts_with("$")) o.push_back(p.key + "=" + p.value);
@@ -104,7 +128,10 @@ RunPlan PlanRun(const CampaignSpec& spec, long index) {
   RunPlan plan;
   plan.index = index;
   plan.id = RunId(index);
-  plan.seed = SubSeed(spec.seed, "seed", index);
+  // Draws depend on the sample (index / points), not on the grid point: every grid point sees
+  // the same samples (common random numbers, a paired comparison, e.g. tank vs no tank).
+  const long sample = index / spec.grid_points();
+  plan.seed = SubSeed(spec.seed, "seed", sample);
   plan.variant = spec.variant;
   // Grid points interleave (point = index mod points), so any first n runs cover the grid
   // evenly; the last axis varies fastest.
@@ -117,7 +144,7 @@ RunPlan PlanRun(const CampaignSpec& spec, long index) {
   }
   plan.params = std::move(grid);
   for (const auto& p : spec.parameters)
-    plan.params.push_back({p.key, DrawValue(p, SubSeed(spec.seed, p.key, index))});
+    plan.params.push_back({p.key, DrawValue(p, SubSeed(spec.seed, p.key, sample))});
   for (const auto& p : plan.params)
     if (p.key == "variant") plan.variant = p.value;
   return plan;

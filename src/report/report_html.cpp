@@ -2,6 +2,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "orbitank/report/campaign_page.hpp"
 #include "orbitank/report/replay_page.hpp"
 #include "orbitank/scenario/run_summary.hpp"
 #include "report_table.hpp"
@@ -64,6 +65,14 @@ void WriteHtml(const std::vector<RunResult>& runs, const ReportLayout& layout,
     << "</code>: " << runs.size() << " runs, " << passed
     << " passed. See also <a href=\"report.md\">report.md</a> and "
     << "<a href=\"summary.json\">summary.json</a>.</p>\n";
+  const std::vector<std::string> campaigns = CampaignPagesUnder(root);
+  if (!campaigns.empty()) {
+    h << "<p>Campaigns (Monte Carlo, docs/campaigns.md):";
+    for (const auto& c : campaigns)
+      h << " <a href=\"" << RelPath(c, root) << "\">"
+        << HtmlEscape(fs::path(c).parent_path().filename().string()) << "</a>";
+    h << "</p>\n";
+  }
   Table(runs, h);
   for (const auto& name : layout.order) {
     h << "<h2>" << HtmlEscape(name) << "</h2>\n";

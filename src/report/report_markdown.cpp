@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "orbitank/report/campaign_page.hpp"
 #include "orbitank/scenario/run_summary.hpp"
 #include "report_table.hpp"
 
@@ -84,6 +85,9 @@ void WriteMarkdown(const std::vector<RunResult>& runs, const ReportLayout& layou
         "point-to-point trajectory (Fig. 4) and its translation errors (Fig. 5, ~1 cm). Metrics "
         "are defined in docs/scenarios.md; position errors are ground truth (plant TCP vs "
         "desired).\n\n";
+  for (const auto& c : CampaignPagesUnder(root))
+    md << "Campaign: [" << fs::path(c).parent_path().filename().string() << "](" << RelPath(c, root)
+       << ") (summary.md next to it).\n\n";
   Table(runs, md);
   for (const auto& name : layout.order) {
     md << "## " << name << "\n\n";

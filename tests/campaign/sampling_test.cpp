@@ -149,6 +149,13 @@ TEST(Sampling, GridPointsInterleaveAndEachGetsItsRuns) {
   }
   EXPECT_EQ(count.size(), 6u);
   for (const auto& [k, c] : count) EXPECT_EQ(c, 3) << k;
+  // Every grid point sees the same samples.
+  for (long i = 0; i < s.total_runs(); ++i) {
+    EXPECT_EQ(PlanRun(s, i).params[2].value, PlanRun(s, i % 6 + 6 * (i / 6)).params[2].value);
+    EXPECT_EQ(PlanRun(s, i).params[2].value, PlanRun(s, 6 * (i / 6)).params[2].value);
+    EXPECT_EQ(PlanRun(s, i).seed, PlanRun(s, 6 * (i / 6)).seed);
+  }
+  EXPECT_NE(PlanRun(s, 0).params[2].value, PlanRun(s, 6).params[2].value);
   // The first 6 runs are the 6 grid points, the last axis fastest.
   EXPECT_EQ(PlanRun(s, 0).params[1].value, "0");
   EXPECT_EQ(PlanRun(s, 1).params[1].value, "1");
@@ -165,6 +172,11 @@ TEST(Sampling, VariablesFillTheSetValues) {
   const std::string v = p.params[0].value;
   EXPECT_EQ(o[0], "wrenches=[{profile: step, wrench: [0, " + v + ", 0, 0, 0, -" + v + "]}]");
   for (const auto& text : o) EXPECT_EQ(text.find("$load="), std::string::npos) << text;
+  // ${name*k}: the value times k; an unknown variable is an error.
+  const std::vector<RunParameter> vars = {{"$load", "2.5"}};
+  EXPECT_EQ(Substitute("[${load*0.5}, ${load*-2}, ${load}]", vars), "[1.25, -5.0, 2.5]");
+  EXPECT_THROW(Substitute("${lode}", vars), ConfigError);
+  EXPECT_THROW(Substitute("${load*x}", vars), ConfigError);
 }
 
 }  // namespace

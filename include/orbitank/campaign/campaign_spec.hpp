@@ -93,9 +93,12 @@ struct CampaignSpec {
   long grid_points() const;
   /// Every run of the campaign: grid_points() x runs.
   long total_runs() const;
-  /// Hash of everything that decides the runs' results (this spec and the resolved base
+  /// Hash of everything that decides the runs' results (name, RunsYaml and the resolved base
   /// scenario): a run log is only continued by a campaign of the same hash.
   std::string Hash() const;
+  /// The part of the spec that defines the runs: base, variant, set, runs, seed, parameters,
+  /// grid (YAML).
+  std::string RunsYaml() const;
   /// The spec as YAML (canonical: loading it gives the same spec and hash).
   std::string ToYaml() const;
 };

@@ -55,7 +55,7 @@ CampaignSummary Summarize(const CampaignSpec& spec, const std::vector<RunRow>& r
 /// The runs to keep time series for: the worst `worst_count` of every worst metric, and (with
 /// keep_series worst_and_failing) the first max_failing failed ones; sorted, unique.
 std::vector<long> KeptRuns(const CampaignSpec& spec, const CampaignSummary& summary,
-                           const std::vector<RunRow>& rows, std::size_t max_failing = 20);
+                           const std::vector<RunRow>& rows, std::size_t max_failing = 5);
 
 std::string CampaignSummaryJson(const CampaignSummary& s);
 std::string CampaignSummaryMarkdown(const CampaignSpec& spec, const CampaignSummary& s);

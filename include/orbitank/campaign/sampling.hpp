@@ -1,8 +1,10 @@
 #pragma once
 // The runs of a campaign: run i's grid point, its seed and its drawn values depend only on the
-// spec and i, never on the order or the process that runs it. Each parameter has a sub-seed of
-// its own, SplitMix64(seed, key, i), so adding or removing a parameter does not change the
-// others' draws. The generators are written out here (SplitMix64, Box-Muller), not taken from
+// spec and i, never on the order or the process that runs it. Run i is grid point i mod G and
+// sample s = i / G (G grid points): every grid point sees the same samples (common random
+// numbers, so grid points compare pairwise). Each parameter has a sub-seed of its own,
+// SplitMix64(seed, key, s), so adding or removing a parameter does not change the others'
+// draws. The generators are written out here (SplitMix64, Box-Muller), not taken from
 // <random>, whose distributions differ between standard libraries (docs/campaigns.md#sampling).
 #include <cstdint>
 #include <string>
@@ -42,10 +44,15 @@ class SplitMix64 {
   std::uint64_t state_;
 };
 
+/// text with every ${name} replaced by the value of variable $name, and ${name*k} by that
+/// value times the number k (e.g. one load scaling several wrench components). Throws
+/// ConfigError for an unknown variable.
+std::string Substitute(const std::string& text, const std::vector<RunParameter>& params);
+
 /// 64-bit FNV-1a hash of a text (key names, spec hashes).
 std::uint64_t Fnv1a(std::string_view s);
 
-/// The seed of parameter `key` in run `index`.
+/// The seed of parameter `key` in sample `index`.
 std::uint64_t SubSeed(std::uint64_t seed, std::string_view key, long index);
 
 /// One draw from the distribution with the generator seeded by subseed (text as for --set).
