@@ -15,3 +15,5 @@ foreach(src ${bench_srcs})
   endif()
   orbitank_set_warnings(${name})
 endforeach()
+
+target_link_libraries(bench_campaign PRIVATE orbitank_campaign)

@@ -1,5 +1,7 @@
 #include "orbitank/campaign/campaign_runner.hpp"
 
+#include <sys/resource.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -141,13 +143,20 @@ bool SameResults(const RunRow& a, const RunRow& b) {
   return true;
 }
 
+/// Peak resident memory of this process [MB].
+double MaxRssMb() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_maxrss) / 1024.0;  // kB on Linux
+}
+
 void WriteTiming(const CampaignOptions& opt, const CampaignOutcome& out, int ranks) {
   std::ostringstream o;
   o << "{\"executed\": " << out.executed << ", \"wall_time\": " << JsonNumber(out.wall, 6)
     << ", \"runs_per_second\": "
     << JsonNumber(out.wall > 0 ? static_cast<double>(out.executed) / out.wall : 0.0, 6)
     << ", \"jobs\": " << (opt.jobs > 0 ? opt.jobs : (opt.mpi ? 1 : HardwareJobs()))
-    << ", \"mpi_ranks\": " << ranks << "}\n";
+    << ", \"mpi_ranks\": " << ranks << ", \"max_rss_mb\": " << JsonNumber(MaxRssMb(), 4) << "}\n";
   WriteFileAtomic((fs::path(opt.out_dir) / "timing.json").string(), o.str());
 }
 

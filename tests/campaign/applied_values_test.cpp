@@ -1,0 +1,128 @@
+// Proof that dispersions reach the simulation: 200 runs of a campaign, the values the built plant
+// and controller used (read back from them, applied_values.hpp) equal the draws, and their
+// sample follows the requested distributions. A key that is parsed but never applied fails here.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <map>
+
+#include "orbitank/campaign/campaign_runner.hpp"
+
+namespace orbitank {
+namespace {
+
+namespace fs = std::filesystem;
+
+CampaignSpec Spec() {
+  const std::string yaml = R"(
+name: applied
+base: base.yaml
+runs: 200
+seed: 99
+set:
+  duration: 0.0005
+  contacts: "[{kind: wall, offset: [0.0, 0.0, -0.5], normal: [0.0, 0.0, 1.0], stiffness: ${k}}]"
+parameters:
+  perturbation.link_mass_scale: {uniform: [0.8, 1.2]}
+  perturbation.stiffness_scale: {normal: {mean: 1.0, stddev: 0.1, min: 0.8, max: 1.2}}
+  perturbation.motor_inertia_scale: {uniform: [0.8, 1.2]}
+  perturbation.friction_scale: {log_uniform: [0.5, 2.0]}
+  sensors.delay_ticks: {integer: [0, 2]}
+  sensors.tau_noise: {uniform: [0.0, 0.1]}
+  controller.tank.epsilon: {log_uniform: [0.05, 0.5]}
+  $k: {uniform: [1000.0, 5000.0]}
+keep_series: none
+)";
+  return LoadCampaignSpecString(yaml, "applied.yaml",
+                                std::string(ORBITANK_SOURCE_DIR) + "/tests/data/campaign");
+}
+
+/// Kolmogorov-Smirnov distance of x from cdf.
+template <class F>
+double Ks(std::vector<double> x, F cdf) {
+  std::sort(x.begin(), x.end());
+  double d = 0.0;
+  const double n = static_cast<double>(x.size());
+  for (std::size_t i = 0; i < x.size(); ++i)
+    d = std::max({d, std::abs((i + 1) / n - cdf(x[i])), std::abs(i / n - cdf(x[i]))});
+  return d;
+}
+
+const std::vector<RunRow>& Rows() {
+  static const std::vector<RunRow> rows = [] {
+    CampaignOptions o;
+    o.out_dir = (fs::temp_directory_path() /
+                 ("orbitank_applied_test_" + std::to_string(::getpid())))
+                    .string();
+    fs::remove_all(o.out_dir);
+    auto out = RunCampaign(Spec(), o).rows;
+    fs::remove_all(o.out_dir);
+    return out;
+  }();
+  return rows;
+}
+
+/// (drawn, applied) of every run.
+std::vector<std::pair<double, double>> Pairs(const std::string& key, const std::string& applied) {
+  std::vector<std::pair<double, double>> out;
+  for (const auto& r : Rows()) {
+    const double v = key.starts_with("$") ? std::stod(r.ParamText(key)) : r.Param(key);
+    out.emplace_back(v, r.Applied(applied));
+  }
+  return out;
+}
+
+std::vector<double> Applied(const std::string& name) {
+  std::vector<double> x;
+  for (const auto& r : Rows()) x.push_back(r.Applied(name));
+  return x;
+}
+
+const double kKs = 1.63 / std::sqrt(200.0);  // 1 % level
+
+TEST(CampaignApplied, EveryRunCompletedAndReadBackItsDraws) {
+  ASSERT_EQ(Rows().size(), 200u);
+  for (const auto& r : Rows()) ASSERT_EQ(r.status, "completed") << r.id << ": " << r.message;
+  const std::map<std::string, std::string> keys = {
+      {"perturbation.link_mass_scale", "plant.link_mass_scale"},
+      {"perturbation.stiffness_scale", "plant.stiffness_scale"},
+      {"perturbation.motor_inertia_scale", "plant.motor_inertia_scale"},
+      {"perturbation.friction_scale", "plant.friction_scale"},
+      {"sensors.delay_ticks", "sensors.delay_ticks"},
+      {"sensors.tau_noise", "sensors.tau_noise"},
+      {"controller.tank.epsilon", "controller.tank.epsilon"},
+      {"$k", "contact.stiffness"}};
+  for (const auto& [key, applied] : keys)
+    for (const auto& [drawn, used] : Pairs(key, applied))
+      ASSERT_NEAR(used, drawn, 1e-12 * std::abs(drawn)) << key << " -> " << applied;
+  // What was not varied stays nominal.
+  for (const double b : Applied("plant.base_mass_scale")) EXPECT_DOUBLE_EQ(b, 1.0);
+}
+
+TEST(CampaignApplied, TheAppliedValuesFollowTheRequestedDistributions) {
+  const auto uniform = [](double a, double b) { return [=](double v) { return (v - a) / (b - a); }; };
+  EXPECT_LT(Ks(Applied("plant.link_mass_scale"), uniform(0.8, 1.2)), kKs);
+  EXPECT_LT(Ks(Applied("plant.motor_inertia_scale"), uniform(0.8, 1.2)), kKs);
+  EXPECT_LT(Ks(Applied("sensors.tau_noise"), uniform(0.0, 0.1)), kKs);
+  EXPECT_LT(Ks(Applied("contact.stiffness"), uniform(1000.0, 5000.0)), kKs);
+  const auto log_uniform = [](double a, double b) {
+    return [=](double v) { return std::log(v / a) / std::log(b / a); };
+  };
+  EXPECT_LT(Ks(Applied("plant.friction_scale"), log_uniform(0.5, 2.0)), kKs);
+  EXPECT_LT(Ks(Applied("controller.tank.epsilon"), log_uniform(0.05, 0.5)), kKs);
+  const auto phi = [](double z) { return 0.5 * std::erfc(-z / std::sqrt(2.0)); };
+  const double lo = phi(-2.0), hi = phi(2.0);
+  EXPECT_LT(Ks(Applied("plant.stiffness_scale"),
+               [&](double v) { return (phi((v - 1.0) / 0.1) - lo) / (hi - lo); }),
+            kKs);
+  std::map<double, int> delay;
+  for (const double d : Applied("sensors.delay_ticks")) ++delay[d];
+  ASSERT_EQ(delay.size(), 3u);
+  for (const auto& [d, n] : delay) EXPECT_NEAR(n, 200.0 / 3.0, 4.0 * std::sqrt(200.0 * 2.0 / 9.0)) << d;
+}
+
+}  // namespace
+}  // namespace orbitank
