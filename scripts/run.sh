@@ -8,9 +8,9 @@ cd "$(dirname "$0")/.."
 bash scripts/install_deps.sh
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j"$(nproc)" --target orbitank_cli
-# Reduced campaigns first (the report links their pages): 8 and 2 x 3 runs, one worst run
+# Reduced campaigns first (the report links their pages): 8 and 2 x 4 runs, one worst run
 # kept per metric, each started over.
 ./build/apps/orbitank campaign robustness_mc --runs 8 --worst 1 --restart -q \
   -o out/campaigns/robustness_mc
-./build/apps/orbitank campaign tank_mc --runs 3 --worst 1 --restart -q -o out/campaigns/tank_mc
+./build/apps/orbitank campaign tank_mc --runs 2 --worst 1 --restart -q -o out/campaigns/tank_mc
 ./build/apps/orbitank run --out out "$@"

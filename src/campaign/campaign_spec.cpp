@@ -248,8 +248,10 @@ void CheckKeys(const Reader& r, const CampaignSpec& s) {
   std::vector<RunParameter> dummy;
   for (const auto& k : seen)
     if (k.starts_with("$")) {
-      if (sets.find("${" + k.substr(1) + "}") == std::string::npos &&
-          sets.find("${" + k.substr(1) + "*") == std::string::npos)
+      const std::string v = k.substr(1);
+      if (sets.find("${" + v + "}") == std::string::npos &&
+          sets.find("${" + v + "*") == std::string::npos &&
+          sets.find("*" + v + "}") == std::string::npos)
         throw ConfigError(r.file + ": " + k + ": a variable no `set` value uses as ${" +
                           k.substr(1) + "}");
       dummy.push_back({k, "1"});
@@ -409,7 +411,8 @@ std::string CampaignSpec::Hash() const {
   // The results of the runs depend on their definition (RunsYaml) and on the base scenario as
   // this binary resolves it (a changed built-in scenario starts a new log); the summary's
   // settings (worst, groups, rates, stop) do not, and may change between sessions.
-  std::string text = "name: " + name + "\n" + RunsYaml();
+  // The version of the sampling rules (sampling.hpp): a change of them starts a new log.
+  std::string text = "sampling: 2\nname: " + name + "\n" + RunsYaml();
   for (const auto& sc : LoadScenario(base)) text += ScenarioToYaml(sc);  // sets: in RunsYaml
   char b[20];
   std::snprintf(b, sizeof(b), "%016llx", static_cast<unsigned long long>(Fnv1a(text)));

@@ -51,13 +51,17 @@ std::string Substitute(const std::string& text, const std::vector<RunParameter>&
     ORBITANK_THROW_UNLESS(p != params.end(), "${", ref, "}: no variable ", name);
     std::string value = p->value;
     if (star != std::string::npos) {
+      // The factor: a number, or another variable.
+      std::string factor = ref.substr(star + 1);
+      const auto q = std::find_if(params.begin(), params.end(),
+                                  [&](const RunParameter& x) { return x.key == "$" + factor; });
+      if (q != params.end()) factor = q->value;
       char* e1 = nullptr;
       char* e2 = nullptr;
       const double x = std::strtod(p->value.c_str(), &e1);
-      const std::string factor = ref.substr(star + 1);
       const double k = std::strtod(factor.c_str(), &e2);
       ORBITANK_THROW_UNLESS(*e1 == '\0' && *e2 == '\0' && !factor.empty(), "${", ref,
-                            "}: expected ${name*number} with a numeric variable");
+                            "}: expected ${name*number} or ${name*name} of numeric variables");
       value = YamlNumber(x * k);
     }
     out += text.substr(pos, at - pos) + value;

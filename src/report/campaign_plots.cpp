@@ -15,6 +15,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
+/// Every plot of the script starts from gnuplot's defaults for what the others set.
+const char* kReset =
+    "set autoscale xy\nset xtics autofreq\nset ytics autofreq\nset offsets 0, 0, 0, 0\n";
+
 std::vector<double> Finite(const std::vector<RunRow>& rows, const std::string& metric) {
   std::vector<double> x;
   for (const auto& r : rows)
@@ -45,13 +49,13 @@ void Distribution(const std::string& metric, const std::vector<double>& x, const
        metric,
        "runs",
        {{(pd / ("hist_" + metric + ".csv")).string(), "1:2", "count", "boxes fill solid 0.5"}},
-       "set boxwidth " + JsonNumber(0.9 * w, 6) + "\n"});
+       std::string(kReset) + "set boxwidth " + JsonNumber(0.9 * w, 6) + "\n"});
   plots->push_back({"ecdf_" + metric + ".png",
                     metric + ": empirical CDF",
                     metric,
                     "fraction of runs",
                     {{(pd / ("ecdf_" + metric + ".csv")).string(), "1:2", "ECDF", "steps lw 1.5"}},
-                    "set yrange [0:1]\n"});
+                    std::string(kReset) + "set yrange [0:1]\n"});
 }
 
 /// The varied keys whose values are numbers (sensitivity axes).
@@ -86,7 +90,7 @@ void GridMap(const CampaignSpec& spec, const std::vector<RunRow>& rows, const fs
   f << "i,j,pass_rate\n";
   for (const auto& [ij, c] : cell)
     f << ij.first << "," << ij.second << "," << JsonNumber(double(c.first) / c.second, 6) << "\n";
-  std::string tics = "set xtics (";
+  std::string tics = std::string(kReset) + "set xtics (";
   for (std::size_t i = 0; i < ax.values.size(); ++i)
     tics += (i ? ", \"" : "\"") + ax.values[i] + "\" " + std::to_string(i);
   tics += ")\nset ytics (";

@@ -173,8 +173,9 @@ TEST(Sampling, VariablesFillTheSetValues) {
   EXPECT_EQ(o[0], "wrenches=[{profile: step, wrench: [0, " + v + ", 0, 0, 0, -" + v + "]}]");
   for (const auto& text : o) EXPECT_EQ(text.find("$load="), std::string::npos) << text;
   // ${name*k}: the value times k; an unknown variable is an error.
-  const std::vector<RunParameter> vars = {{"$load", "2.5"}};
-  EXPECT_EQ(Substitute("[${load*0.5}, ${load*-2}, ${load}]", vars), "[1.25, -5.0, 2.5]");
+  const std::vector<RunParameter> vars = {{"$load", "2.5"}, {"$f", "3"}};
+  EXPECT_EQ(Substitute("[${load*0.5}, ${load*-2}, ${load}, ${load*f}]", vars),
+            "[1.25, -5.0, 2.5, 7.5]");
   EXPECT_THROW(Substitute("${lode}", vars), ConfigError);
   EXPECT_THROW(Substitute("${load*x}", vars), ConfigError);
 }

@@ -45,7 +45,8 @@ class SplitMix64 {
 };
 
 /// text with every ${name} replaced by the value of variable $name, and ${name*k} by that
-/// value times the number k (e.g. one load scaling several wrench components). Throws
+/// value times k, a number or another variable (e.g. one load scaling several wrench
+/// components). Throws
 /// ConfigError for an unknown variable.
 std::string Substitute(const std::string& text, const std::vector<RunParameter>& params);
 
