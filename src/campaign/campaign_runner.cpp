@@ -63,6 +63,7 @@ class Session {
       ++share_;
       const auto it = log->rows().find(i);
       if (it == log->rows().end() || (opt.retry_failed && !it->second.passed)) todo_.push_back(i);
+      if (it != log->rows().end()) Count(it->second, +1);
     }
     checkpoint_ = spec.stop.min_runs;
     std::lock_guard<std::mutex> lock(mu_);
@@ -78,7 +79,10 @@ class Session {
   void OnRow(const RunRow& row) {
     std::lock_guard<std::mutex> lock(mu_);
     if (row.status == "interrupted") return;  // not finished: the rerun does it again
+    const auto old = log_->rows().find(row.index);
+    if (old != log_->rows().end()) Count(old->second, -1);  // a retried run
     log_->Append(row);
+    Count(row, +1);
     ++executed_;
     CheckStop();
     if (opt_.progress) opt_.progress(Progress());
@@ -87,11 +91,8 @@ class Session {
   CampaignProgress Progress() const {
     CampaignProgress p;
     p.total = share_;
-    for (const auto& [i, r] : log_->rows()) {
-      if (!opt_.shard.Owns(i) || i >= stop_at_) continue;
-      ++p.done;
-      p.failed += r.passed ? 0 : 1;
-    }
+    p.done = done_;
+    p.failed = failed_;
     p.executed = executed_;
     p.wall = std::chrono::duration<double>(Clock::now() - t0_).count();
     return p;
@@ -104,13 +105,19 @@ class Session {
   double wall() const { return std::chrono::duration<double>(Clock::now() - t0_).count(); }
 
  private:
+  /// Keeps the progress counts without a pass over the log per row (10,000 runs).
+  void Count(const RunRow& r, int sign) {
+    done_ += sign;
+    failed_ += r.passed ? 0 : sign;
+  }
+
   /// Evaluated at n = min_runs, min_runs + every, ... once the first n runs are all logged:
   /// the same n whatever the scheduling (sharded campaigns run to the end).
   void CheckStop() {
     if (!spec_.stop.active() || opt_.shard.count > 1) return;
+    while (prefix_ < spec_.total_runs() && log_->rows().count(prefix_)) ++prefix_;
     while (!stopped_ && checkpoint_ < spec_.total_runs()) {
-      for (long i = 0; i < checkpoint_; ++i)
-        if (!log_->rows().count(i)) return;
+      if (prefix_ < checkpoint_) return;
       reason_ = StopReason(spec_.stop, log_->rows(), checkpoint_);
       if (!reason_.empty()) {
         stopped_ = true;
@@ -127,7 +134,8 @@ class Session {
   std::mutex mu_;
   std::vector<long> todo_;
   std::size_t pos_ = 0;
-  long share_ = 0, executed_ = 0, checkpoint_ = 0, stop_at_;
+  long share_ = 0, executed_ = 0, checkpoint_ = 0, stop_at_, done_ = 0, failed_ = 0;
+  long prefix_ = 0;  ///< the first runs 0..prefix_-1 are all logged
   bool stopped_ = false;
   std::string reason_;
   Clock::time_point t0_ = Clock::now();

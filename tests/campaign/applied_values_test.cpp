@@ -54,9 +54,9 @@ double Ks(std::vector<double> x, F cdf) {
 const std::vector<RunRow>& Rows() {
   static const std::vector<RunRow> rows = [] {
     CampaignOptions o;
-    o.out_dir = (fs::temp_directory_path() /
-                 ("orbitank_applied_test_" + std::to_string(::getpid())))
-                    .string();
+    o.out_dir =
+        (fs::temp_directory_path() / ("orbitank_applied_test_" + std::to_string(::getpid())))
+            .string();
     fs::remove_all(o.out_dir);
     auto out = RunCampaign(Spec(), o).rows;
     fs::remove_all(o.out_dir);
@@ -103,7 +103,9 @@ TEST(CampaignApplied, EveryRunCompletedAndReadBackItsDraws) {
 }
 
 TEST(CampaignApplied, TheAppliedValuesFollowTheRequestedDistributions) {
-  const auto uniform = [](double a, double b) { return [=](double v) { return (v - a) / (b - a); }; };
+  const auto uniform = [](double a, double b) {
+    return [=](double v) { return (v - a) / (b - a); };
+  };
   EXPECT_LT(Ks(Applied("plant.link_mass_scale"), uniform(0.8, 1.2)), kKs);
   EXPECT_LT(Ks(Applied("plant.motor_inertia_scale"), uniform(0.8, 1.2)), kKs);
   EXPECT_LT(Ks(Applied("sensors.tau_noise"), uniform(0.0, 0.1)), kKs);
@@ -121,7 +123,8 @@ TEST(CampaignApplied, TheAppliedValuesFollowTheRequestedDistributions) {
   std::map<double, int> delay;
   for (const double d : Applied("sensors.delay_ticks")) ++delay[d];
   ASSERT_EQ(delay.size(), 3u);
-  for (const auto& [d, n] : delay) EXPECT_NEAR(n, 200.0 / 3.0, 4.0 * std::sqrt(200.0 * 2.0 / 9.0)) << d;
+  for (const auto& [d, n] : delay)
+    EXPECT_NEAR(n, 200.0 / 3.0, 4.0 * std::sqrt(200.0 * 2.0 / 9.0)) << d;
 }
 
 }  // namespace
