@@ -11,6 +11,7 @@
 #include <map>
 
 #include "orbitank/campaign/campaign_runner.hpp"
+#include "testing/kolmogorov_smirnov.hpp"
 
 namespace orbitank {
 namespace {
@@ -39,17 +40,6 @@ keep_series: none
 )";
   return LoadCampaignSpecString(yaml, "applied.yaml",
                                 std::string(ORBITANK_SOURCE_DIR) + "/tests/data/campaign");
-}
-
-/// Kolmogorov-Smirnov distance of x from cdf.
-template <class F>
-double Ks(std::vector<double> x, F cdf) {
-  std::sort(x.begin(), x.end());
-  double d = 0.0;
-  const double n = static_cast<double>(x.size());
-  for (std::size_t i = 0; i < x.size(); ++i)
-    d = std::max({d, std::abs((i + 1) / n - cdf(x[i])), std::abs(i / n - cdf(x[i]))});
-  return d;
 }
 
 const std::vector<RunRow>& Rows() {
@@ -107,20 +97,24 @@ TEST(DISABLED_CampaignApplied, TheAppliedValuesFollowTheRequestedDistributions) 
   const auto uniform = [](double a, double b) {
     return [=](double v) { return (v - a) / (b - a); };
   };
-  EXPECT_LT(Ks(Applied("plant.link_mass_scale"), uniform(0.8, 1.2)), kKs);
-  EXPECT_LT(Ks(Applied("plant.motor_inertia_scale"), uniform(0.8, 1.2)), kKs);
-  EXPECT_LT(Ks(Applied("sensors.tau_noise"), uniform(0.0, 0.1)), kKs);
-  EXPECT_LT(Ks(Applied("contact.stiffness"), uniform(1000.0, 5000.0)), kKs);
+  EXPECT_LT(testing::KolmogorovSmirnov(Applied("plant.link_mass_scale"), uniform(0.8, 1.2)), kKs);
+  EXPECT_LT(testing::KolmogorovSmirnov(Applied("plant.motor_inertia_scale"), uniform(0.8, 1.2)),
+            kKs);
+  EXPECT_LT(testing::KolmogorovSmirnov(Applied("sensors.tau_noise"), uniform(0.0, 0.1)), kKs);
+  EXPECT_LT(testing::KolmogorovSmirnov(Applied("contact.stiffness"), uniform(1000.0, 5000.0)), kKs);
   const auto log_uniform = [](double a, double b) {
     return [=](double v) { return std::log(v / a) / std::log(b / a); };
   };
-  EXPECT_LT(Ks(Applied("plant.friction_scale"), log_uniform(0.5, 2.0)), kKs);
-  EXPECT_LT(Ks(Applied("controller.tank.epsilon"), log_uniform(0.05, 0.5)), kKs);
+  EXPECT_LT(testing::KolmogorovSmirnov(Applied("plant.friction_scale"), log_uniform(0.5, 2.0)),
+            kKs);
+  EXPECT_LT(testing::KolmogorovSmirnov(Applied("controller.tank.epsilon"), log_uniform(0.05, 0.5)),
+            kKs);
   const auto phi = [](double z) { return 0.5 * std::erfc(-z / std::sqrt(2.0)); };
   const double lo = phi(-2.0), hi = phi(2.0);
-  EXPECT_LT(Ks(Applied("plant.stiffness_scale"),
-               [&](double v) { return (phi((v - 1.0) / 0.1) - lo) / (hi - lo); }),
-            kKs);
+  EXPECT_LT(
+      testing::KolmogorovSmirnov(Applied("plant.stiffness_scale"),
+                                 [&](double v) { return (phi((v - 1.0) / 0.1) - lo) / (hi - lo); }),
+      kKs);
   std::map<double, int> delay;
   for (const double d : Applied("sensors.delay_ticks")) ++delay[d];
   ASSERT_EQ(delay.size(), 3u);

@@ -9,6 +9,7 @@
 #include <map>
 
 #include "orbitank/common/error.hpp"
+#include "testing/kolmogorov_smirnov.hpp"
 
 namespace orbitank {
 namespace {
@@ -31,17 +32,6 @@ std::vector<double> Draws(const ParameterSpec& p, std::uint64_t seed = 11) {
   return x;
 }
 
-/// Largest gap between the empirical CDF of x and cdf; below 1.63 / sqrt(n) at the 1 % level.
-template <class F>
-double KolmogorovSmirnov(std::vector<double> x, F cdf) {
-  std::sort(x.begin(), x.end());
-  double d = 0.0;
-  const double n = static_cast<double>(x.size());
-  for (std::size_t i = 0; i < x.size(); ++i)
-    d = std::max({d, std::abs((i + 1) / n - cdf(x[i])), std::abs(i / n - cdf(x[i]))});
-  return d;
-}
-
 const double kKs = 1.63 / std::sqrt(double(kDraws));
 
 TEST(Sampling, UniformMatchesItsCdf) {
@@ -49,7 +39,7 @@ TEST(Sampling, UniformMatchesItsCdf) {
   const auto x = Draws(p);
   EXPECT_GE(*std::min_element(x.begin(), x.end()), 0.8);
   EXPECT_LT(*std::max_element(x.begin(), x.end()), 1.2);
-  EXPECT_LT(KolmogorovSmirnov(x, [](double v) { return (v - 0.8) / 0.4; }), kKs);
+  EXPECT_LT(testing::KolmogorovSmirnov(x, [](double v) { return (v - 0.8) / 0.4; }), kKs);
 }
 
 TEST(Sampling, TruncatedNormalMatchesItsCdf) {
@@ -61,14 +51,15 @@ TEST(Sampling, TruncatedNormalMatchesItsCdf) {
   const double a = phi((0.0 - 0.05) / 0.02), b = phi((0.1 - 0.05) / 0.02);
   EXPECT_GE(*std::min_element(x.begin(), x.end()), 0.0);
   EXPECT_LE(*std::max_element(x.begin(), x.end()), 0.1);
-  EXPECT_LT(KolmogorovSmirnov(x, [&](double v) { return (phi((v - 0.05) / 0.02) - a) / (b - a); }),
+  EXPECT_LT(testing::KolmogorovSmirnov(
+                x, [&](double v) { return (phi((v - 0.05) / 0.02) - a) / (b - a); }),
             kKs);
 }
 
 TEST(Sampling, LogUniformIsUniformInTheLogarithm) {
   ParameterSpec p = Param("c", DistributionKind::kLogUniform, 0.01, 1.0);
   const auto x = Draws(p);
-  EXPECT_LT(KolmogorovSmirnov(
+  EXPECT_LT(testing::KolmogorovSmirnov(
                 x, [](double v) { return (std::log(v) - std::log(0.01)) / std::log(100.0); }),
             kKs);
 }
