@@ -87,7 +87,7 @@ CampaignCommand::CampaignCommand(CLI::App& app) {
   cmd_->add_option("--print-run", print_run_, "print the resolved scenario of run I and exit");
   cmd_->add_option("--worst", worst_, "override the spec's worst runs kept per metric");
   cmd_->add_flag("--retry-failed", retry_, "rerun the logged runs that failed");
-  cmd_->add_flag("--restart", restart_, "delete the folder's run log first (start over)");
+  cmd_->add_flag("--restart", restart_, "delete the folder's run log, kept runs and plots first");
   cmd_->add_flag("--mpi", mpi_, "distribute over MPI ranks (automatic under mpirun)");
   cmd_->add_flag("--no-plots", no_plots_, "skip the gnuplot PNGs");
   cmd_->add_flag("-q,--quiet", quiet_, "no progress output");
@@ -147,8 +147,8 @@ int CampaignCommand::RunSpec() {
   CampaignOptions opt;
   opt.out_dir = out_.empty() ? "campaign_" + spec.name : out_;
   if (restart_ && writer)
-    for (const char* f : {"campaign.json", "spec.yaml", "runs.jsonl"})
-      std::filesystem::remove(std::filesystem::path(opt.out_dir) / f);
+    for (const char* f : {"campaign.json", "spec.yaml", "runs.jsonl", "runs", "plots"})
+      std::filesystem::remove_all(std::filesystem::path(opt.out_dir) / f);
   opt.jobs = jobs_;
   opt.shard = ParseShard(shard_);
   opt.retry_failed = retry_;
