@@ -1,7 +1,7 @@
 #pragma once
-// Internal: one tick of the plant and the cascade as the passivity books see it
+// Internal: one tick of the plant and the controller's telemetry as the passivity books see it
 // (orbitank/scenario/passivity_margin.hpp). Used by the runner; not installed.
-#include "orbitank/control/control_cascade.hpp"
+#include "orbitank/interface/telemetry.hpp"
 #include "orbitank/plant/plant.hpp"
 #include "orbitank/scenario/passivity_margin.hpp"
 
@@ -13,11 +13,10 @@ class PassivityProbe {
   /// d_s: the torque loop's tau_dot gain D_s = (I + K_T)^-1 K_S [s] (n); k: joint stiffness K.
   PassivityProbe(const VectorX& b_theta, const VectorX& d_s, const VectorX& k)
       : b_theta_(b_theta), d_s_k_(d_s.cwiseProduct(k)) {}
-  /// ctrl_storage / ctrl_port_power: the controller book's V and e_dot^T F_ext, as the runner
-  /// computes them; V_D: the reference twist (world). Allocates nothing.
-  PassivitySample Sample(double t, bool impedance, bool tank, const CascadeDiagnostics& d,
-                         const Plant& plant, const Vector6& V_D, double ctrl_storage,
-                         double ctrl_port_power, bool reference_jump) const;
+  /// ts: the controller's telemetry of the tick (its storage and port: the controller book);
+  /// ctrl_port_power: e_dot^T F_ext; V_D: the reference twist (world). Allocates nothing.
+  PassivitySample Sample(double t, const TelemetrySample& ts, const Plant& plant,
+                         const Vector6& V_D, double ctrl_port_power, bool reference_jump) const;
 
  private:
   VectorX b_theta_, d_s_k_;

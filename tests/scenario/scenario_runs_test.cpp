@@ -140,6 +140,20 @@ TEST(Runner, WritesCsvSummaryAndResolvedScenario) {
   EXPECT_EQ(r2.metrics.passivity_margin, r.metrics.passivity_margin);
 }
 
+// The log's columns are pinned (tests/data/timeseries_header.txt, the header of the 7-joint
+// built-in robot written before the runner talked to controllers through their telemetry).
+TEST(Runner, CsvHeaderIsPinned) {
+  const fs::path dir = fs::temp_directory_path() / "orbitank_runner_test" / "header";
+  fs::remove_all(dir);
+  RunOptions opt;
+  opt.out_dir = dir.string();
+  const RunResult r = RunScenario(Short({"duration=0.01", "thresholds.allow_unexecutable_motion=true"}), opt);
+  const auto pinned = Lines((fs::path(ORBITANK_SOURCE_DIR) / "tests" / "data" /
+                             "timeseries_header.txt").string());
+  ASSERT_EQ(pinned.size(), 1u);
+  EXPECT_EQ(Lines(r.csv_path).front(), pinned.front());
+}
+
 TEST(Runner, InterruptLeavesAValidTruncatedCsv) {
   const fs::path dir = fs::temp_directory_path() / "orbitank_runner_test" / "interrupt";
   fs::remove_all(dir);

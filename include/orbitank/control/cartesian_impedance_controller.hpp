@@ -43,17 +43,11 @@
 #include "orbitank/control/nullspace.hpp"
 #include "orbitank/control/orientation_error.hpp"
 #include "orbitank/control/task_drift.hpp"
+#include "orbitank/interface/reference.hpp"
 #include "orbitank/model/data.hpp"
 #include "orbitank/model/model.hpp"
 
 namespace orbitank {
-
-/// Desired TCP motion, world axes: pose X_WD, twist [v; omega], acceleration [a; alpha].
-struct CartesianReference {
-  Isometry3 X_WD = Isometry3::Identity();
-  Vector6 V_D = Vector6::Zero();
-  Vector6 A_D = Vector6::Zero();
-};
 
 struct CartesianImpedanceParams {
   CartesianLaw law = CartesianLaw::kFixedBaseP4_36;

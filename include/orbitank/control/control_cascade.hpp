@@ -24,6 +24,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "orbitank/common/eigen_types.hpp"
 #include "orbitank/control/cartesian_impedance_controller.hpp"
@@ -127,7 +128,7 @@ struct CascadeDiagnostics {
   double power_applied = 0.0;                             ///< e_dot^T F_c
 };
 
-class ControlCascade : public Controller {
+class ControlCascade : public Controller, public Telemetry {
  public:
   /// Copies the robot as its own nominal model. Throws ConfigError for any invalid parameter
   /// (wrong sizes, negative gains, non-SPD matrices, bad rates) or an unknown TCP frame.
@@ -142,13 +143,20 @@ class ControlCascade : public Controller {
   void SetMode(ControlMode mode);
   ControlMode mode() const { return mode_; }
   /// Desired TCP motion. Impedance mode: x_d of the law; position mode: target of the IK.
-  void SetCartesianReference(const CartesianReference& ref);
+  void SetCartesianReference(const CartesianReference& ref) override;
   /// Joint reference for position mode (dq, tau_ff may be empty = 0). Throws ConfigError on
   /// wrong sizes (not real-time: call with the right sizes).
   void SetJointReference(ConstRefVectorX q, ConstRefVectorX dq = VectorX(),
                          ConstRefVectorX tau_ff = VectorX());
   /// Null-space posture q_n of (14).
   void SetNullspacePosture(ConstRefVectorX q_n);
+
+  /// Telemetry (cascade_telemetry.cpp): the storage of (38) / (31), the port, and the log
+  /// channels of the last Update.
+  const Telemetry* telemetry() const override { return this; }
+  std::vector<TelemetryChannel> Channels() const override;
+  void Sample(TelemetrySample* out) const override;
+  void Log(double* values) const override;
 
   const CascadeDiagnostics& diagnostics() const { return diag_; }
   const CascadeParams& params() const { return params_; }

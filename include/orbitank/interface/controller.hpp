@@ -4,6 +4,8 @@
 #include <cstdint>
 
 #include "orbitank/interface/measurement.hpp"
+#include "orbitank/interface/reference.hpp"
+#include "orbitank/interface/telemetry.hpp"
 
 namespace orbitank {
 
@@ -26,6 +28,10 @@ class Controller {
   /// One control tick of period dt: read m, write cmd->u. Real-time safe. Returns ControlStatus bits.
   virtual std::uint32_t Update(const Measurement& m, double dt, Command* cmd) = 0;
   virtual const char* name() const = 0;
+  /// Desired TCP motion, for controllers that follow one (others ignore it). Real-time safe.
+  virtual void SetCartesianReference(const CartesianReference& /*ref*/) {}
+  /// What the controller reports for logs and metrics (nullptr: nothing), read after Update.
+  virtual const Telemetry* telemetry() const { return nullptr; }
 };
 
 }  // namespace orbitank

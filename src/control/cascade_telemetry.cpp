@@ -1,0 +1,81 @@
+// ControlCascade's telemetry: the storage of (38) / (31) and the port for the passivity metrics,
+// and its log channels (task error, desired torque, tank (32)-(35), wrench, stiffness). Read by
+// the runner after Update; the eigenvalues are computed here, for logged rows only, outside the
+// real-time control step.
+#include <Eigen/Eigenvalues>
+
+#include "orbitank/control/control_cascade.hpp"
+
+namespace orbitank {
+
+namespace {
+
+const std::vector<std::string> kPose = {"x", "y", "z", "rx", "ry", "rz"};
+const std::vector<std::string> kWrench = {"fx", "fy", "fz", "tx", "ty", "tz"};
+
+void Put(double** p, double v) { *(*p)++ = v; }
+
+template <class Derived>
+void Put(double** p, const Eigen::MatrixBase<Derived>& v, int size) {
+  if (v.size() == size)  // not yet sized: the columns keep their values
+    for (Eigen::Index i = 0; i < size; ++i) (*p)[i] = v(i);
+  *p += size;
+}
+
+}  // namespace
+
+std::vector<TelemetryChannel> ControlCascade::Channels() const {
+  using G = TelemetryGroup;
+  std::vector<TelemetryChannel> c = {{"ctrl_e", 6, kPose, G::kTaskError},
+                                     {"ctrl_edot", 6, kPose, G::kTaskError},
+                                     {"tau_d", n_, {}, G::kJointTorque},
+                                     {"tau_f_hat", n_, {}, G::kJointTorque}};
+  for (const char* tank : {"tank_T", "tank_inflow", "tank_outflow", "tank_gamma", "tank_sigma",
+                           "tank_E_in", "tank_E_out", "tank_deficit"})
+    c.push_back({tank, 1, {}, G::kTank});
+  c.push_back({"F_c", 6, kWrench, G::kTaskWrench});
+  c.push_back({"V1_kinetic", 1, {}, G::kStorage});
+  c.push_back({"V1_potential", 1, {}, G::kStorage});
+  for (const char* k : {"Kc_eig_min", "Kc_eig_max", "Kc_minus_Kconst_min_eig"})
+    c.push_back({k, 1, {}, G::kStiffness});
+  return c;
+}
+
+void ControlCascade::Sample(TelemetrySample* out) const {
+  const CascadeDiagnostics& d = diag_;
+  const bool impedance = mode_ == ControlMode::kImpedance;
+  const bool tank = params_.impedance.tank.enabled;
+  out->has_storage = impedance;
+  out->has_tank = impedance && tank;
+  out->tank_energy = d.tank_energy;
+  // (38) with the tank; (31) with the actual K_c(q) without it.
+  out->storage = !impedance ? 0.0 : tank ? d.V1 : d.V1_kinetic + 0.5 * d.e_x.dot(d.K_c * d.e_x);
+  out->port_velocity = impedance ? d.e_dot : Vector6::Zero();
+  // The virtual spring: K_c_const of (38) with the tank (its variable part is paid from T),
+  // the applied K_c(q) of (31) without.
+  out->spring_energy = !impedance ? 0.0 : tank ? d.V1_potential : 0.5 * d.e_x.dot(d.K_c * d.e_x);
+  out->task_wrench = d.F_c;
+  out->desired_torque = d.tau_d.size() == n_ ? &d.tau_d : nullptr;
+}
+
+void ControlCascade::Log(double* values) const {
+  const CascadeDiagnostics& d = diag_;
+  double* p = values;
+  Put(&p, d.e_x, 6);
+  Put(&p, d.e_dot, 6);
+  Put(&p, d.tau_d, n_);
+  Put(&p, d.tau_f_hat, n_);
+  for (double v : {d.tank_energy, d.tank_inflow, d.tank_outflow, d.gamma, d.sigma, d.tank_energy_in,
+                   d.tank_energy_out, d.tank_deficit})
+    Put(&p, v);
+  Put(&p, d.F_c, 6);
+  Put(&p, d.V1_kinetic);
+  Put(&p, d.V1_potential);
+  const Eigen::SelfAdjointEigenSolver<Matrix6> eig_K(d.K_c, Eigen::EigenvaluesOnly);
+  const Eigen::SelfAdjointEigenSolver<Matrix6> eig_dK(d.K_c - d.K_c_const, Eigen::EigenvaluesOnly);
+  Put(&p, eig_K.eigenvalues()[0]);
+  Put(&p, eig_K.eigenvalues()[5]);
+  Put(&p, eig_dK.eigenvalues()[0]);
+}
+
+}  // namespace orbitank

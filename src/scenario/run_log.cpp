@@ -1,0 +1,141 @@
+#include "run_log.hpp"
+
+#include <cmath>
+
+namespace orbitank {
+
+namespace {
+
+const std::vector<std::string> kXyz = {"x", "y", "z"}, kXyzw = {"x", "y", "z", "w"},
+                               kWrench = {"fx", "fy", "fz", "tx", "ty", "tz"};
+
+Vector3 RotationVector(const Quaternion& q) {
+  Eigen::AngleAxisd aa(q.normalized());
+  double a = aa.angle();
+  Vector3 axis = aa.axis();
+  if (a > M_PI) {
+    a -= 2.0 * M_PI;
+  }
+  return axis * a;
+}
+
+}  // namespace
+
+RunLog::RunLog(int njoints, const Telemetry* telemetry, const Isometry3& X_tcp0,
+               const Quaternion& q_base0)
+    : telemetry_(telemetry), n_(njoints), X_tcp0_(X_tcp0), q_base0_(q_base0) {
+  if (telemetry_ != nullptr) channels_ = telemetry_->Channels();
+  int total = 0;
+  for (const auto& c : channels_) total += c.size;
+  values_.assign(static_cast<std::size_t>(total), 0.0);
+  const int n = n_;
+  c_t_ = csv_.AddColumn("t");
+  c_pd_ = csv_.AddColumns("p_des", kXyz);
+  c_qd_ = csv_.AddColumns("quat_des", kXyzw);
+  c_pdr_ = csv_.AddColumns("p_des_rel", kXyz);
+  c_pr_ = csv_.AddColumns("p_rel", kXyz);
+  c_p_ = csv_.AddColumns("p", kXyz);
+  c_q_ = csv_.AddColumns("quat", kXyzw);
+  c_ep_ = csv_.AddColumns("e_p", kXyz);
+  c_er_ = csv_.AddColumns("e_rot", kXyz);
+  c_epn_ = csv_.AddColumn("e_p_norm");
+  c_ern_ = csv_.AddColumn("e_rot_angle");
+  AddChannels(TelemetryGroup::kTaskError);
+  c_qj_ = csv_.AddColumns("q", n);
+  c_dq_ = csv_.AddColumns("dq", n);
+  c_th_ = csv_.AddColumns("theta", n);
+  c_dth_ = csv_.AddColumns("dtheta", n);
+  c_tau_ = csv_.AddColumns("tau", n);
+  c_u_ = csv_.AddColumns("u", n);
+  AddChannels(TelemetryGroup::kJointTorque);
+  c_tf_ = csv_.AddColumns("tau_f", n);
+  AddChannels(TelemetryGroup::kTank);
+  c_F_ = csv_.AddColumns("F_ext", kWrench);
+  AddChannels(TelemetryGroup::kTaskWrench);
+  c_bp_ = csv_.AddColumns("base_p", kXyz);
+  c_bq_ = csv_.AddColumns("base_quat", kXyzw);
+  c_br_ = csv_.AddColumns("base_rot", kXyz);
+  c_bra_ = csv_.AddColumn("base_rot_angle");
+  AddChannels(TelemetryGroup::kStorage);
+  c_V_ = csv_.AddColumn("storage");
+  c_W_ = csv_.AddColumn("port_work");
+  c_pm_ = csv_.AddColumn("passivity_margin");
+  c_tm_ = csv_.AddColumn("true_energy_margin");
+  AddChannels(TelemetryGroup::kStiffness);
+  c_Etot_ = csv_.AddColumn("E_plant");
+  c_Eact_ = csv_.AddColumn("E_actuator_work");
+  c_Efr_ = csv_.AddColumn("E_friction");
+  c_Eext_ = csv_.AddColumn("E_external_work");
+  c_Eres_ = csv_.AddColumn("E_balance_residual");
+  c_st_ = csv_.AddColumn("control_status");
+  c_ct_ = csv_.AddColumn("compute_us");
+  AddChannels(TelemetryGroup::kOther);
+}
+
+void RunLog::AddChannels(TelemetryGroup group) {
+  int offset = 0;
+  for (const auto& c : channels_) {
+    if (c.group == group) {
+      const int column = !c.suffixes.empty() ? csv_.AddColumns(c.name, c.suffixes)
+                         : c.size == 1       ? csv_.AddColumn(c.name)
+                                             : csv_.AddColumns(c.name, c.size);
+      slots_.push_back({column, offset, c.size});
+    }
+    offset += c.size;
+  }
+}
+
+void RunLog::WriteChannels() {
+  if (telemetry_ == nullptr) return;
+  telemetry_->Log(values_.data());
+  for (const Slot& s : slots_)
+    for (int i = 0; i < s.size; ++i)
+      csv_.Set(s.column + i, values_[static_cast<std::size_t>(s.offset + i)]);
+}
+
+void RunLog::Write(const RunTick& tick, const Plant& plant, const MetricsAccumulator& metrics) {
+  const MetricSample& s = tick.sample;
+  const PoseReference& ref = tick.ref;
+  const PlantState& st = plant.state();
+  const Model& model = plant.model();
+  csv_.Set(c_t_, s.t);
+  csv_.Set(c_pd_, ref.p);
+  csv_.Set(c_qd_, ref.q.coeffs());
+  csv_.Set(c_p_, s.p);
+  csv_.Set(c_pdr_, ref.p - X_tcp0_.translation());
+  csv_.Set(c_pr_, s.p - X_tcp0_.translation());
+  csv_.Set(c_q_, s.q.coeffs());
+  csv_.Set(c_ep_, s.p - s.p_des);
+  csv_.Set(c_er_, RotationVector(s.q * ref.q.conjugate()));
+  csv_.Set(c_epn_, (s.p - s.p_des).norm());
+  csv_.Set(c_ern_, RotationAngle(ref.q, s.q));
+  csv_.Set(c_qj_, st.q.segment(model.joint_q_offset(), n_));
+  csv_.Set(c_dq_, st.v.segment(model.joint_v_offset(), n_));
+  csv_.Set(c_th_, st.theta);
+  csv_.Set(c_dth_, st.dtheta);
+  csv_.Set(c_tau_, plant.joint_torque());
+  csv_.Set(c_u_, *s.u);
+  csv_.Set(c_tf_, plant.friction_torque());
+  csv_.Set(c_F_, s.F_ext);
+  csv_.Set(c_bp_, s.p_base);
+  csv_.Set(c_bq_, s.q_base.coeffs());
+  const Vector3 br = RotationVector(s.q_base * q_base0_.conjugate());
+  csv_.Set(c_br_, br);
+  csv_.Set(c_bra_, br.norm());
+  csv_.Set(c_V_, s.storage);
+  csv_.Set(c_W_, metrics.port_work());
+  csv_.Set(c_pm_, tick.has_storage ? metrics.current_margin() : 0.0);
+  csv_.Set(c_tm_, tick.true_margin);
+  const EnergyLedger& E = plant.energy();
+  csv_.Set(c_Etot_, E.Total());
+  csv_.Set(c_Eact_, E.actuator_work);
+  csv_.Set(c_Efr_, E.friction_dissipation);
+  csv_.Set(c_Eext_, E.external_work);
+  csv_.Set(c_Eres_, E.Residual());
+  csv_.Set(c_st_, static_cast<double>(tick.status));
+  csv_.Set(c_ct_, s.compute_time * 1e6);
+  WriteChannels();
+  csv_.WriteRow();
+}
+
+}  // namespace orbitank

@@ -1,0 +1,144 @@
+#include "run_setup.hpp"
+
+#include <Eigen/Cholesky>
+#include <cmath>
+#include <sstream>
+
+#include "orbitank/dynamics/algorithms.hpp"
+#include "orbitank/plant/modal_frequency.hpp"
+#include "orbitank/scenario/cascade_scenario.hpp"
+#include "orbitank/scenario/motion_check.hpp"
+#include "orbitank/scenario/runner.hpp"
+#include "scenario_build.hpp"
+
+namespace orbitank {
+
+namespace {
+
+/// Largest |qdot_i| / limit_i along the trajectory, by damped differential IK on the nominal
+/// model with the base held at its start pose (planning-time check, not the controller).
+double JointSpeedRatio(const Robot& robot, const VectorX& q_full0, const VectorX& limit,
+                       const Trajectory& traj) {
+  const Model& model = robot.model;
+  Data data(model);
+  const int n = model.njoints, off = model.joint_v_offset(), qoff = model.joint_q_offset();
+  VectorX q = q_full0;
+  Matrix6X J(6, model.nv);
+  PoseReference ref;
+  double worst = 0.0;
+  auto solve = [&](const Vector6& x) {
+    const Matrix6X Ja = J.middleCols(off, n);
+    Matrix6 A = Ja * Ja.transpose();
+    A.diagonal().array() += 1e-6;
+    return VectorX(Ja.transpose() * A.ldlt().solve(x));
+  };
+  for (const auto& seg : traj.segments()) {
+    if (seg.duration <= 0.0) continue;
+    constexpr int kSamples = 80;
+    for (int k = 0; k <= kSamples; ++k) {
+      traj.Evaluate(seg.t0 + seg.duration * k / kSamples, &ref);
+      for (int it = 0; it < 3; ++it) {  // Newton steps onto the path
+        ForwardKinematics(model, data, q);
+        FrameJacobian(model, data, model.tcp_frame, ReferenceFrame::kWorld, J);
+        const Isometry3& X = data.X_WF[static_cast<std::size_t>(model.tcp_frame)];
+        Vector6 e;
+        e.head<3>() = ref.p - X.translation();
+        const Eigen::AngleAxisd aa(ref.q * Quaternion(X.rotation()).conjugate());
+        e.tail<3>() = aa.axis() * aa.angle();
+        if (e.norm() < 1e-9) break;
+        q.segment(qoff, n) += solve(e);
+      }
+      ForwardKinematics(model, data, q);
+      FrameJacobian(model, data, model.tcp_frame, ReferenceFrame::kWorld, J);
+      const VectorX dq = solve(ref.v);
+      for (int i = 0; i < n; ++i) worst = std::max(worst, std::abs(dq[i]) / limit[i]);
+    }
+  }
+  return worst;
+}
+
+/// The plant's step from its stiffest elastic mode (modal_frequency.hpp): raised to
+/// plant.max_omega_h if set, else checked (a warning beyond RK4's accurate range).
+void ChooseSubsteps(const Scenario& s, const Robot& plant_robot, PlantOptions* o, RunResult* r) {
+  r->omega_max = StiffestModalFrequency(plant_robot, plant_robot.q_home);
+  if (s.plant.max_omega_h > 0.0)
+    o->substeps = SubstepsFor(r->omega_max, o->control_rate, s.plant.max_omega_h, o->substeps);
+  r->plant_substeps = o->substeps;
+  r->omega_max_h = r->omega_max / (o->control_rate * o->substeps);
+  constexpr double kAccurate = 0.3;  // RK4 amplitude error per step (omega h)^6 / 144 < 1e-5
+  if (r->omega_max_h > kAccurate) {
+    std::ostringstream w;
+    w << "plant step: the stiffest elastic mode (" << r->omega_max / (2.0 * M_PI)
+      << " Hz) has omega h = " << r->omega_max_h << " > " << kAccurate
+      << " at plant.rate_hz = " << o->control_rate * o->substeps
+      << " Hz: RK4 damps and shifts it when it is excited (set plant.max_omega_h: 0.25)";
+    r->warnings.push_back(w.str());
+  }
+}
+
+StepInfo StepOf(const Trajectory& traj) {
+  StepInfo step;
+  if (traj.is_step()) {
+    step.active = true;
+    step.t_step = traj.segments().front().t0;
+    step.p_from = traj.segments().front().p0;
+    step.p_to = traj.segments().front().p1;
+  }
+  return step;
+}
+
+Isometry3 TcpAtRest(const Robot& robot, VectorX* q_full0) {
+  const Model& model = robot.model;
+  *q_full0 = model.Neutral();
+  q_full0->segment(model.joint_q_offset(), model.njoints) = robot.q_home;
+  Data data0(model);
+  ForwardKinematics(model, data0, *q_full0);
+  return data0.X_WF[static_cast<std::size_t>(model.tcp_frame)];
+}
+
+}  // namespace
+
+Trajectory PlanTrajectory(const Scenario& s, const Robot& robot) {
+  VectorX q_full0;
+  const Isometry3 X_tcp0 = TcpAtRest(robot, &q_full0);
+  const VectorX limit = robot.SoftVelocityLimit() * s.trajectory.joint_velocity_scale;
+  return Trajectory::Build(s.trajectory, X_tcp0, [&](const Trajectory& t) {
+    return JointSpeedRatio(robot, q_full0, limit, t);
+  });
+}
+
+RunSetup BuildRunSetup(const Scenario& s, RunResult* result) {
+  RunSetup r;
+  r.robot = BuildRobot(s);
+  const Robot& robot = r.robot;
+  VectorX q_full0;
+  r.X_tcp0 = TcpAtRest(robot, &q_full0);  // the TCP's start pose on the nominal model at rest
+
+  Robot plant_robot = robot;
+  ApplyRandomPerturbation(s, &plant_robot);
+  PlantOptions plant_options = MakePlantOptions(s, robot, r.X_tcp0);
+  ChooseSubsteps(s, plant_robot, &plant_options, result);
+  r.plant = std::make_unique<Plant>(plant_robot, plant_options);
+  r.plant->Reset(r.plant->RestState(robot.q_home));
+
+  r.controller = MakeController(s, robot);  // by name (controller.type)
+
+  r.trajectory = std::make_unique<Trajectory>(PlanTrajectory(s, robot));
+  RequireExecutableMotion(s, robot, *r.trajectory);
+  if (s.thresholds.allow_unexecutable_motion)
+    result->motion_problem = MotionProblem(s, robot, *r.trajectory);
+  r.step = StepOf(*r.trajectory);
+  return r;
+}
+
+PassivityProbe MakePassivityProbe(const Scenario& s, const RunSetup& setup) {
+  const int n = setup.robot.model.njoints;
+  const CascadeParams* cascade = CascadeOf(s);  // the torque loop (11) of the cascade
+  const VectorX one_plus_kt = VectorX::Ones(n) + (cascade ? cascade->torque.k_T : VectorX::Zero(n));
+  return PassivityProbe(
+      setup.robot.MotorInertia().cwiseQuotient(one_plus_kt),
+      (cascade ? cascade->torque.k_S : VectorX::Zero(n)).cwiseQuotient(one_plus_kt),
+      setup.plant->robot().Stiffness());
+}
+
+}  // namespace orbitank
