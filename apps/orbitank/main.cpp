@@ -21,8 +21,10 @@
 #include <future>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <set>
 #include <string>
 #include <unistd.h>
@@ -118,8 +120,98 @@ std::string OutDirFor(const Scenario& s, const std::string& root, std::set<std::
   }
 }
 
-int CmdRun(const std::vector<std::string>& args, const std::string& out, const std::vector<std::string>& sets,
-           bool plots, bool quiet, const std::string& command) {
+/// Progress on one line of the terminal, at most every 0.2 s (none if quiet or not a tty).
+std::function<void(const RunProgress&)> ProgressLine(const std::string& label, bool show) {
+  if (!show) return {};
+  using Clock = std::chrono::steady_clock;
+  auto last = std::make_shared<Clock::time_point>(Clock::now());
+  return [label, last](const RunProgress& p) {
+    const auto now = Clock::now();
+    if (std::chrono::duration<double>(now - *last).count() < 0.2) return;
+    *last = now;
+    std::fprintf(stderr, "\r%s  t = %6.2f / %.2f s  (%3.0f %%, %.1f s wall)   ", label.c_str(), p.t,
+                 p.duration, 100.0 * p.t / p.duration, p.wall);
+    std::fflush(stderr);
+  };
+}
+
+void PrintRunLine(const RunResult& r, const std::string& label, bool tty) {
+  std::fprintf(stderr, "%s%-44s %-11s %5.1f s  %s\n", tty ? "\r\033[K" : "", label.c_str(),
+               Verdict(r).c_str(), r.wall_time, MetricsLine(r).c_str());
+  if (!r.message.empty())
+    std::fprintf(stderr, "    stopped: %s; %s holds the %ld rows up to there\n", r.message.c_str(),
+                 r.csv_path.c_str(), r.csv_rows);
+}
+
+/// The summary on stdout; returns the exit code.
+int PrintSummary(const std::vector<RunResult>& all, const std::string& out,
+                 const std::vector<std::string>& warnings, double total) {
+  int failed = 0, diverged = 0;
+  std::cout << "\nSummary (" << all.size() << " runs, " << total << " s):\n";
+  for (const auto& r : all) {
+    const bool ok = r.passed();
+    if (r.status == RunStatus::kDiverged) ++diverged;
+    else if (!ok) ++failed;
+    std::cout << "  " << (ok ? "PASS " : (r.status == RunStatus::kCompleted ? "FAIL " : "STOP "))
+              << r.scenario.full_name() << "\n      " << MetricsLine(r) << "\n";
+    for (const auto& c : r.checks) {
+      if (c.pass) continue;
+      std::cout << "      threshold failed: " << c.metric << " = " << c.value << " (limit " << c.op
+                << " " << c.limit << ")\n";
+    }
+    if (r.status != RunStatus::kCompleted)
+      std::cout << "      " << ToString(r.status) << ": " << r.message
+                << " (CSV truncated, valid)\n";
+  }
+  std::cout << "Report: " << (fs::path(out) / "index.html").string() << ", "
+            << (fs::path(out) / "report.md").string() << ", "
+            << (fs::path(out) / "summary.json").string() << "\n";
+  for (const auto& w : warnings) std::cout << "warning: " << w << "\n";
+  if (g_interrupt.load()) {
+    std::cout << "Interrupted: the report covers the runs so far; the last CSV is truncated.\n";
+    return 130;
+  }
+  return (failed == 0 && diverged == 0) ? 0 : 2;
+}
+
+/// Runs the scenarios one after the other into out; each run's plots are drawn while the next
+/// one simulates. False on a configuration error (reported).
+bool RunAll(const std::vector<Scenario>& scenarios, const std::string& out, bool quiet,
+            std::deque<RunResult>* results, std::vector<std::string>* warnings) {
+  const bool tty = isatty(fileno(stderr)) != 0;
+  std::vector<std::future<std::string>> plot_jobs;
+  std::set<std::string> used;
+  bool ok = true;
+  for (std::size_t i = 0; i < scenarios.size() && !g_interrupt.load() && ok; ++i) {
+    const Scenario& s = scenarios[i];
+    RunOptions opt;
+    opt.out_dir = OutDirFor(s, out, &used);
+    opt.interrupt = &g_interrupt;
+    const std::string label = "[" + std::to_string(i + 1) + "/" +
+                              std::to_string(scenarios.size()) + "] " + s.full_name();
+    opt.progress = ProgressLine(label, !quiet && tty);
+    try {
+      results->push_back(RunScenario(s, opt));
+      RunResult& r = results->back();  // a deque: stable while the plots are drawn
+      plot_jobs.push_back(std::async(std::launch::async, [&r] { return WriteRunPlots(&r); }));
+      if (!quiet) PrintRunLine(r, label, tty);
+    } catch (const std::exception& e) {
+      std::cerr << (tty ? "\r\033[K" : "") << "error: " << s.full_name() << ": " << e.what()
+                << "\n";
+      ok = false;
+    }
+  }
+  for (auto& job : plot_jobs) {
+    const std::string w = job.get();
+    if (!w.empty() && std::find(warnings->begin(), warnings->end(), w) == warnings->end())
+      warnings->push_back(w);
+  }
+  return ok;
+}
+
+int CmdRun(const std::vector<std::string>& args, const std::string& out,
+           const std::vector<std::string>& sets, bool plots, bool quiet,
+           const std::string& command) {
   std::vector<Scenario> scenarios;
   try {
     scenarios = LoadAll(args, sets);
@@ -136,87 +228,23 @@ int CmdRun(const std::vector<std::string>& args, const std::string& out, const s
     return 1;
   }
   std::signal(SIGINT, OnSigint);
-  const bool tty = isatty(fileno(stderr)) != 0;
   const auto wall0 = std::chrono::steady_clock::now();
-  std::deque<RunResult> results;  // stable addresses: plots are drawn in the background
-  std::vector<std::future<std::string>> plot_jobs;
+  const auto since = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  };
+  std::deque<RunResult> results;
   std::vector<std::string> warnings;
-  std::set<std::string> used;
   std::cerr << "orbitank: " << scenarios.size() << " run(s), output in " << out << "/\n";
-  for (std::size_t i = 0; i < scenarios.size() && !g_interrupt.load(); ++i) {
-    const Scenario& s = scenarios[i];
-    RunOptions opt;
-    opt.out_dir = OutDirFor(s, out, &used);
-    opt.interrupt = &g_interrupt;
-    const std::string label = "[" + std::to_string(i + 1) + "/" + std::to_string(scenarios.size()) + "] " + s.full_name();
-    auto last = std::chrono::steady_clock::now();
-    if (!quiet && tty) {
-      opt.progress = [&](const RunProgress& p) {
-        const auto now = std::chrono::steady_clock::now();
-        if (std::chrono::duration<double>(now - last).count() < 0.2) return;
-        last = now;
-        std::fprintf(stderr, "\r%s  t = %6.2f / %.2f s  (%3.0f %%, %.1f s wall)   ", label.c_str(), p.t, p.duration,
-                     100.0 * p.t / p.duration, p.wall);
-        std::fflush(stderr);
-      };
-    }
-    try {
-      results.push_back(RunScenario(s, opt));
-      RunResult& r = results.back();
-      // Draw this run's plots while the next one simulates (gnuplot runs as its own process).
-      plot_jobs.push_back(std::async(std::launch::async, [&r] { return WriteRunPlots(&r); }));
-      if (!quiet) {
-        std::fprintf(stderr, "%s%-44s %-11s %5.1f s  %s\n", tty ? "\r\033[K" : "", label.c_str(),
-                     Verdict(r).c_str(),
-                     r.wall_time, MetricsLine(r).c_str());
-        if (!r.message.empty()) std::fprintf(stderr, "    stopped: %s; %s holds the %ld rows up to there\n",
-                                             r.message.c_str(), r.csv_path.c_str(), r.csv_rows);
-      }
-    } catch (const std::exception& e) {
-      std::cerr << (tty ? "\r\033[K" : "") << "error: " << s.full_name() << ": " << e.what() << "\n";
-      return 1;
-    }
-  }
-  for (auto& job : plot_jobs) {
-    const std::string w = job.get();
-    if (!w.empty() && std::find(warnings.begin(), warnings.end(), w) == warnings.end()) warnings.push_back(w);
-  }
-  std::vector<RunResult> all(std::make_move_iterator(results.begin()), std::make_move_iterator(results.end()));
+  if (!RunAll(scenarios, out, quiet, &results, &warnings)) return 1;
+  std::vector<RunResult> all(std::make_move_iterator(results.begin()),
+                             std::make_move_iterator(results.end()));
   try {
-    ReportInfo info{out, command,
-                    std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count()};
-    WriteReport(all, info, &warnings);
+    WriteReport(all, ReportInfo{out, command, since()}, &warnings);
   } catch (const std::exception& e) {
     std::cerr << "error: writing the report: " << e.what() << "\n";
     return 1;
   }
-
-  const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-  // Summary.
-  int failed = 0, diverged = 0;
-  std::cout << "\nSummary (" << all.size() << " runs, " << total << " s):\n";
-  for (const auto& r : all) {
-    const bool ok = r.passed();
-    if (r.status == RunStatus::kDiverged) ++diverged;
-    else if (!ok) ++failed;
-    std::cout << "  " << (ok ? "PASS " : (r.status == RunStatus::kCompleted ? "FAIL " : "STOP ")) << r.scenario.full_name()
-              << "\n      " << MetricsLine(r) << "\n";
-    for (const auto& c : r.checks) {
-      if (c.pass) continue;
-      std::cout << "      threshold failed: " << c.metric << " = " << c.value << " (limit " << c.op << " " << c.limit
-                << ")\n";
-    }
-    if (r.status != RunStatus::kCompleted)
-      std::cout << "      " << ToString(r.status) << ": " << r.message << " (CSV truncated, valid)\n";
-  }
-  std::cout << "Report: " << (fs::path(out) / "index.html").string() << ", " << (fs::path(out) / "report.md").string()
-            << ", " << (fs::path(out) / "summary.json").string() << "\n";
-  for (const auto& w : warnings) std::cout << "warning: " << w << "\n";
-  if (g_interrupt.load()) {
-    std::cout << "Interrupted: the report covers the runs so far; the last CSV is truncated.\n";
-    return 130;
-  }
-  return (failed == 0 && diverged == 0) ? 0 : 2;
+  return PrintSummary(all, out, warnings, since());
 }
 
 }  // namespace

@@ -1,9 +1,11 @@
 #pragma once
 // Runs one scenario: builds the robot (nominal for the controller, perturbed for the plant), the
-// plant and the control cascade, then loops  Sense -> controller Update -> Step  at the control
-// rate, feeding the trajectory and accumulating the metrics (metrics.hpp). Writes into out_dir:
+// plant and the scenario's controller, then loops  Sense -> controller Update -> Step  at the
+// control rate, feeding the trajectory (Controller::SetCartesianReference) and accumulating the
+// metrics (metrics.hpp) from the plant's ground truth and the controller's telemetry
+// (interface/telemetry.hpp). Writes into out_dir:
 //   timeseries.csv   the log (decimated to output.log_rate_hz)
-//   summary.json     metrics, threshold checks, status
+//   summary.json     metrics, threshold checks, status (run_summary.hpp)
 //   scenario.yaml    the fully resolved scenario (rerun it to repeat the run exactly)
 // The loop stops cleanly on divergence (plant failure, non-finite or runaway state) or when
 // *interrupt becomes true; the CSV then holds every tick up to that point, and the status says so.
