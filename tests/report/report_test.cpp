@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include <unistd.h>
+
 #include "orbitank/report/report.hpp"
 #include "orbitank/scenario/runner.hpp"
 #include "orbitank/scenario/scenario_yaml.hpp"
@@ -26,7 +28,9 @@ Scenario Short(const std::vector<std::string>& sets = {}) {
 }
 
 TEST(Report, WritesIndexReportAndSummary) {
-  const fs::path root = fs::temp_directory_path() / "orbitank_runner_test" / "report";
+  // Per process: test runs of other build trees on the same machine share the temp folder.
+  const fs::path root = fs::temp_directory_path() / "orbitank_report_test" /
+                        std::to_string(static_cast<long>(getpid()));
   fs::remove_all(root);
   std::vector<RunResult> runs;
   for (const char* v : {"a", "b"}) {
