@@ -13,21 +13,21 @@
 // diverged; 130 interrupted (Ctrl-C; the logs written so far are valid, truncated CSVs).
 #include <CLI/CLI.hpp>
 
+#include <unistd.h>
 #include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <csignal>
-#include <deque>
-#include <future>
 #include <cstdio>
+#include <deque>
 #include <filesystem>
 #include <functional>
+#include <future>
 #include <iostream>
 #include <map>
 #include <memory>
 #include <set>
 #include <string>
-#include <unistd.h>
 #include <vector>
 
 #include "campaign_command.hpp"
@@ -50,7 +50,8 @@ extern "C" void OnSigint(int) {
   std::signal(SIGINT, SIG_DFL);  // a second Ctrl-C ends the process at once
 }
 
-std::vector<Scenario> LoadAll(const std::vector<std::string>& args, const std::vector<std::string>& sets) {
+std::vector<Scenario> LoadAll(const std::vector<std::string>& args,
+                              const std::vector<std::string>& sets) {
   std::vector<Scenario> out;
   const std::vector<std::string> names = args.empty() ? BuiltinScenarioNames() : args;
   for (const auto& a : names) {
@@ -79,7 +80,9 @@ int CmdList() {
   }
   std::cout << "Built-in models (model.builtin):\n";
   for (const auto& m : BuiltinModelNames())
-    std::cout << "  " << m << "  (floating base: 800 kg servicer in orbit; model.base: fixed = ground test with gravity)\n";
+    std::cout << "  " << m
+              << "  (floating base: 800 kg servicer in orbit; model.base: fixed = ground test with "
+                 "gravity)\n";
   return 0;
 }
 
@@ -93,7 +96,8 @@ int CmdShow(const std::string& name) {
   return 0;
 }
 
-int CmdCheck(const std::vector<std::string>& files, const std::vector<std::string>& sets, bool print) {
+int CmdCheck(const std::vector<std::string>& files, const std::vector<std::string>& sets,
+             bool print) {
   int bad = 0;
   for (const auto& f : files) {
     try {
@@ -150,8 +154,10 @@ int PrintSummary(const std::vector<RunResult>& all, const std::string& out,
   std::cout << "\nSummary (" << all.size() << " runs, " << total << " s):\n";
   for (const auto& r : all) {
     const bool ok = r.passed();
-    if (r.status == RunStatus::kDiverged) ++diverged;
-    else if (!ok) ++failed;
+    if (r.status == RunStatus::kDiverged)
+      ++diverged;
+    else if (!ok)
+      ++failed;
     std::cout << "  " << (ok ? "PASS " : (r.status == RunStatus::kCompleted ? "FAIL " : "STOP "))
               << r.scenario.full_name() << "\n      " << MetricsLine(r) << "\n";
     for (const auto& c : r.checks) {
@@ -187,8 +193,8 @@ bool RunAll(const std::vector<Scenario>& scenarios, const std::string& out, bool
     RunOptions opt;
     opt.out_dir = OutDirFor(s, out, &used);
     opt.interrupt = &g_interrupt;
-    const std::string label = "[" + std::to_string(i + 1) + "/" +
-                              std::to_string(scenarios.size()) + "] " + s.full_name();
+    const std::string label =
+        "[" + std::to_string(i + 1) + "/" + std::to_string(scenarios.size()) + "] " + s.full_name();
     opt.progress = ProgressLine(label, !quiet && tty);
     try {
       results->push_back(RunScenario(s, opt));
@@ -250,18 +256,22 @@ int CmdRun(const std::vector<std::string>& args, const std::string& out,
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"orbitank: passivity-based Cartesian impedance control of a free-floating space robot with "
-               "elastic joints (Le Tien 2018). Simulates YAML scenarios and writes a report."};
+  CLI::App app{
+      "orbitank: passivity-based Cartesian impedance control of a free-floating space robot with "
+      "elastic joints (Le Tien 2018). Simulates YAML scenarios and writes a report."};
   app.require_subcommand(1);
   app.set_version_flag("--version", "orbitank 0.1.0");
 
   std::vector<std::string> run_args, sets;
   std::string out = "out";
   bool no_plots = false, quiet = false;
-  auto* run = app.add_subcommand("run", "Run scenarios (default: all built-in ones) and write the report");
-  run->add_option("scenarios", run_args, "scenario files or built-in names (none = all built-in scenarios)");
+  auto* run =
+      app.add_subcommand("run", "Run scenarios (default: all built-in ones) and write the report");
+  run->add_option("scenarios", run_args,
+                  "scenario files or built-in names (none = all built-in scenarios)");
   run->add_option("-o,--out", out, "output folder")->capture_default_str();
-  run->add_option("-s,--set", sets, "override a key for every run, e.g. --set duration=2 (repeatable)")
+  run->add_option("-s,--set", sets,
+                  "override a key for every run, e.g. --set duration=2 (repeatable)")
       ->allow_extra_args(false);
   run->add_flag("--no-plots", no_plots, "skip the gnuplot PNGs");
   run->add_flag("-q,--quiet", quiet, "no progress output");

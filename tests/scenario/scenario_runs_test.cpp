@@ -6,10 +6,10 @@
 #include <atomic>
 #include <cmath>
 #include <cstdlib>
-#include <iomanip>
-#include <map>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
+#include <map>
 #include <sstream>
 #include <string>
 
@@ -25,9 +25,12 @@ namespace fs = std::filesystem;
 
 std::string Describe(const RunResult& r) {
   std::ostringstream o;
-  o << r.scenario.full_name() << ": " << ToString(r.status) << " " << r.message << "; " << MetricsLine(r);
+  o << r.scenario.full_name() << ": " << ToString(r.status) << " " << r.message << "; "
+    << MetricsLine(r);
   for (const auto& c : r.checks)
-    if (!c.pass) o << "\n  failed: " << c.metric << " = " << c.value << " (limit " << c.op << " " << c.limit << ")";
+    if (!c.pass)
+      o << "\n  failed: " << c.metric << " = " << c.value << " (limit " << c.op << " " << c.limit
+        << ")";
   return o.str();
 }
 
@@ -38,15 +41,24 @@ class BuiltinScenario : public ::testing::TestWithParam<std::string> {};
 // ORBITANK_WRITE_GOLDEN=1 and says why in its commit. Timings are not pinned.
 std::vector<std::pair<const char*, double>> PinnedValues(const RunResult& r) {
   const Metrics& m = r.metrics;
-  return {{"max_position_error", m.max_position_error},   {"rms_position_error", m.rms_position_error},
-          {"final_position_error", m.final_position_error}, {"max_orientation_error", m.max_orientation_error},
-          {"rms_orientation_error", m.rms_orientation_error}, {"overshoot", m.overshoot},
-          {"settling_time", m.settling_time},             {"rise_time", m.rise_time},
-          {"min_tank_energy", m.min_tank_energy},         {"final_tank_energy", m.final_tank_energy},
-          {"passivity_margin", m.passivity_margin},       {"max_motor_torque", m.max_motor_torque},
-          {"max_link_torque", m.max_link_torque},         {"max_torque_jump", m.max_torque_jump},
-          {"base_attitude_drift", m.base_attitude_drift}, {"base_position_drift", m.base_position_drift},
-          {"max_contact_force", m.max_contact_force},     {"simulated_time", m.simulated_time},
+  return {{"max_position_error", m.max_position_error},
+          {"rms_position_error", m.rms_position_error},
+          {"final_position_error", m.final_position_error},
+          {"max_orientation_error", m.max_orientation_error},
+          {"rms_orientation_error", m.rms_orientation_error},
+          {"overshoot", m.overshoot},
+          {"settling_time", m.settling_time},
+          {"rise_time", m.rise_time},
+          {"min_tank_energy", m.min_tank_energy},
+          {"final_tank_energy", m.final_tank_energy},
+          {"passivity_margin", m.passivity_margin},
+          {"max_motor_torque", m.max_motor_torque},
+          {"max_link_torque", m.max_link_torque},
+          {"max_torque_jump", m.max_torque_jump},
+          {"base_attitude_drift", m.base_attitude_drift},
+          {"base_position_drift", m.base_position_drift},
+          {"max_contact_force", m.max_contact_force},
+          {"simulated_time", m.simulated_time},
           {"trajectory_stretch", r.trajectory_stretch}};
 }
 
@@ -62,7 +74,8 @@ std::map<std::string, double> ReadGolden() {
 
 void CheckOrWriteGolden(const RunResult& r) {
   const bool write = std::getenv("ORBITANK_WRITE_GOLDEN") != nullptr;
-  static const std::map<std::string, double> golden = write ? std::map<std::string, double>() : ReadGolden();
+  static const std::map<std::string, double> golden =
+      write ? std::map<std::string, double>() : ReadGolden();
   for (const auto& [metric, value] : PinnedValues(r)) {
     const std::string key = r.scenario.full_name() + ":" + metric;
     if (write) {
@@ -122,9 +135,9 @@ TEST(Runner, WritesCsvSummaryAndResolvedScenario) {
   EXPECT_EQ(static_cast<long>(lines.size()) - 1, r.csv_rows);
   const auto count = [](const std::string& l) { return std::count(l.begin(), l.end(), ',') + 1; };
   for (const auto& l : lines) ASSERT_EQ(count(l), count(lines[0]));
-  for (const char* col : {"t,", "p_des_x", "e_p_x", "theta_7", "tau_1", "u_7", "tau_f_hat_1", "tank_T",
-                          "tank_inflow", "F_ext_fx", "base_quat_w", "V1_kinetic", "passivity_margin",
-                          "E_balance_residual"})
+  for (const char* col :
+       {"t,", "p_des_x", "e_p_x", "theta_7", "tau_1", "u_7", "tau_f_hat_1", "tank_T", "tank_inflow",
+        "F_ext_fx", "base_quat_w", "V1_kinetic", "passivity_margin", "E_balance_residual"})
     EXPECT_NE(lines[0].find(col), std::string::npos) << col;
   EXPECT_EQ(lines.back().substr(0, 4), "0.6,");
   std::ifstream js(r.summary_path);
@@ -147,9 +160,10 @@ TEST(Runner, CsvHeaderIsPinned) {
   fs::remove_all(dir);
   RunOptions opt;
   opt.out_dir = dir.string();
-  const RunResult r = RunScenario(Short({"duration=0.01", "thresholds.allow_unexecutable_motion=true"}), opt);
-  const auto pinned = Lines((fs::path(ORBITANK_SOURCE_DIR) / "tests" / "data" /
-                             "timeseries_header.txt").string());
+  const RunResult r =
+      RunScenario(Short({"duration=0.01", "thresholds.allow_unexecutable_motion=true"}), opt);
+  const auto pinned =
+      Lines((fs::path(ORBITANK_SOURCE_DIR) / "tests" / "data" / "timeseries_header.txt").string());
   ASSERT_EQ(pinned.size(), 1u);
   EXPECT_EQ(Lines(r.csv_path).front(), pinned.front());
 }
@@ -177,8 +191,8 @@ TEST(Runner, InterruptLeavesAValidTruncatedCsv) {
 
 TEST(Runner, DivergenceStopsCleanly) {
   // A plant that calls any joint deflection above 1 micro-radian a divergence.
-  const RunResult r = RunScenario(Short({"plant.max_deflection=1e-6", "trajectory.kind=step",
-                                         "trajectory.position=[0, 0.05, 0]"}));
+  const RunResult r = RunScenario(Short(
+      {"plant.max_deflection=1e-6", "trajectory.kind=step", "trajectory.position=[0, 0.05, 0]"}));
   EXPECT_EQ(r.status, RunStatus::kDiverged);
   EXPECT_NE(r.message.find("plant"), std::string::npos) << r.message;
   EXPECT_LT(r.metrics.simulated_time, 0.6);
@@ -189,7 +203,8 @@ TEST(Runner, ConfigurationErrorsNameTheKey) {
     RunScenario(Short({"controller.k_t=[1, 2, 3]"}));
     ADD_FAILURE();
   } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("controller.k_t: 3 values given, the robot has 7 joints"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("controller.k_t: 3 values given, the robot has 7 joints"),
+              std::string::npos)
         << e.what();
   }
   try {

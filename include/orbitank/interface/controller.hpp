@@ -12,11 +12,12 @@ namespace orbitank {
 /// Bit flags a controller reports from Update.
 enum ControlStatus : std::uint32_t {
   kControlOk = 0,
-  kControlSaturated = 1u << 0,      ///< torque or torque-rate limit active
-  kControlSingular = 1u << 1,       ///< singularity-robust inversion active
-  kControlBadInput = 1u << 2,       ///< non-finite measurement: safe fallback applied
-  kControlTankEmpty = 1u << 3,      ///< energy tank at its lower bound, non-passive terms off
-  kControlTankDeficit = 1u << 4,    ///< the tank could not pay a booked outflow (T hit 0): passivity not guaranteed
+  kControlSaturated = 1u << 0,  ///< torque or torque-rate limit active
+  kControlSingular = 1u << 1,   ///< singularity-robust inversion active
+  kControlBadInput = 1u << 2,   ///< non-finite measurement: safe fallback applied
+  kControlTankEmpty = 1u << 3,  ///< energy tank at its lower bound, non-passive terms off
+  kControlTankDeficit =
+      1u << 4,  ///< the tank could not pay a booked outflow (T hit 0): passivity not guaranteed
 };
 
 class Controller {
@@ -25,7 +26,8 @@ class Controller {
   /// Reset internal states (integrators, observers, tank, filters) to the measured state so
   /// that the first command is continuous. Real-time safe.
   virtual void Activate(const Measurement& m) = 0;
-  /// One control tick of period dt: read m, write cmd->u. Real-time safe. Returns ControlStatus bits.
+  /// One control tick of period dt: read m, write cmd->u. Real-time safe. Returns ControlStatus
+  /// bits.
   virtual std::uint32_t Update(const Measurement& m, double dt, Command* cmd) = 0;
   virtual const char* name() const = 0;
   /// Desired TCP motion, for controllers that follow one (others ignore it). Real-time safe.

@@ -33,33 +33,34 @@ struct RunProgress {
 };
 
 struct RunOptions {
-  std::string out_dir;                       ///< where to write (created); empty = write nothing
-  const std::atomic<bool>* interrupt = nullptr;  ///< set to true to stop (e.g. from SIGINT)
+  std::string out_dir;  ///< where to write (created); empty = write nothing
+  const std::atomic<bool>* interrupt = nullptr;      ///< set to true to stop (e.g. from SIGINT)
   std::function<void(const RunProgress&)> progress;  ///< called about every 0.25 s simulated
 };
 
 struct RunResult {
-  Scenario scenario;            ///< as run (fully resolved)
+  Scenario scenario;  ///< as run (fully resolved)
   RunStatus status = RunStatus::kCompleted;
-  std::string message;          ///< why it stopped early ("" if completed)
+  std::string message;  ///< why it stopped early ("" if completed)
   Metrics metrics;
   std::vector<Check> checks;
-  PassivityMargins passivity;   ///< worst-interval margins, controller and true energy
-  StatusCounts status_counts;   ///< ticks in each exceptional state
-  double wall_time = 0.0;       ///< [s]
-  double trajectory_stretch = 1.0;  ///< planned / requested duration (limits)
-  double trajectory_end = 0.0;  ///< [s]
-  double omega_max = 0.0;       ///< stiffest elastic mode of the plant [rad/s]
-  double omega_max_h = 0.0;     ///< omega_max x RK4 step
-  int plant_substeps = 0;       ///< RK4 steps per control period
+  PassivityMargins passivity;         ///< worst-interval margins, controller and true energy
+  StatusCounts status_counts;         ///< ticks in each exceptional state
+  double wall_time = 0.0;             ///< [s]
+  double trajectory_stretch = 1.0;    ///< planned / requested duration (limits)
+  double trajectory_end = 0.0;        ///< [s]
+  double omega_max = 0.0;             ///< stiffest elastic mode of the plant [rad/s]
+  double omega_max_h = 0.0;           ///< omega_max x RK4 step
+  int plant_substeps = 0;             ///< RK4 steps per control period
   std::vector<std::string> warnings;  ///< e.g. a plant step beyond RK4's accurate range
   /// What the plant and controller were built with, read back from them (applied_values.hpp).
   std::vector<std::pair<std::string, double>> applied;
-  std::string motion_problem;   ///< why the motion cannot be executed (only when allowed; motion_check.hpp)
+  /// Why the motion cannot be executed (only when allowed; motion_check.hpp).
+  std::string motion_problem;
   std::string out_dir, csv_path, summary_path, scenario_path;
   long csv_rows = 0;
-  int njoints = 0;                  ///< joints of the robot (CSV columns _1.._n)
-  std::vector<std::string> plots;   ///< PNG files written for this run (paths), see report/plots.hpp
+  int njoints = 0;                 ///< joints of the robot (CSV columns _1.._n)
+  std::vector<std::string> plots;  ///< PNG files written for this run (paths), see report/plots.hpp
 
   bool all_checks_pass() const;
   /// Completed and every threshold met.
