@@ -67,3 +67,22 @@ add_test(NAME install_and_consume
     "-DPYTHON_DIR=$<$<BOOL:${ORBITANK_HAVE_PYTHON}>:${ORBITANK_PYTHON_INSTALL_DIR}>"
     -P ${PROJECT_SOURCE_DIR}/cmake/OrbitankConsumerCheck.cmake)
 set_tests_properties(install_and_consume PROPERTIES LABELS install TIMEOUT 600)
+
+# The size rules (no src/ file over 500 lines, no function over 80): scripts/check_code_size.py
+# over src/ (scripts/code_size_allowed.txt lists the functions still to be split), and on two
+# fixtures so that the check itself is tested (81 lines fail, 80 pass).
+find_package(Python3 COMPONENTS Interpreter QUIET)
+if(Python3_Interpreter_FOUND)
+  set(code_size "${PROJECT_SOURCE_DIR}/scripts/check_code_size.py")
+  add_test(NAME code_size_src COMMAND ${Python3_EXECUTABLE} ${code_size}
+           --allow "${PROJECT_SOURCE_DIR}/scripts/code_size_allowed.txt"
+           "${PROJECT_SOURCE_DIR}/src")
+  add_test(NAME code_size_fails_on_81_lines COMMAND ${Python3_EXECUTABLE} ${code_size}
+           "${CMAKE_CURRENT_SOURCE_DIR}/data/code_size/long_function.cpp")
+  add_test(NAME code_size_passes_80_lines COMMAND ${Python3_EXECUTABLE} ${code_size}
+           "${CMAKE_CURRENT_SOURCE_DIR}/data/code_size/limit_function.cpp")
+  set_tests_properties(code_size_fails_on_81_lines PROPERTIES
+                       PASS_REGULAR_EXPRESSION "long_function.cpp:4: function TooLong has 81 lines")
+  set_tests_properties(code_size_src code_size_fails_on_81_lines code_size_passes_80_lines
+                       PROPERTIES LABELS style)
+endif()

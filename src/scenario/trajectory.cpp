@@ -77,6 +77,41 @@ double MinDuration(const TrajectoryConfig& cfg, const ScalingPeaks& pk, double L
   return T;
 }
 
+Trajectory::Segment MakeSegment(double t0, double T, const Vector3& p0, const Quaternion& q0,
+                                const Vector3& p1, const Quaternion& q1) {
+  Trajectory::Segment s;
+  s.t0 = t0;
+  s.duration = T;
+  s.p0 = p0;
+  s.p1 = p1;
+  s.q0 = q0;
+  Quaternion q1n = q1;
+  if (q0.dot(q1n) < 0.0) q1n.coeffs() = -q1n.coeffs();  // shortest way
+  s.q1 = q1n;
+  s.rotvec_W = RotvecOf(q1n * q0.conjugate());
+  return s;
+}
+
+/// Joint velocity limits: stretches all moving segments of traj uniformly until the ratio is
+/// <= 1; each factor also scales *planned_total.
+void StretchToJointLimits(const Trajectory& traj, std::vector<Trajectory::Segment>* segments,
+                          const Trajectory::JointSpeedRatio& joint_speed_ratio,
+                          double* planned_total) {
+  for (int iter = 0; iter < 6; ++iter) {
+    const double ratio = joint_speed_ratio(traj);
+    if (!(ratio > 1.0)) break;
+    const double f = ratio * 1.02;
+    double shift = 0.0;
+    for (auto& s : *segments) {
+      s.t0 += shift;
+      const double extra = s.duration * (f - 1.0);
+      s.duration += extra;
+      shift += extra;
+    }
+    *planned_total *= f;
+  }
+}
+
 }  // namespace
 
 Trajectory Trajectory::Build(const TrajectoryConfig& cfg, const Isometry3& X_start,
@@ -86,26 +121,13 @@ Trajectory Trajectory::Build(const TrajectoryConfig& cfg, const Isometry3& X_sta
   traj.X_start_ = X_start;
   const Vector3 p_start = X_start.translation();
   const Quaternion q_start(X_start.rotation());
-  const Matrix3 R_off = cfg.frame == OffsetFrame::kTcp ? Matrix3(X_start.rotation()) : Matrix3::Identity();
+  const Matrix3 R_off =
+      cfg.frame == OffsetFrame::kTcp ? Matrix3(X_start.rotation()) : Matrix3::Identity();
 
   // Goal pose of an offset (position offset and rotation vector in the offset frame).
   auto goal = [&](const Vector3& dp, const Vector3& drot, Vector3* p, Quaternion* q) {
     *p = p_start + R_off * dp;
     *q = (ExpRot(R_off * drot) * q_start).normalized();
-  };
-  auto make_segment = [](double t0, double T, const Vector3& p0, const Quaternion& q0,
-                         const Vector3& p1, const Quaternion& q1) {
-    Segment s;
-    s.t0 = t0;
-    s.duration = T;
-    s.p0 = p0;
-    s.p1 = p1;
-    s.q0 = q0;
-    Quaternion q1n = q1;
-    if (q0.dot(q1n) < 0.0) q1n.coeffs() = -q1n.coeffs();  // shortest way
-    s.q1 = q1n;
-    s.rotvec_W = RotvecOf(q1n * q0.conjugate());
-    return s;
   };
 
   const ScalingPeaks pk = PeakScaling(cfg.scaling);
@@ -117,7 +139,7 @@ Trajectory Trajectory::Build(const TrajectoryConfig& cfg, const Isometry3& X_sta
       Vector3 p1;
       Quaternion q1;
       goal(cfg.position, cfg.rotation, &p1, &q1);
-      traj.segments_.push_back(make_segment(cfg.start, 0.0, p_start, q_start, p1, q1));
+      traj.segments_.push_back(MakeSegment(cfg.start, 0.0, p_start, q_start, p1, q1));
       traj.is_step_ = true;
       break;
     }
@@ -125,7 +147,7 @@ Trajectory Trajectory::Build(const TrajectoryConfig& cfg, const Isometry3& X_sta
       Vector3 p1;
       Quaternion q1;
       goal(cfg.position, cfg.rotation, &p1, &q1);
-      Segment s = make_segment(cfg.start, 0.0, p_start, q_start, p1, q1);
+      Segment s = MakeSegment(cfg.start, 0.0, p_start, q_start, p1, q1);
       s.duration = MinDuration(cfg, pk, (p1 - p_start).norm(), s.rotvec_W.norm(), cfg.duration);
       requested_total = cfg.duration;
       planned_total = s.duration;
@@ -140,7 +162,7 @@ Trajectory Trajectory::Build(const TrajectoryConfig& cfg, const Isometry3& X_sta
         Vector3 p1;
         Quaternion q1;
         goal(w.position, w.rotation, &p1, &q1);
-        Segment s = make_segment(t, 0.0, p_prev, q_prev, p1, q1);
+        Segment s = MakeSegment(t, 0.0, p_prev, q_prev, p1, q1);
         s.duration = MinDuration(cfg, pk, (p1 - p_prev).norm(), s.rotvec_W.norm(), w.duration);
         requested_total += w.duration;
         planned_total += s.duration;
@@ -153,22 +175,8 @@ Trajectory Trajectory::Build(const TrajectoryConfig& cfg, const Isometry3& X_sta
     }
   }
 
-  // Joint velocity limits: stretch all moving segments uniformly until the ratio is <= 1.
-  if (joint_speed_ratio && !traj.segments_.empty() && !traj.is_step_) {
-    for (int iter = 0; iter < 6; ++iter) {
-      const double ratio = joint_speed_ratio(traj);
-      if (!(ratio > 1.0)) break;
-      const double f = ratio * 1.02;
-      double shift = 0.0;
-      for (auto& s : traj.segments_) {
-        s.t0 += shift;
-        const double extra = s.duration * (f - 1.0);
-        s.duration += extra;
-        shift += extra;
-      }
-      planned_total *= f;
-    }
-  }
+  if (joint_speed_ratio && !traj.segments_.empty() && !traj.is_step_)
+    StretchToJointLimits(traj, &traj.segments_, joint_speed_ratio, &planned_total);
   traj.stretch_ = requested_total > 0.0 ? planned_total / requested_total : 1.0;
   return traj;
 }
