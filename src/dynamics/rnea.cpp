@@ -1,14 +1,55 @@
 // Recursive Newton-Euler: inverse dynamics M a + C v + g and the bias C v + g
 // (Featherstone, RBDA Table 5.1), in body coordinates.
+#include "detail.hpp"
 #include "orbitank/dynamics/algorithms.hpp"
 #include "orbitank/spatial/motion.hpp"
-#include "detail.hpp"
 
 namespace orbitank {
 namespace detail {
+namespace {
 
-void RneaPass(const Model& model, Data& data, ConstRefVectorX v, const double* a,
-              bool with_gravity, RefVectorX out) {
+// f = I a + v x* (I v) of body k, into data.F_B[k].
+void BodyForce(Data& data, std::size_t k) {
+  const spatial::Inertia& I = data.body_inertia[k];
+  const Vector6& V = data.V_B[k];
+  const Vector6& A = data.A_B[k];
+  Vector3 hl;
+  Vector3 ha;
+  I.Apply(V.head<3>(), V.tail<3>(), hl, ha);
+  Vector3 fl;
+  Vector3 fa;
+  I.Apply(A.head<3>(), A.tail<3>(), fl, fa);
+  const Vector3 w = V.tail<3>();
+  // (v, w) x* (hl, ha) = (w x hl, w x ha + v x hl)
+  fl += w.cross(hl);
+  fa += w.cross(ha) + V.head<3>().cross(hl);
+  data.F_B[k].head<3>() = fl;
+  data.F_B[k].tail<3>() = fa;
+}
+
+// Backward sweep: joint force = S^T f, then pass f to the parent.
+void BackwardSweep(const Model& model, Data& data, RefVectorX out) {
+  const bool floating = model.floating();
+  for (int i = model.nbodies - 1; i >= 1; --i) {
+    const auto k = static_cast<std::size_t>(i);
+    const auto kp = static_cast<std::size_t>(model.parent[k]);
+    const Vector6& F = data.F_B[k];
+    out[model.idx_v[k]] = model.joint_type[k] == JointType::kRevolute
+                              ? model.axis[k].dot(F.tail<3>())
+                              : model.axis[k].dot(F.head<3>());
+    if (kp == 0 && !floating) continue;
+    Vector3 fl = data.F_B[kp].head<3>();
+    Vector3 fa = data.F_B[kp].tail<3>();
+    spatial::AddForceToParent(data.X_PB[k], F.head<3>(), F.tail<3>(), fl, fa);
+    data.F_B[kp].head<3>() = fl;
+    data.F_B[kp].tail<3>() = fa;
+  }
+}
+
+}  // namespace
+
+void RneaPass(const Model& model, Data& data, ConstRefVectorX v, const double* a, bool with_gravity,
+              RefVectorX out) {
   const int nb = model.nbodies;
   const bool floating = model.floating();
   // Base: twist v[0:6] (floating) or 0; acceleration a[0:6] minus gravity in base axes
@@ -28,26 +69,7 @@ void RneaPass(const Model& model, Data& data, ConstRefVectorX v, const double* a
   }
   if (with_gravity) A0.head<3>().noalias() -= data.X_PB[0].R.transpose() * model.gravity;
 
-  const auto body_force = [&](std::size_t k) {
-    // f = I a + v x* (I v)
-    const spatial::Inertia& I = data.body_inertia[k];
-    const Vector6& V = data.V_B[k];
-    const Vector6& A = data.A_B[k];
-    Vector3 hl;
-    Vector3 ha;
-    I.Apply(V.head<3>(), V.tail<3>(), hl, ha);
-    Vector3 fl;
-    Vector3 fa;
-    I.Apply(A.head<3>(), A.tail<3>(), fl, fa);
-    const Vector3 w = V.tail<3>();
-    // (v, w) x* (hl, ha) = (w x hl, w x ha + v x hl)
-    fl += w.cross(hl);
-    fa += w.cross(ha) + V.head<3>().cross(hl);
-    data.F_B[k].head<3>() = fl;
-    data.F_B[k].tail<3>() = fa;
-  };
-
-  if (floating) body_force(0);
+  if (floating) BodyForce(data, 0);
   for (int i = 1; i < nb; ++i) {
     const auto k = static_cast<std::size_t>(i);
     const auto kp = static_cast<std::size_t>(model.parent[k]);
@@ -77,23 +99,9 @@ void RneaPass(const Model& model, Data& data, ConstRefVectorX v, const double* a
     data.V_B[k].tail<3>() = vw;
     data.A_B[k].head<3>() = al;
     data.A_B[k].tail<3>() = aw;
-    body_force(k);
+    BodyForce(data, k);
   }
-  // Backward sweep: joint force = S^T f, then pass f to the parent.
-  for (int i = nb - 1; i >= 1; --i) {
-    const auto k = static_cast<std::size_t>(i);
-    const auto kp = static_cast<std::size_t>(model.parent[k]);
-    const Vector6& F = data.F_B[k];
-    out[model.idx_v[k]] = model.joint_type[k] == JointType::kRevolute
-                              ? model.axis[k].dot(F.tail<3>())
-                              : model.axis[k].dot(F.head<3>());
-    if (kp == 0 && !floating) continue;
-    Vector3 fl = data.F_B[kp].head<3>();
-    Vector3 fa = data.F_B[kp].tail<3>();
-    spatial::AddForceToParent(data.X_PB[k], F.head<3>(), F.tail<3>(), fl, fa);
-    data.F_B[kp].head<3>() = fl;
-    data.F_B[kp].tail<3>() = fa;
-  }
+  BackwardSweep(model, data, out);
   if (floating) out.head<6>() = data.F_B[0];
 }
 
