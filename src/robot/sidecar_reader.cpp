@@ -179,6 +179,56 @@ void ReadBase(const Reader& r, const YAML::Node& base, Sidecar& s) {
   }
 }
 
+// joints.friction: the kind per joint and the per-joint friction fields, each read by field.
+template <class Field>
+void ReadFriction(const Reader& r, const YAML::Node& fr, Sidecar& s, const Field& field) {
+  const std::size_t n = s.drives.size();
+  const auto positive = [](double x, const JointDrive&) { return x > 0.0; };
+  const auto non_negative = [](double x, const JointDrive&) { return x >= 0.0; };
+  r.CheckKeys(fr, "joints.friction",
+              {"kind", "coulomb", "stiction", "viscous", "stribeck_velocity", "lugre_sigma0",
+               "lugre_sigma1"});
+  if (const YAML::Node kind = fr["kind"]) {
+    ORBITANK_THROW_UNLESS(kind.IsScalar() || (kind.IsSequence() && kind.size() == n), r.At(kind),
+                          ": 'joints.friction.kind' must be stribeck, lugre, or a "
+                          "list with one of them per joint (",
+                          n, " entries; wrong vector size)");
+    for (std::size_t i = 0; i < n; ++i) {
+      const YAML::Node k = ElementOf(kind, i);
+      const std::string v = r.String(k, "joints.friction.kind");
+      ORBITANK_THROW_UNLESS(v == "stribeck" || v == "lugre", r.At(k),
+                            ": 'joints.friction.kind' is '", v, "', expected stribeck or lugre");
+      s.drives[i].friction.kind =
+          v == "stribeck" ? FrictionParams::Kind::kStribeck : FrictionParams::Kind::kLuGre;
+    }
+  }
+  const std::string p = "joints.friction.";
+  field(
+      fr, p, "coulomb", false, [](JointDrive& d, double x) { d.friction.coulomb = x; },
+      non_negative, "the Coulomb friction must be >= 0");
+  // Stiction defaults to the Coulomb level (no Stribeck hump) if omitted.
+  if (!fr["stiction"]) {
+    for (auto& d : s.drives) d.friction.stiction = d.friction.coulomb;
+  }
+  field(
+      fr, p, "stiction", false, [](JointDrive& d, double x) { d.friction.stiction = x; },
+      [](double x, const JointDrive& d) { return x >= d.friction.coulomb; },
+      "the stiction (breakaway) torque must be >= the Coulomb torque");
+  field(
+      fr, p, "viscous", false, [](JointDrive& d, double x) { d.friction.viscous = x; },
+      non_negative, "the viscous friction must be >= 0");
+  field(
+      fr, p, "stribeck_velocity", false,
+      [](JointDrive& d, double x) { d.friction.stribeck_velocity = x; }, positive,
+      "the Stribeck velocity must be > 0");
+  field(
+      fr, p, "lugre_sigma0", false, [](JointDrive& d, double x) { d.friction.lugre_sigma0 = x; },
+      positive, "the LuGre bristle stiffness must be > 0");
+  field(
+      fr, p, "lugre_sigma1", false, [](JointDrive& d, double x) { d.friction.lugre_sigma1 = x; },
+      non_negative, "the LuGre bristle damping must be >= 0");
+}
+
 void ReadJoints(const Reader& r, const YAML::Node& joints, Sidecar& s) {
   r.CheckKeys(joints, "joints",
               {"names", "gear_ratio", "stiffness", "motor_inertia", "joint_damping",
@@ -197,8 +247,8 @@ void ReadJoints(const Reader& r, const YAML::Node& joints, Sidecar& s) {
   s.drives.assign(n, JointDrive{});
 
   // Reads one per-joint field into the drives and checks it with `ok` (message `rule`).
-  auto field = [&](const YAML::Node& map, const std::string& prefix, const char* key,
-                   bool required, auto setter, auto ok, const char* rule) {
+  auto field = [&](const YAML::Node& map, const std::string& prefix, const char* key, bool required,
+                   auto setter, auto ok, const char* rule) {
     const YAML::Node node = map[key];
     const std::string path = prefix + key;
     if (!node) {
@@ -209,72 +259,43 @@ void ReadJoints(const Reader& r, const YAML::Node& joints, Sidecar& s) {
     const std::vector<double> values = r.PerJoint(node, path, n);
     for (std::size_t i = 0; i < n; ++i) {
       ORBITANK_THROW_UNLESS(ok(values[i], s.drives[i]), r.At(ElementOf(node, i)), ": '", path,
-                            node.IsSequence() ? Concat("[", i, "]") : std::string(),
-                            "' (joint '", s.joint_names[i], "') is ", values[i], ": ", rule);
+                            node.IsSequence() ? Concat("[", i, "]") : std::string(), "' (joint '",
+                            s.joint_names[i], "') is ", values[i], ": ", rule);
       setter(s.drives[i], values[i]);
     }
   };
   auto positive = [](double x, const JointDrive&) { return x > 0.0; };
   auto non_negative = [](double x, const JointDrive&) { return x >= 0.0; };
 
-  field(joints, "joints.", "gear_ratio", false, [](JointDrive& d, double x) { d.gear_ratio = x; },
-        positive, "the gear ratio must be > 0");
-  field(joints, "joints.", "stiffness", true, [](JointDrive& d, double x) { d.stiffness = x; },
-        positive, "the joint stiffness K must be > 0 (negative or zero stiffness)");
-  field(joints, "joints.", "motor_inertia", true,
-        [](JointDrive& d, double x) { d.motor_inertia = x; }, positive,
-        "the reflected motor inertia B must be > 0");
-  field(joints, "joints.", "joint_damping", false,
-        [](JointDrive& d, double x) { d.joint_damping = x; }, non_negative,
-        "the joint damping must be >= 0");
-  field(joints, "joints.", "max_motor_torque", false,
-        [](JointDrive& d, double x) { d.max_motor_torque = x; }, positive,
-        "the motor torque limit must be > 0");
-  field(joints, "joints.", "max_torque_rate", false,
-        [](JointDrive& d, double x) { d.max_torque_rate = x; }, positive,
-        "the torque rate limit must be > 0");
-  field(joints, "joints.", "soft_velocity_limit", false,
-        [](JointDrive& d, double x) { d.soft_velocity_limit = x; }, positive,
-        "the software velocity limit must be > 0");
+  field(
+      joints, "joints.", "gear_ratio", false, [](JointDrive& d, double x) { d.gear_ratio = x; },
+      positive, "the gear ratio must be > 0");
+  field(
+      joints, "joints.", "stiffness", true, [](JointDrive& d, double x) { d.stiffness = x; },
+      positive, "the joint stiffness K must be > 0 (negative or zero stiffness)");
+  field(
+      joints, "joints.", "motor_inertia", true,
+      [](JointDrive& d, double x) { d.motor_inertia = x; }, positive,
+      "the reflected motor inertia B must be > 0");
+  field(
+      joints, "joints.", "joint_damping", false,
+      [](JointDrive& d, double x) { d.joint_damping = x; }, non_negative,
+      "the joint damping must be >= 0");
+  field(
+      joints, "joints.", "max_motor_torque", false,
+      [](JointDrive& d, double x) { d.max_motor_torque = x; }, positive,
+      "the motor torque limit must be > 0");
+  field(
+      joints, "joints.", "max_torque_rate", false,
+      [](JointDrive& d, double x) { d.max_torque_rate = x; }, positive,
+      "the torque rate limit must be > 0");
+  field(
+      joints, "joints.", "soft_velocity_limit", false,
+      [](JointDrive& d, double x) { d.soft_velocity_limit = x; }, positive,
+      "the software velocity limit must be > 0");
 
   if (const YAML::Node fr = joints["friction"]) {
-    r.CheckKeys(fr, "joints.friction",
-                {"kind", "coulomb", "stiction", "viscous", "stribeck_velocity", "lugre_sigma0",
-                 "lugre_sigma1"});
-    if (const YAML::Node kind = fr["kind"]) {
-      ORBITANK_THROW_UNLESS(kind.IsScalar() || (kind.IsSequence() && kind.size() == n),
-                            r.At(kind), ": 'joints.friction.kind' must be stribeck, lugre, or a "
-                            "list with one of them per joint (", n, " entries; wrong vector size)");
-      for (std::size_t i = 0; i < n; ++i) {
-        const YAML::Node k = ElementOf(kind, i);
-        const std::string v = r.String(k, "joints.friction.kind");
-        ORBITANK_THROW_UNLESS(v == "stribeck" || v == "lugre", r.At(k),
-                              ": 'joints.friction.kind' is '", v, "', expected stribeck or lugre");
-        s.drives[i].friction.kind =
-            v == "stribeck" ? FrictionParams::Kind::kStribeck : FrictionParams::Kind::kLuGre;
-      }
-    }
-    const std::string p = "joints.friction.";
-    field(fr, p, "coulomb", false, [](JointDrive& d, double x) { d.friction.coulomb = x; },
-          non_negative, "the Coulomb friction must be >= 0");
-    // Stiction defaults to the Coulomb level (no Stribeck hump) if omitted.
-    if (!fr["stiction"]) {
-      for (auto& d : s.drives) d.friction.stiction = d.friction.coulomb;
-    }
-    field(fr, p, "stiction", false, [](JointDrive& d, double x) { d.friction.stiction = x; },
-          [](double x, const JointDrive& d) { return x >= d.friction.coulomb; },
-          "the stiction (breakaway) torque must be >= the Coulomb torque");
-    field(fr, p, "viscous", false, [](JointDrive& d, double x) { d.friction.viscous = x; },
-          non_negative, "the viscous friction must be >= 0");
-    field(fr, p, "stribeck_velocity", false,
-          [](JointDrive& d, double x) { d.friction.stribeck_velocity = x; }, positive,
-          "the Stribeck velocity must be > 0");
-    field(fr, p, "lugre_sigma0", false,
-          [](JointDrive& d, double x) { d.friction.lugre_sigma0 = x; }, positive,
-          "the LuGre bristle stiffness must be > 0");
-    field(fr, p, "lugre_sigma1", false,
-          [](JointDrive& d, double x) { d.friction.lugre_sigma1 = x; }, non_negative,
-          "the LuGre bristle damping must be >= 0");
+    ReadFriction(r, fr, s, field);
   } else {
     for (auto& d : s.drives) d.friction = FrictionParams{};
   }
@@ -287,8 +308,8 @@ Sidecar ReadSidecar(std::string_view yaml, const std::string& file) {
   try {
     root = YAML::Load(std::string(yaml));
   } catch (const YAML::Exception& e) {
-    throw ConfigError(Concat(file, ":", e.mark.line + 1, ":", e.mark.column + 1,
-                             ": malformed YAML: ", e.msg));
+    throw ConfigError(
+        Concat(file, ":", e.mark.line + 1, ":", e.mark.column + 1, ": malformed YAML: ", e.msg));
   }
   const Reader r(file);
   ORBITANK_THROW_UNLESS(root.IsMap(), file,
@@ -304,11 +325,12 @@ Sidecar ReadSidecar(std::string_view yaml, const std::string& file) {
     if (root["ft_sensor"]) s.ft_sensor = r.Frame(root["ft_sensor"], "ft_sensor", "ft_sensor");
     if (root["q_home"]) {
       const YAML::Node q = root["q_home"];
-      ORBITANK_THROW_UNLESS(q.IsSequence(), r.At(q), ": 'q_home' must be a list with one value per "
+      ORBITANK_THROW_UNLESS(q.IsSequence(), r.At(q),
+                            ": 'q_home' must be a list with one value per "
                             "joint of 'joints.names'");
-      ORBITANK_THROW_UNLESS(q.size() == s.joint_names.size(), r.At(q), ": 'q_home' has ",
-                            q.size(), " entries, but 'joints.names' lists ",
-                            s.joint_names.size(), " joints (wrong vector size)");
+      ORBITANK_THROW_UNLESS(q.size() == s.joint_names.size(), r.At(q), ": 'q_home' has ", q.size(),
+                            " entries, but 'joints.names' lists ", s.joint_names.size(),
+                            " joints (wrong vector size)");
       s.q_home = r.Numbers(q, "q_home", s.joint_names.size());
     }
   } catch (const YAML::Exception& e) {
