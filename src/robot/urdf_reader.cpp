@@ -7,6 +7,7 @@
 #include <console_bridge/console.h>
 #include <tinyxml.h>
 
+#include <urdf_parser/urdf_parser.h>
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -14,7 +15,6 @@
 #include <map>
 #include <mutex>
 #include <set>
-#include <urdf_parser/urdf_parser.h>
 
 #include "inertia_math.hpp"
 #include "orbitank/common/error.hpp"
@@ -49,12 +49,11 @@ void CheckNumbers(const TiXmlElement* e, const char* attr, int count, const std:
     if (*p == '\0') break;
     char* end = nullptr;
     const double x = std::strtod(p, &end);
-    ORBITANK_THROW_UNLESS(end != p && std::isfinite(x) &&
-                              (*end == '\0' || *end == ' ' || *end == '\t' || *end == '\n' ||
-                               *end == '\r'),
-                          Where(file, e->Row()), ": ", owner, ": <", e->ValueStr(), "> attribute '",
-                          attr, "' = '", text, "' is not ", count == 1 ? "a finite number" :
-                          Concat(count, " finite numbers"));
+    ORBITANK_THROW_UNLESS(
+        end != p && std::isfinite(x) &&
+            (*end == '\0' || *end == ' ' || *end == '\t' || *end == '\n' || *end == '\r'),
+        Where(file, e->Row()), ": ", owner, ": <", e->ValueStr(), "> attribute '", attr, "' = '",
+        text, "' is not ", count == 1 ? "a finite number" : Concat(count, " finite numbers"));
     ++n;
     p = end;
   }
@@ -91,6 +90,64 @@ void CheckInertialElement(const TiXmlElement* inertial, const std::string& file,
   }
 }
 
+// One <joint> element: name (unique), supported type, parent and child links that exist, origin,
+// axis and limits.
+XmlJoint CheckJoint(const TiXmlElement* e, int order, const std::map<std::string, XmlLink>& links,
+                    std::map<std::string, int>* joint_line, const std::string& file) {
+  XmlJoint j;
+  j.line = e->Row();
+  j.order = order;
+  const char* name = Attr(e, "name");
+  ORBITANK_THROW_UNLESS(name != nullptr && *name != '\0', Where(file, j.line),
+                        ": <joint> without a 'name' attribute");
+  j.name = name;
+  auto [it, inserted] = joint_line->emplace(j.name, j.line);
+  ORBITANK_THROW_UNLESS(inserted, Where(file, j.line), ": joint '", j.name,
+                        "' is defined twice (first at line ", it->second, ")");
+  const char* type = Attr(e, "type");
+  ORBITANK_THROW_UNLESS(type != nullptr, Where(file, j.line), ": joint '", j.name,
+                        "' has no 'type' attribute");
+  j.type = type;
+  ORBITANK_THROW_UNLESS(j.type != "floating" && j.type != "planar", Where(file, j.line),
+                        ": joint '", j.name, "': type '", j.type,
+                        "' is not supported inside the tree (only the base may float; "
+                        "use revolute, continuous, prismatic or fixed)");
+  ORBITANK_THROW_UNLESS(
+      j.type == "revolute" || j.type == "continuous" || j.type == "prismatic" || j.type == "fixed",
+      Where(file, j.line), ": joint '", j.name, "': unknown joint type '", j.type,
+      "' (expected revolute, continuous, prismatic or fixed)");
+  const TiXmlElement* parent = e->FirstChildElement("parent");
+  const TiXmlElement* child = e->FirstChildElement("child");
+  ORBITANK_THROW_UNLESS(parent != nullptr && Attr(parent, "link") != nullptr, Where(file, j.line),
+                        ": joint '", j.name, "' has no <parent link=\"...\"/>");
+  ORBITANK_THROW_UNLESS(child != nullptr && Attr(child, "link") != nullptr, Where(file, j.line),
+                        ": joint '", j.name, "' has no <child link=\"...\"/>");
+  j.parent = Attr(parent, "link");
+  j.child = Attr(child, "link");
+  ORBITANK_THROW_UNLESS(links.count(j.parent) != 0, Where(file, parent->Row()), ": joint '", j.name,
+                        "': parent link '", j.parent, "' is not defined");
+  ORBITANK_THROW_UNLESS(links.count(j.child) != 0, Where(file, child->Row()), ": joint '", j.name,
+                        "': child link '", j.child, "' is not defined");
+  ORBITANK_THROW_UNLESS(j.parent != j.child, Where(file, j.line), ": joint '", j.name,
+                        "' connects link '", j.parent, "' to itself (not a tree)");
+  const std::string owner = Concat("joint '", j.name, "'");
+  CheckOrigin(e, file, owner);
+  if (const TiXmlElement* axis = e->FirstChildElement("axis")) {
+    CheckNumbers(axis, "xyz", 3, file, owner);
+  }
+  if (const TiXmlElement* limit = e->FirstChildElement("limit")) {
+    for (const char* a : {"lower", "upper", "effort", "velocity"}) {
+      CheckNumbers(limit, a, 1, file, owner);
+    }
+  }
+  if (j.type != "fixed") {
+    ORBITANK_THROW_UNLESS(j.type == "continuous" || e->FirstChildElement("limit") != nullptr,
+                          Where(file, j.line), ": joint '", j.name, "' (", j.type,
+                          ") has no <limit> element");
+  }
+  return j;
+}
+
 // Structural pass; returns the joints in declaration order (for a stable depth-first numbering).
 std::vector<XmlJoint> CheckStructure(const std::string& xml, const std::string& file) {
   TiXmlDocument doc;
@@ -122,59 +179,7 @@ std::vector<XmlJoint> CheckStructure(const std::string& xml, const std::string& 
   std::map<std::string, const XmlJoint*> parent_joint_of;  // child link -> joint
   for (const TiXmlElement* e = robot->FirstChildElement("joint"); e;
        e = e->NextSiblingElement("joint")) {
-    XmlJoint j;
-    j.line = e->Row();
-    j.order = static_cast<int>(joints.size());
-    const char* name = Attr(e, "name");
-    ORBITANK_THROW_UNLESS(name != nullptr && *name != '\0', Where(file, j.line),
-                          ": <joint> without a 'name' attribute");
-    j.name = name;
-    auto [it, inserted] = joint_line.emplace(j.name, j.line);
-    ORBITANK_THROW_UNLESS(inserted, Where(file, j.line), ": joint '", j.name,
-                          "' is defined twice (first at line ", it->second, ")");
-    const char* type = Attr(e, "type");
-    ORBITANK_THROW_UNLESS(type != nullptr, Where(file, j.line), ": joint '", j.name,
-                          "' has no 'type' attribute");
-    j.type = type;
-    ORBITANK_THROW_UNLESS(j.type != "floating" && j.type != "planar", Where(file, j.line),
-                          ": joint '", j.name, "': type '", j.type,
-                          "' is not supported inside the tree (only the base may float; "
-                          "use revolute, continuous, prismatic or fixed)");
-    ORBITANK_THROW_UNLESS(j.type == "revolute" || j.type == "continuous" ||
-                              j.type == "prismatic" || j.type == "fixed",
-                          Where(file, j.line), ": joint '", j.name, "': unknown joint type '",
-                          j.type, "' (expected revolute, continuous, prismatic or fixed)");
-    const TiXmlElement* parent = e->FirstChildElement("parent");
-    const TiXmlElement* child = e->FirstChildElement("child");
-    ORBITANK_THROW_UNLESS(parent != nullptr && Attr(parent, "link") != nullptr,
-                          Where(file, j.line), ": joint '", j.name,
-                          "' has no <parent link=\"...\"/>");
-    ORBITANK_THROW_UNLESS(child != nullptr && Attr(child, "link") != nullptr, Where(file, j.line),
-                          ": joint '", j.name, "' has no <child link=\"...\"/>");
-    j.parent = Attr(parent, "link");
-    j.child = Attr(child, "link");
-    ORBITANK_THROW_UNLESS(links.count(j.parent) != 0, Where(file, parent->Row()), ": joint '",
-                          j.name, "': parent link '", j.parent, "' is not defined");
-    ORBITANK_THROW_UNLESS(links.count(j.child) != 0, Where(file, child->Row()), ": joint '",
-                          j.name, "': child link '", j.child, "' is not defined");
-    ORBITANK_THROW_UNLESS(j.parent != j.child, Where(file, j.line), ": joint '", j.name,
-                          "' connects link '", j.parent, "' to itself (not a tree)");
-    const std::string owner = Concat("joint '", j.name, "'");
-    CheckOrigin(e, file, owner);
-    if (const TiXmlElement* axis = e->FirstChildElement("axis")) {
-      CheckNumbers(axis, "xyz", 3, file, owner);
-    }
-    if (const TiXmlElement* limit = e->FirstChildElement("limit")) {
-      for (const char* a : {"lower", "upper", "effort", "velocity"}) {
-        CheckNumbers(limit, a, 1, file, owner);
-      }
-    }
-    if (j.type != "fixed") {
-      ORBITANK_THROW_UNLESS(j.type == "continuous" || e->FirstChildElement("limit") != nullptr,
-                            Where(file, j.line), ": joint '", j.name, "' (", j.type,
-                            ") has no <limit> element");
-    }
-    joints.push_back(j);
+    joints.push_back(CheckJoint(e, static_cast<int>(joints.size()), links, &joint_line, file));
   }
   for (const XmlJoint& j : joints) {
     auto [it, inserted] = parent_joint_of.emplace(j.child, &j);
@@ -192,8 +197,9 @@ std::vector<XmlJoint> CheckStructure(const std::string& xml, const std::string& 
                         "cycle (not a tree)");
   if (roots.size() > 1) {
     std::string list;
-    for (const auto& r : roots) list += (list.empty() ? "'" : ", '") + r + "' (line " +
-                                        std::to_string(links.at(r).line) + ")";
+    for (const auto& r : roots)
+      list +=
+          (list.empty() ? "'" : ", '") + r + "' (line " + std::to_string(links.at(r).line) + ")";
     throw ConfigError(Concat(file, ": ", roots.size(), " root links ", list,
                              ": a URDF must be one connected tree with a single root"));
   }
@@ -212,8 +218,7 @@ std::vector<XmlJoint> CheckStructure(const std::string& xml, const std::string& 
   for (const XmlJoint& j : joints) {
     ORBITANK_THROW_UNLESS(reached.count(j.child) != 0, Where(file, j.line), ": joint '", j.name,
                           "' is part of a cycle (link '", j.child,
-                          "' is not reachable from the root link '", roots[0],
-                          "'; not a tree)");
+                          "' is not reachable from the root link '", roots[0], "'; not a tree)");
   }
   return joints;
 }
@@ -327,8 +332,8 @@ class TreeBuilder {
       b.joint_name = joint->name;
       b.X_PJ = X_BL * X_LC;
       const Vector3 axis(joint->axis.x, joint->axis.y, joint->axis.z);
-      ORBITANK_THROW_UNLESS(axis.allFinite() && axis.norm() > 1e-9, file_, ": joint '",
-                            joint->name, "': <axis xyz> must be a non-zero vector");
+      ORBITANK_THROW_UNLESS(axis.allFinite() && axis.norm() > 1e-9, file_, ": joint '", joint->name,
+                            "': <axis xyz> must be a non-zero vector");
       b.axis = axis.normalized();
       const double inf = std::numeric_limits<double>::infinity();
       switch (joint->type) {
@@ -358,10 +363,10 @@ class TreeBuilder {
         // URDF limits of 0 mean "not given" for continuous joints; elsewhere they are an error.
         if (l.velocity > 0.0) b.velocity = l.velocity;
         if (l.effort > 0.0) b.effort = l.effort;
-        ORBITANK_THROW_UNLESS(joint->type == urdf::Joint::CONTINUOUS ||
-                                  (l.velocity > 0.0 && l.effort > 0.0),
-                              file_, ": joint '", joint->name, "': <limit effort=\"", l.effort,
-                              "\" velocity=\"", l.velocity, "\"> must both be > 0");
+        ORBITANK_THROW_UNLESS(
+            joint->type == urdf::Joint::CONTINUOUS || (l.velocity > 0.0 && l.effort > 0.0), file_,
+            ": joint '", joint->name, "': <limit effort=\"", l.effort, "\" velocity=\"", l.velocity,
+            "\"> must both be > 0");
       }
       const int index = static_cast<int>(tree_.bodies.size());
       tree_.bodies.push_back(b);
@@ -391,8 +396,9 @@ UrdfTree ReadUrdf(std::string_view xml_view, const std::string& file) {
                           "') has no mass: no <inertial> on it or on the links fixed to it "
                           "(missing inertia)");
     const std::string problem = InertiaProblem(b.inertia.inertia_com);
-    ORBITANK_THROW_UNLESS(problem.empty(), file, ": link '", b.name, "' (with links fixed to it): ",
-                          problem, " (missing or degenerate inertia)");
+    ORBITANK_THROW_UNLESS(problem.empty(), file, ": link '", b.name,
+                          "' (with links fixed to it): ", problem,
+                          " (missing or degenerate inertia)");
   }
   return tree;
 }
