@@ -37,14 +37,18 @@ std::string RunLink(long index, const std::string& dir) {
   return id;
 }
 
-void Overview(const CampaignSpec& spec, const CampaignSummary& s, std::ostream& h) {
+void Overview(const CampaignSpec& spec, const CampaignSummary& s, const std::string& dir,
+              std::ostream& h) {
   h << "<h1>Campaign " << HtmlEscape(s.name) << "</h1>\n<p>" << HtmlEscape(spec.description)
     << "</p>\n<p>Base scenario <code>" << HtmlEscape(spec.base) << "</code>, " << s.runs << " of "
     << s.planned << " runs" << (s.complete ? "" : " (incomplete)");
   if (!s.stop_reason.empty()) h << ", stopped early: " << HtmlEscape(s.stop_reason);
   h << ". Files: <a href=\"runs.csv\">runs.csv</a>, <a href=\"runs.jsonl\">runs.jsonl</a>, "
        "<a href=\"summary.json\">summary.json</a>, <a href=\"summary.md\">summary.md</a>, "
-       "<a href=\"spec.yaml\">spec.yaml</a>, <a href=\"timing.json\">timing.json</a>.</p>\n";
+       "<a href=\"spec.yaml\">spec.yaml</a>"
+    << (fs::exists(fs::path(dir) / "timing.json") ? ", <a href=\"timing.json\">timing.json</a>"
+                                                  : "")
+    << ".</p>\n";
   h << "<table><tr><th>passed</th><th>failed</th><th>diverged</th><th>rejected</th>"
        "<th>pass rate</th><th>95 % interval</th><th>success &ge; (90 % conf.)</th>"
        "<th>success &ge; (95 % conf.)</th></tr>\n<tr><td>"
@@ -110,7 +114,7 @@ std::vector<std::string> WriteCampaignPage(const CampaignSpec& spec, CampaignOut
   }
   std::ostringstream h;
   h << kHead;
-  Overview(spec, out.summary, h);
+  Overview(spec, out.summary, dir, h);
   if (!out.summary.rates.empty()) {
     h << "<h2>Rates</h2><p>";
     Rates(out.summary.rates, h);
