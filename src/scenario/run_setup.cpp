@@ -6,6 +6,7 @@
 
 #include "orbitank/dynamics/algorithms.hpp"
 #include "orbitank/plant/modal_frequency.hpp"
+#include "orbitank/scenario/applied_values.hpp"
 #include "orbitank/scenario/cascade_scenario.hpp"
 #include "orbitank/scenario/motion_check.hpp"
 #include "orbitank/scenario/runner.hpp"
@@ -122,6 +123,8 @@ RunSetup BuildRunSetup(const Scenario& s, RunResult* result) {
   r.plant->Reset(r.plant->RestState(robot.q_home));
 
   r.controller = MakeController(s, robot);  // by name (controller.type)
+  // What the run really uses, from the built objects (campaigns test it against their draws).
+  result->applied = AppliedValues(robot, *r.plant, *r.controller);
 
   r.trajectory = std::make_unique<Trajectory>(PlanTrajectory(s, robot));
   RequireExecutableMotion(s, robot, *r.trajectory);

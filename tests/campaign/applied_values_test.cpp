@@ -1,7 +1,6 @@
 // Proof that dispersions reach the simulation: 200 runs of a campaign, the values the built plant
 // and controller used (read back from them, applied_values.hpp) equal the draws, and their
 // sample follows the requested distributions. A key that is parsed but never applied fails here.
-// (Disabled until the runner fills RunResult::applied: lands with the runner restructuring.)
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -74,7 +73,7 @@ std::vector<double> Applied(const std::string& name) {
 
 const double kKs = 1.63 / std::sqrt(200.0);  // 1 % level
 
-TEST(DISABLED_CampaignApplied, EveryRunCompletedAndReadBackItsDraws) {
+TEST(CampaignApplied, EveryRunCompletedAndReadBackItsDraws) {
   ASSERT_EQ(Rows().size(), 200u);
   for (const auto& r : Rows()) ASSERT_EQ(r.status, "completed") << r.id << ": " << r.message;
   const std::map<std::string, std::string> keys = {
@@ -93,7 +92,7 @@ TEST(DISABLED_CampaignApplied, EveryRunCompletedAndReadBackItsDraws) {
   for (const double b : Applied("plant.base_mass_scale")) EXPECT_DOUBLE_EQ(b, 1.0);
 }
 
-TEST(DISABLED_CampaignApplied, TheAppliedValuesFollowTheRequestedDistributions) {
+TEST(CampaignApplied, TheAppliedValuesFollowTheRequestedDistributions) {
   const auto uniform = [](double a, double b) {
     return [=](double v) { return (v - a) / (b - a); };
   };
