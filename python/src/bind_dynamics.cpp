@@ -2,6 +2,7 @@
 // checks the sizes the C++ API only asserts (ValueError) and returns a copy of its result (the
 // same values stay readable as views on Data). Frames by name or index; Jacobian rows
 // [linear; angular], in world axes ("world") or the frame's own axes ("local").
+#include <algorithm>
 #include <variant>
 
 #include "orbitank/dynamics/algorithms.hpp"
@@ -11,6 +12,31 @@ namespace orbitank::python {
 namespace {
 
 using FrameArg = std::variant<int, std::string>;
+
+/// Vector arguments as float64 C arrays (numpy converts other inputs, copying them) and results
+/// as new arrays filled by one copy: pybind11's Eigen casters cost about 0.2 us more per argument
+/// and result (docs/benchmarks.md, "Python").
+using In = py::array_t<double, py::array::c_style | py::array::forcecast>;
+
+Eigen::Map<const VectorX> Vec(const In& a, const char* name, Eigen::Index n) {
+  if (a.ndim() != 1) throw py::value_error(std::string(name) + ": expected a 1-D array");
+  CheckSize(name, a.shape(0), n);
+  return Eigen::Map<const VectorX>(a.data(), n);
+}
+
+py::array_t<double> Out(const VectorX& x) {
+  py::array_t<double> a(x.size());
+  std::copy(x.data(), x.data() + x.size(), a.mutable_data());
+  return a;
+}
+
+/// A C-ordered copy of a (column-major) Eigen matrix.
+template <class M>
+py::array_t<double> OutMatrix(const M& x) {
+  py::array_t<double> a({x.rows(), x.cols()});
+  Eigen::Map<MatrixXR>(a.mutable_data(), x.rows(), x.cols()) = x;
+  return a;
+}
 
 int FrameOf(const Model& model, const FrameArg& frame) {
   int index = -1;
@@ -41,22 +67,16 @@ void CheckData(const Model& model, const Data& data) {
       data.X_WF.size() != model.frames.size())
     throw py::value_error("data was not made for this model (Data(model))");
 }
-void CheckQ(const Model& model, ConstRefVectorX q) { CheckSize("q", q.size(), model.nq); }
-void CheckV(const Model& model, ConstRefVectorX v, const char* name = "v") {
-  CheckSize(name, v.size(), model.nv);
-}
 
 void BindKinematics(py::module_& m) {
   m.def(
       "forward_kinematics",
-      [](const Model& model, Data& data, ConstRefVectorX q, std::optional<VectorX> v) {
+      [](const Model& model, Data& data, const In& q, std::optional<In> v) {
         CheckData(model, data);
-        CheckQ(model, q);
         if (v) {
-          CheckV(model, *v);
-          ForwardKinematics(model, data, q, *v);
+          ForwardKinematics(model, data, Vec(q, "q", model.nq), Vec(*v, "v", model.nv));
         } else {
-          ForwardKinematics(model, data, q);
+          ForwardKinematics(model, data, Vec(q, "q", model.nq));
         }
       },
       py::arg("model"), py::arg("data"), py::arg("q"), py::arg("v") = py::none(),
@@ -82,9 +102,14 @@ void BindKinematics(py::module_& m) {
       "frame_jacobian",
       [](const Model& model, const Data& data, const FrameArg& frame, const std::string& ref) {
         CheckData(model, data);
-        Matrix6X J(6, model.nv);
-        FrameJacobian(model, data, FrameOf(model, frame), ReferenceOf(ref), J);
-        return MatrixXR(J);
+        py::array_t<double> out({py::ssize_t{6}, py::ssize_t{model.nv}});
+        Eigen::Map<Eigen::Matrix<double, 6, Eigen::Dynamic, Eigen::RowMajor>> J(out.mutable_data(),
+                                                                                6, model.nv);
+        // The C++ API fills a column-major 6 x nv; its scratch is reused, then copied once.
+        Matrix6X& scratch = const_cast<Data&>(data).J_scratch;
+        FrameJacobian(model, data, FrameOf(model, frame), ReferenceOf(ref), scratch);
+        J = scratch;
+        return out;
       },
       py::arg("model"), py::arg("data"), py::arg("frame"), py::arg("reference") = "world",
       "6 x nv Jacobian of a frame (rows [linear; angular]) at the last forward_kinematics.");
@@ -92,7 +117,8 @@ void BindKinematics(py::module_& m) {
       "frame_jdot_v",
       [](const Model& model, Data& data, const FrameArg& frame, const std::string& ref) {
         CheckData(model, data);
-        return Vector6(FrameJdotV(model, data, FrameOf(model, frame), ReferenceOf(ref)));
+        const Vector6 a = FrameJdotV(model, data, FrameOf(model, frame), ReferenceOf(ref));
+        return Out(a);
       },
       py::arg("model"), py::arg("data"), py::arg("frame"), py::arg("reference") = "world",
       "Jdot v of a frame (6): its classical acceleration for zero ddq, at the state of the last "
@@ -102,41 +128,33 @@ void BindKinematics(py::module_& m) {
 void BindInertiaAlgorithms(py::module_& m) {
   m.def(
       "crba",
-      [](const Model& model, Data& data, ConstRefVectorX q) {
+      [](const Model& model, Data& data, const In& q) {
         CheckData(model, data);
-        CheckQ(model, q);
-        return MatrixXR(Crba(model, data, q));
+        return OutMatrix(Crba(model, data, Vec(q, "q", model.nq)));
       },
       py::arg("model"), py::arg("data"), py::arg("q"),
       "Mass matrix M_s (nv x nv), eq. (4), composite-rigid-body algorithm (also data.M).");
   m.def(
       "nonlinear_effects",
-      [](const Model& model, Data& data, ConstRefVectorX q, ConstRefVectorX v) {
+      [](const Model& model, Data& data, const In& q, const In& v) {
         CheckData(model, data);
-        CheckQ(model, q);
-        CheckV(model, v);
-        return VectorX(NonLinearEffects(model, data, q, v));
+        return Out(NonLinearEffects(model, data, Vec(q, "q", model.nq), Vec(v, "v", model.nv)));
       },
       py::arg("model"), py::arg("data"), py::arg("q"), py::arg("v"), "Bias C(q, v) v + g(q) (nv).");
   m.def(
       "rnea",
-      [](const Model& model, Data& data, ConstRefVectorX q, ConstRefVectorX v, ConstRefVectorX a) {
+      [](const Model& model, Data& data, const In& q, const In& v, const In& a) {
         CheckData(model, data);
-        CheckQ(model, q);
-        CheckV(model, v);
-        CheckV(model, a, "a");
-        return VectorX(Rnea(model, data, q, v, a));
+        return Out(
+            Rnea(model, data, Vec(q, "q", model.nq), Vec(v, "v", model.nv), Vec(a, "a", model.nv)));
       },
       py::arg("model"), py::arg("data"), py::arg("q"), py::arg("v"), py::arg("a"),
       "Inverse dynamics M a + C v + g (nv), recursive Newton-Euler.");
   const auto fd = [](auto algorithm) {
-    return [algorithm](const Model& model, Data& data, ConstRefVectorX q, ConstRefVectorX v,
-                       ConstRefVectorX tau) {
+    return [algorithm](const Model& model, Data& data, const In& q, const In& v, const In& tau) {
       CheckData(model, data);
-      CheckQ(model, q);
-      CheckV(model, v);
-      CheckV(model, tau, "tau");
-      return VectorX(algorithm(model, data, q, v, tau));
+      return Out(algorithm(model, data, Vec(q, "q", model.nq), Vec(v, "v", model.nv),
+                           Vec(tau, "tau", model.nv)));
     };
   };
   m.def("forward_dynamics", fd(&ForwardDynamics), py::arg("model"), py::arg("data"), py::arg("q"),
@@ -150,11 +168,9 @@ void BindInertiaAlgorithms(py::module_& m) {
 void BindMomentumAndReduced(py::module_& m) {
   m.def(
       "compute_momentum_and_energy",
-      [](const Model& model, Data& data, ConstRefVectorX q, ConstRefVectorX v) {
+      [](const Model& model, Data& data, const In& q, const In& v) {
         CheckData(model, data);
-        CheckQ(model, q);
-        CheckV(model, v);
-        ComputeMomentumAndEnergy(model, data, q, v);
+        ComputeMomentumAndEnergy(model, data, Vec(q, "q", model.nq), Vec(v, "v", model.nv));
         py::dict out;
         out["h_W"] = data.h_W;
         out["com_W"] = data.com_W;
@@ -173,8 +189,8 @@ void BindMomentumAndReduced(py::module_& m) {
         const VectorX extra = extra_joint_inertia.value_or(VectorX());
         if (extra.size() != 0) CheckSize("extra_joint_inertia", extra.size(), model.njoints);
         ComputeReducedDynamics(model, data, FrameOf(model, frame), extra, compute_lambda);
-        return py::make_tuple(MatrixXR(data.M_sigma), MatrixXR(data.J_gen),
-                              MatrixXR(data.Lambda_sigma));
+        return py::make_tuple(OutMatrix(data.M_sigma), OutMatrix(data.J_gen),
+                              OutMatrix(data.Lambda_sigma));
       },
       py::arg("model"), py::arg("data"), py::arg("frame"),
       py::arg("extra_joint_inertia") = py::none(), py::arg("compute_lambda") = true,
@@ -186,32 +202,29 @@ void BindMomentumAndReduced(py::module_& m) {
 void BindConfigurationSpace(py::module_& m) {
   m.def(
       "integrate",
-      [](const Model& model, ConstRefVectorX q, ConstRefVectorX dv) {
-        CheckQ(model, q);
-        CheckV(model, dv, "dv");
-        VectorX out(model.nq);
-        Integrate(model, q, dv, out);
+      [](const Model& model, const In& q, const In& dv) {
+        py::array_t<double> out(model.nq);
+        Eigen::Map<VectorX> q1(out.mutable_data(), model.nq);
+        Integrate(model, Vec(q, "q", model.nq), Vec(dv, "dv", model.nv), q1);
         return out;
       },
       py::arg("model"), py::arg("q"), py::arg("dv"),
       "q (+) dv (nq): the base moves along the exponential map of its body twist.");
   m.def(
       "difference",
-      [](const Model& model, ConstRefVectorX q0, ConstRefVectorX q1) {
-        CheckSize("q0", q0.size(), model.nq);
-        CheckSize("q1", q1.size(), model.nq);
-        VectorX dv(model.nv);
-        Difference(model, q0, q1, dv);
-        return dv;
+      [](const Model& model, const In& q0, const In& q1) {
+        py::array_t<double> out(model.nv);
+        Eigen::Map<VectorX> dv(out.mutable_data(), model.nv);
+        Difference(model, Vec(q0, "q0", model.nq), Vec(q1, "q1", model.nq), dv);
+        return out;
       },
       py::arg("model"), py::arg("q0"), py::arg("q1"), "q1 (-) q0 (nv), the inverse of integrate.");
   m.def(
       "normalize_configuration",
-      [](const Model& model, ConstRefVectorX q) {
-        CheckQ(model, q);
-        VectorX out = q;
+      [](const Model& model, const In& q) {
+        VectorX out = Vec(q, "q", model.nq);
         NormalizeConfiguration(model, out);
-        return out;
+        return Out(out);
       },
       py::arg("model"), py::arg("q"), "q with a unit base quaternion (a copy).");
 }

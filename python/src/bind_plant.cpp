@@ -3,6 +3,7 @@
 // it from a scenario. Step API: sense(m) -> Measurement, step(u) -> status; the batch API
 // (run) is in bind_rollout.cpp.
 #include "orbitank/dynamics/algorithms.hpp"
+#include "orbitank/plant/modal_frequency.hpp"
 #include "orbitank/plant/plant.hpp"
 #include "orbitank/scenario/scenario_yaml.hpp"
 #include "py_common.hpp"
@@ -20,8 +21,11 @@ std::unique_ptr<Plant> MakePlant(const Robot& robot, const Scenario& s) {
   ForwardKinematics(robot.model, data0, q0);
   Robot plant_robot = robot;
   ApplyRandomPerturbation(s, &plant_robot);
-  const PlantOptions options =
+  PlantOptions options =
       MakePlantOptions(s, robot, data0.X_WF[static_cast<std::size_t>(robot.model.tcp_frame)]);
+  if (s.plant.max_omega_h > 0.0)  // as the runner: RK4 steps from the stiffest elastic mode
+    options.substeps = SubstepsFor(StiffestModalFrequency(plant_robot, plant_robot.q_home),
+                                   options.control_rate, s.plant.max_omega_h, options.substeps);
   auto plant = std::make_unique<Plant>(plant_robot, options);
   plant->Reset(plant->RestState(robot.q_home));
   return plant;

@@ -140,3 +140,12 @@ def test_campaign_table(tmp_path):
     assert np.array_equal(again.table["max_position_error"], t["max_position_error"])
     with pytest.raises(ot.ConfigError):
         ot.run_campaign({"base": "nope"}, str(tmp_path / "bad"))
+
+
+def test_the_setup_builds_the_plant_as_the_runner():
+    s = {"extends": "step_response", "duration": 0.25, "plant": {"max_omega_h": 0.1}}
+    setup = ot.ScenarioSetup(s)
+    run = ot.run_scenario(s)
+    substeps = run.summary["plant_step"]["substeps"]
+    assert substeps > 2 and setup.plant.substeps == substeps
+    assert ot.Plant(setup.robot, {"plant": {"max_omega_h": 0.1}}).substeps == substeps
