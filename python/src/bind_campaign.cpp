@@ -5,6 +5,7 @@
 #include "orbitank/campaign/campaign_runner.hpp"
 #include "orbitank/campaign/campaign_summary.hpp"
 #include "py_common.hpp"
+#include "py_interrupt.hpp"
 #include "py_params.hpp"
 
 namespace orbitank::python {
@@ -66,10 +67,10 @@ py::dict RunCampaignPy(py::handle spec, const std::string& out_dir, int jobs,
   o.out_dir = out_dir;
   o.jobs = jobs;
   CampaignOutcome outcome;
-  {
-    py::gil_scoped_release release;
+  RunInterruptible([&](const std::atomic<bool>* interrupt) {
+    o.interrupt = interrupt;
     outcome = RunCampaign(s, o);
-  }
+  });
   py::dict d;
   d["table"] = Table(outcome.rows);
   d["summary_json"] = CampaignSummaryJson(outcome.summary);

@@ -107,7 +107,12 @@ void BindDiagnostics(py::module_& m) {
       .def_readonly("gamma", &CascadeDiagnostics::gamma)
       .def_readonly("sigma", &CascadeDiagnostics::sigma)
       .def_readonly("V1", &CascadeDiagnostics::V1)
-      .def_readonly("power_applied", &CascadeDiagnostics::power_applied);
+      .def_readonly("power_applied", &CascadeDiagnostics::power_applied)
+      .def("__repr__", [](const CascadeDiagnostics& d) {
+        return "<orbitank.CascadeDiagnostics t=" + std::to_string(d.t) + " mode='" +
+               EnumName(d.mode) + "' position_error=" + std::to_string(d.position_error) +
+               " tank_energy=" + std::to_string(d.tank_energy) + ">";
+      });
 }
 
 void BindControllerClass(py::module_& m) {

@@ -12,6 +12,7 @@
 #include "orbitank/scenario/controller_registry.hpp"
 #include "py_common.hpp"
 #include "py_controller.hpp"
+#include "py_interrupt.hpp"
 #include "py_plant.hpp"
 #include "py_scenario_dict.hpp"
 #include "sim_loop.hpp"
@@ -107,15 +108,14 @@ py::dict PlantRun(Plant& plant, long steps, PyController* controller, py::handle
   Command own;
   own.Resize(n);
   LoopOutcome outcome;
-  {
-    py::gil_scoped_release release;
+  RunInterruptible([&](const std::atomic<bool>* interrupt) {
     outcome = RunLoop(plant, controller ? controller->controller.get() : nullptr,
                       controller ? controller->cascade : nullptr, meas,
                       controller ? controller->cmd : own, InputsOf(cmd_in, ref_in, 0, steps, n),
-                      steps, buffers[0]);
-  }
+                      steps, buffers[0], interrupt);
+  });
   out["ticks"] = outcome.ticks;
-  out["status"] = ToString(outcome.status);
+  out["status"] = outcome.interrupted ? "interrupted" : ToString(outcome.status);
   out["message"] = outcome.message;
   return out;
 }
@@ -186,8 +186,7 @@ py::dict Rollout(const Robot& robot, long steps, py::handle plant_cfg, py::handl
   }
   std::vector<SignalBuffers> buffers;
   py::dict out = AllocateSignals(robot.model, runs, steps, &buffers);
-  {
-    py::gil_scoped_release release;
+  RunInterruptible([&](const std::atomic<bool>* interrupt) {
     ParallelFor(static_cast<std::size_t>(runs), jobs, [&](std::size_t r) {
       RunSetup& s = setups[r];
       try {
@@ -205,8 +204,8 @@ py::dict Rollout(const Robot& robot, long steps, py::handle plant_cfg, py::handl
         cmd.Resize(n);
         const LoopOutcome o = RunLoop(
             *plant, controller.get(), dynamic_cast<ControlCascade*>(controller.get()), meas, cmd,
-            InputsOf(cmd_in, ref_in, static_cast<long>(r), steps, n), steps, buffers[r]);
-        s.status = ToString(o.status);
+            InputsOf(cmd_in, ref_in, static_cast<long>(r), steps, n), steps, buffers[r], interrupt);
+        s.status = o.interrupted ? "interrupted" : ToString(o.status);
         s.message = o.message;
       } catch (const std::exception& e) {
         s.status = "error";
@@ -214,7 +213,7 @@ py::dict Rollout(const Robot& robot, long steps, py::handle plant_cfg, py::handl
         FillNan(Signals(robot.model), 0, steps, buffers[r]);
       }
     });
-  }
+  });
   py::list status, message;
   for (const auto& s : setups) {
     status.append(s.status);

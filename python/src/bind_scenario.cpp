@@ -13,6 +13,7 @@
 #include "orbitank/scenario/trajectory.hpp"
 #include "py_common.hpp"
 #include "py_controller.hpp"
+#include "py_interrupt.hpp"
 #include "py_params.hpp"
 #include "py_plant.hpp"
 #include "py_scenario_dict.hpp"
@@ -109,7 +110,11 @@ void BindTrajectory(py::module_& m) {
           py::arg("t"),
           "(19,) = [p (3), quat xyzw (4), V_D (6), A_D (6)] at time t (the rollout reference row).")
       .def_property_readonly("end_time", &Trajectory::end_time)
-      .def_property_readonly("stretch", &Trajectory::stretch);
+      .def_property_readonly("stretch", &Trajectory::stretch)
+      .def("__repr__", [](const Trajectory& t) {
+        return "<orbitank.Trajectory " + std::to_string(t.segments().size()) +
+               " segments, ends at t=" + std::to_string(t.end_time()) + " s>";
+      });
   m.def(
       "plan_trajectory", [](const Scenario& s) { return PlanTrajectory(s, BuildRobot(s)); },
       py::arg("scenario"),
@@ -153,7 +158,11 @@ void BindSetup(py::module_& m) {
           RO::reference_internal)
       .def_property_readonly(
           "trajectory", [](const ScenarioSetup& x) -> const Trajectory& { return *x.trajectory; },
-          RO::reference_internal);
+          RO::reference_internal)
+      .def("__repr__", [](const ScenarioSetup& x) {
+        return "<orbitank.ScenarioSetup '" + x.robot.name + "', controller '" + x.controller->type +
+               "', trajectory to t=" + std::to_string(x.trajectory->end_time()) + " s>";
+      });
 }
 
 py::dict ResultDict(const RunResult& r) {
@@ -190,18 +199,18 @@ py::list RunScenarios(py::handle scenarios, const std::vector<std::string>& out_
   if (out_dirs.size() != list.size()) throw py::value_error("out_dirs: one per scenario");
   std::vector<RunResult> results(list.size());
   std::vector<std::string> errors(list.size());
-  {
-    py::gil_scoped_release release;
+  RunInterruptible([&](const std::atomic<bool>* interrupt) {
     ParallelFor(list.size(), jobs, [&](std::size_t i) {
       try {
         RunOptions o;
         o.out_dir = out_dirs[i];
+        o.interrupt = interrupt;
         results[i] = RunScenario(list[i], o);
       } catch (const std::exception& e) {
         errors[i] = e.what();
       }
     });
-  }
+  });
   py::list out;
   for (std::size_t i = 0; i < list.size(); ++i) {
     if (errors[i].empty()) {

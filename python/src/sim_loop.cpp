@@ -81,12 +81,17 @@ void LogRow(const Plant& plant, const Command& cmd, std::uint32_t status,
 
 LoopOutcome RunLoop(Plant& plant, Controller* controller, ControlCascade* cascade,
                     Measurement& meas, Command& cmd, const TickInputs& inputs, long steps,
-                    const SignalBuffers& out) {
+                    const SignalBuffers& out, const std::atomic<bool>* interrupt) {
   const std::vector<SignalSpec> spec = Signals(plant.model());
   const int n = plant.model().njoints;
   const double dt = plant.control_dt();
   LoopOutcome outcome;
   for (long k = 0; k < steps; ++k) {
+    if (interrupt != nullptr && interrupt->load(std::memory_order_relaxed)) {
+      outcome.interrupted = true;
+      outcome.message = "interrupted at t = " + std::to_string(plant.time()) + " s";
+      break;
+    }
     plant.Sense(&meas);
     std::uint32_t status = 0;
     if (controller != nullptr) {

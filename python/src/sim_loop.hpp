@@ -3,6 +3,7 @@
 // sense -> [reference] -> controller update (or the given command) -> log -> plant step, like the
 // scenario runner's loop. The log goes into preallocated row-major buffers (numpy arrays owned by
 // the caller), one row per tick; rows after a failure are NaN.
+#include <atomic>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -35,7 +36,8 @@ using SignalBuffers = std::vector<double*>;
 struct LoopOutcome {
   long ticks = 0;  ///< ticks logged
   PlantStatus status = PlantStatus::kOk;
-  std::string message;  ///< "" when every tick ran
+  std::string message;       ///< "" when every tick ran
+  bool interrupted = false;  ///< stopped by the interrupt flag
 };
 
 /// Rows [from, steps) of every signal NaN.
@@ -44,9 +46,9 @@ void FillNan(const std::vector<SignalSpec>& spec, long from, long steps, const S
 /// Runs `steps` ticks from the plant's current state. `controller` may be null (open loop:
 /// inputs.commands required); `cascade` is the same object when it is a ControlCascade (its
 /// reference is set from inputs.reference and its diagnostics are logged). Allocation-free after
-/// the first tick; never throws.
+/// the first tick; never throws. A set `interrupt` stops it before the next tick.
 LoopOutcome RunLoop(Plant& plant, Controller* controller, ControlCascade* cascade,
                     Measurement& meas, Command& cmd, const TickInputs& inputs, long steps,
-                    const SignalBuffers& out);
+                    const SignalBuffers& out, const std::atomic<bool>* interrupt = nullptr);
 
 }  // namespace orbitank::python

@@ -129,3 +129,22 @@ def test_the_gil_is_released_while_runs_run():
     # Holding the GIL, the worker would leave this thread at most a few switch intervals (1 ms)
     # of its 8000 ticks; released, this loop runs all along (> 20 ms worth).
     assert during > calib
+
+
+def test_a_long_run_stops_on_ctrl_c():
+    import os
+    import signal
+    robot = ot.builtin_robot()
+    plant = ot.Plant(robot)
+    cascade = ot.ControlCascade(robot)
+    steps = 80000  # 20 s simulated: seconds of CPU
+    timer = threading.Timer(0.3, lambda: os.kill(os.getpid(), signal.SIGINT))
+    timer.start()
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            plant.run(steps, cascade)
+    finally:
+        timer.cancel()
+    assert 0.0 < plant.time < steps * plant.control_dt - 1.0  # it stopped early
+    assert plant.status == "ok"  # and the plant is usable
+    assert plant.run(10, cascade)["status"] == "ok"

@@ -149,3 +149,6 @@ def test_the_setup_builds_the_plant_as_the_runner():
     substeps = run.summary["plant_step"]["substeps"]
     assert substeps > 2 and setup.plant.substeps == substeps
     assert ot.Plant(setup.robot, {"plant": {"max_omega_h": 0.1}}).substeps == substeps
+    assert repr(setup).startswith("<orbitank.ScenarioSetup 'caesar_like', controller 'cascade'")
+    assert repr(setup.trajectory).startswith("<orbitank.Trajectory 1 segments")
+    assert repr(setup.controller.diagnostics).startswith("<orbitank.CascadeDiagnostics t=0")
