@@ -52,8 +52,13 @@ CartesianReference ReferenceOf(const MatrixXR& pose) {
 
 std::unique_ptr<PyController> MakePyController(const Robot& robot,
                                                const ControllerSection& section) {
-  std::unique_ptr<Controller> controller =
-      ControllerRegistry::Global().Get(section.type).create(robot, section.params());
+  return WrapController(
+      ControllerRegistry::Global().Get(section.type).create(robot, section.params()), section,
+      robot);
+}
+
+std::unique_ptr<PyController> WrapController(std::unique_ptr<Controller> controller,
+                                             const ControllerSection& section, const Robot& robot) {
   auto* cascade = dynamic_cast<ControlCascade*>(controller.get());
   std::unique_ptr<PyController> out =
       cascade != nullptr ? std::make_unique<PyCascade>() : std::make_unique<PyController>();

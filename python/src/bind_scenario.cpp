@@ -6,7 +6,6 @@
 #include "orbitank/campaign/campaign_runner.hpp"
 #include "orbitank/common/error.hpp"
 #include "orbitank/common/parallel_for.hpp"
-#include "orbitank/scenario/motion_check.hpp"
 #include "orbitank/scenario/run_summary.hpp"
 #include "orbitank/scenario/runner.hpp"
 #include "orbitank/scenario/scenario_yaml.hpp"
@@ -17,6 +16,7 @@
 #include "py_params.hpp"
 #include "py_plant.hpp"
 #include "py_scenario_dict.hpp"
+#include "run_setup.hpp"
 
 namespace orbitank::python {
 namespace {
@@ -121,7 +121,8 @@ void BindTrajectory(py::module_& m) {
       "The scenario's reference as the runner plans it (limits applied, stretched if needed).");
 }
 
-/// The objects of one run as the runner builds them, for a closed loop written in Python.
+/// The objects of one run as the runner builds them (BuildRunSetup, src/scenario/run_setup),
+/// for a closed loop written in Python.
 struct ScenarioSetup {
   Robot robot;
   std::unique_ptr<Plant> plant;
@@ -130,12 +131,13 @@ struct ScenarioSetup {
 };
 
 ScenarioSetup BuildSetup(const Scenario& s) {
+  RunResult info;
+  RunSetup run = BuildRunSetup(s, &info);
   ScenarioSetup out;
-  out.robot = BuildRobot(s);
-  out.plant = MakePlant(out.robot, s);
-  out.controller = MakePyController(out.robot, s.controller);
-  out.trajectory = std::make_unique<Trajectory>(PlanTrajectory(s, out.robot));
-  RequireExecutableMotion(s, out.robot, *out.trajectory);
+  out.robot = std::move(run.robot);
+  out.plant = std::move(run.plant);
+  out.controller = WrapController(std::move(run.controller), s.controller, out.robot);
+  out.trajectory = std::move(run.trajectory);
   return out;
 }
 

@@ -28,5 +28,8 @@ struct PyCascade : PyController {};
 /// when it is the cascade.
 std::unique_ptr<PyController> MakePyController(const Robot& robot,
                                                const ControllerSection& section);
+/// The same around a controller already built from `section`.
+std::unique_ptr<PyController> WrapController(std::unique_ptr<Controller> controller,
+                                             const ControllerSection& section, const Robot& robot);
 
 }  // namespace orbitank::python

@@ -26,15 +26,15 @@ std::vector<SignalSpec> Signals(const Model& model) {
 
 namespace {
 
-void SetReference(const TickInputs& in, long k, ControlCascade* cascade) {
-  if (cascade == nullptr || in.reference == nullptr) return;
+void SetReference(const TickInputs& in, long k, Controller* controller) {
+  if (in.reference == nullptr) return;
   const double* r = in.reference + k * in.ref_width;
   CartesianReference ref;
   ref.X_WD.translation() = Vector3(r[0], r[1], r[2]);
   ref.X_WD.linear() = Quaternion(r[6], r[3], r[4], r[5]).toRotationMatrix();  // unit: checked
   if (in.ref_width >= 13) ref.V_D = Eigen::Map<const Vector6>(r + 7);
   if (in.ref_width >= 19) ref.A_D = Eigen::Map<const Vector6>(r + 13);
-  cascade->SetCartesianReference(ref);
+  controller->SetCartesianReference(ref);  // ignored by a controller without one
 }
 
 /// Writes row k of every signal.
@@ -95,7 +95,7 @@ LoopOutcome RunLoop(Plant& plant, Controller* controller, ControlCascade* cascad
     plant.Sense(&meas);
     std::uint32_t status = 0;
     if (controller != nullptr) {
-      SetReference(inputs, k, cascade);
+      SetReference(inputs, k, controller);
       status = controller->Update(meas, dt, &cmd);
     } else {
       cmd.u = Eigen::Map<const VectorX>(inputs.commands + k * n, n);

@@ -23,7 +23,7 @@ std::vector<SignalSpec> Signals(const Model& model);
 
 /// Per-tick inputs, each optional (nullptr): row-major (steps x n) motor torques for an open loop,
 /// (steps x ref_width) Cartesian references [p (3), quat xyzw (4), V_D (6), A_D (6)] (width 7, 13
-/// or 19) for the cascade.
+/// or 19) for the controller (Controller::SetCartesianReference).
 struct TickInputs {
   const double* commands = nullptr;
   const double* reference = nullptr;
@@ -45,7 +45,7 @@ void FillNan(const std::vector<SignalSpec>& spec, long from, long steps, const S
 
 /// Runs `steps` ticks from the plant's current state. `controller` may be null (open loop:
 /// inputs.commands required); `cascade` is the same object when it is a ControlCascade (its
-/// reference is set from inputs.reference and its diagnostics are logged). Allocation-free after
+/// diagnostics are logged). Allocation-free after
 /// the first tick; never throws. A set `interrupt` stops it before the next tick.
 LoopOutcome RunLoop(Plant& plant, Controller* controller, ControlCascade* cascade,
                     Measurement& meas, Command& cmd, const TickInputs& inputs, long steps,
