@@ -11,7 +11,8 @@ namespace orbitank {
 
 CartesianImpedanceController::CartesianImpedanceController(const Model& model, int frame,
                                                            ConstRefVectorX shaped_motor_inertia,
-                                                           const CartesianImpedanceParams& params)
+                                                           const CartesianImpedanceParams& params,
+                                                           ConstRefVectorX q_reference)
     : model_(model),
       frame_(frame),
       n_(model.njoints),
@@ -41,6 +42,16 @@ CartesianImpedanceController::CartesianImpedanceController(const Model& model, i
   q_ = model.Neutral();
   v_.setZero(model.nv);
   tau_n_.setZero(n_);
+  ORBITANK_THROW_UNLESS(q_reference.size() == model.nq, "Cartesian impedance: reference pose has ",
+                        q_reference.size(), " coordinates, expected ", model.nq);
+  UpdateKinematics(q_reference, v_);
+  ORBITANK_THROW_UNLESS(UpdateTaskModel(),
+                        "Cartesian impedance: the task model at the reference "
+                        "pose is not finite or not positive definite");
+  Matrix6 Linv;
+  Linv.noalias() = J_.lazyProduct(MinvJt_);
+  inertia_.Configure(Linv, params.singularity_floor);
+  q_ = model.Neutral();
 }
 
 void CartesianImpedanceController::UpdateKinematics(ConstRefVectorX q, ConstRefVectorX v) {
@@ -52,16 +63,21 @@ void CartesianImpedanceController::UpdateKinematics(ConstRefVectorX q, ConstRefV
   state_.V_T.noalias() = J_full_ * v_;  // TCP twist from the full measured state
 }
 
-bool CartesianImpedanceController::UpdateModel() {
+bool CartesianImpedanceController::UpdateTaskModel() {
   Crba(model_, data_, q_);
   law_->TaskModel(model_, data_, J_full_, b_theta_, M_, J_);  // (22)/(27) or (30)/(36)
-  if (!M_.allFinite() || !J_.allFinite()) return ModelFailed();
+  if (!M_.allFinite() || !J_.allFinite()) return false;
   llt_.compute(M_);
-  if (llt_.info() != Eigen::Success) return ModelFailed();
+  if (llt_.info() != Eigen::Success) return false;
   // M^-1 J^T by two triangular solves (no explicit inverse).
   MinvJt_ = J_.transpose();
   llt_.solveInPlace(MinvJt_);
   JMinv_ = MinvJt_.transpose();
+  return true;
+}
+
+bool CartesianImpedanceController::UpdateModel() {
+  if (!UpdateTaskModel()) return ModelFailed();
   if (params_.coriolis_feedforward) {
     // (20)/(27)/(36) Phi = -Lambda x_dd0 (x_dd0: TCP drift at zero torque, task_drift.hpp).
     drift_.Compute(data_, v_, J_full_, JMinv_);
@@ -86,25 +102,23 @@ bool CartesianImpedanceController::UpdateModel() {
 }
 
 bool CartesianImpedanceController::UpdateTaskInertia() {
-  // (24) Lambda = (J M^-1 J^T)^-1, singularity robust: eigenvalues of J M^-1 J^T >= floor.
+  // (24) Lambda = (J M^-1 J^T)^-1, singularity robust (task_inertia.hpp).
   Matrix6 Linv;
   Linv.noalias() = J_.lazyProduct(MinvJt_);
-  if (!eig_.Compute(Linv)) return false;
-  state_.eigen_sweeps = eig_.last_sweeps();
-  Vector6 mu = eig_.eigenvalues();
-  state_.lambda_inv_min = mu.minCoeff();
-  state_.singular = state_.lambda_inv_min < params_.lambda_inv_floor;
-  mu = mu.cwiseMax(params_.lambda_inv_floor);
-  const Matrix6& V = eig_.eigenvectors();
-  Lambda_.noalias() = V * mu.cwiseInverse().asDiagonal() * V.transpose();
-  Lambda_sqrt_.noalias() = V * mu.cwiseSqrt().cwiseInverse().asDiagonal() * V.transpose();
+  if (!inertia_.Compute(Linv)) return false;
+  state_.eigen_sweeps = inertia_.sweeps();
+  state_.lambda_inv_min = inertia_.lambda_inv_min();
+  state_.singularity_measure = inertia_.measure();
+  state_.singular = inertia_.singular();
+  Lambda_ = inertia_.Lambda();
+  Lambda_sqrt_ = inertia_.LambdaSqrt();
   state_.Lambda = Lambda_;
   return true;
 }
 
 bool CartesianImpedanceController::ModelFailed() {
   state_.model_ok = false;
-  eig_.Reset();
+  inertia_.Reset();
   return false;
 }
 

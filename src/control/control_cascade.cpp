@@ -102,8 +102,8 @@ ControlCascade::ControlCascade(const Robot& robot, const CascadeParams& params)
   tau_d_max_ = Or(params.max_link_torque, effort, n_, "max_link_torque");
   VectorX soft = DriveVector(robot_, &JointDrive::soft_velocity_limit);
   ik_ = std::make_unique<InverseKinematics>(robot_.model, soft, params.ik);
-  impedance_ = std::make_unique<CartesianImpedanceController>(robot_.model, frame, b_theta_,
-                                                              params.impedance);
+  impedance_ = std::make_unique<CartesianImpedanceController>(
+      robot_.model, frame, b_theta_, params.impedance, robot_.HomeConfiguration());
   mode_ = prev_mode_ = params.initial_mode;
 
   const Model& model = robot_.model;
@@ -424,6 +424,7 @@ void ControlCascade::FillDiagnostics(const Measurement& m, double w_pos, bool mo
     d.K_c_const = imp.gains().K_c_const();
     d.K_w = g.K_w;
     d.lambda_inv_min = s.lambda_inv_min;
+    d.singularity_measure = s.singularity_measure;
     d.kconst_below_kc = s.kconst_below_kc;
   }
   FillTankDiagnostics();

@@ -92,7 +92,8 @@ void CartesianImpedanceParams::Validate(const ParamPath& at, const ParamContext&
   gains.Validate(at, ctx);
   nullspace.Validate(at, ctx);
   tank.Validate(at / "tank", ctx);
-  at.CheckPositive("lambda_inv_floor", lambda_inv_floor);
+  at.Check(singularity_floor > 0.0 && singularity_floor < 1.0, "singularity_floor",
+           "must be in (0, 1), got ", singularity_floor);
   at.CheckPositive("max_force", max_force);
   at.CheckPositive("max_moment", max_moment);
 }

@@ -129,6 +129,16 @@ Robot BuildRobot(const Scenario& s) {
     robot = LoadBuiltinRobot(m.base);
   }
   ORBITANK_THROW_UNLESS(robot.model.tcp_frame >= 0, Key(s, "model"), ": the robot has no TCP frame");
+  if (m.base_mass > 0.0) {
+    // A lighter or heavier servicer of the same shape: mass and inertia about the COM scale
+    // together (same radii of gyration), the COM stays (the mass-ratio study, docs/results.md).
+    ORBITANK_THROW_UNLESS(robot.model.floating(), Key(s, "model.base_mass"),
+                          ": only a floating base has a base mass");
+    BodyInertia& b = robot.model.inertia[0];
+    const double f = m.base_mass / b.mass;
+    b.mass = m.base_mass;
+    b.inertia_com *= f;
+  }
   ValidateScenario(s, {robot.model.njoints});  // sizes against the robot, as `orbitank check`
   if (!m.q_init.empty()) {
     for (int i = 0; i < robot.model.njoints; ++i) {

@@ -42,6 +42,8 @@ void ModelConfig::Validate(const ParamPath& at, const ParamContext& ctx) const {
   for (std::size_t i = 0; i < q_init.size(); ++i)
     at.Check(std::abs(q_init[i]) < 10.0, "q_init", "value ", i, " = ", q_init[i],
              " rad is not a joint angle");
+  at.Check(base_mass >= 0.0 && base_mass < 1e7, "base_mass", "must be in [0, 1e7) kg, got ",
+           base_mass);
 }
 
 void PlantConfig::Validate(const ParamPath& at, const ParamContext&) const {

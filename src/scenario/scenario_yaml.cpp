@@ -186,9 +186,9 @@ std::vector<Scenario> Load(const Source& src, const std::vector<std::string>& ov
 }  // namespace
 
 std::vector<std::string> BuiltinScenarioNames() {
-  static const std::vector<std::string> kOrder = {"tank_worth",     "step_response",
-                                                  "point_to_point", "interaction",
-                                                  "tank_depletion", "full_vs_p4", "robustness"};
+  static const std::vector<std::string> kOrder = {"tank_worth",  "step_response",  "point_to_point",
+                                                  "interaction", "tank_depletion", "full_vs_p4",
+                                                  "mass_ratio",  "robustness"};
   std::vector<std::string> found;
   for (const auto& e : EmbeddedFiles()) {
     if (e.path.starts_with("scenarios/") && e.path.ends_with(".yaml")) {

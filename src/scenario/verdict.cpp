@@ -27,6 +27,8 @@ void AppendVerdictChecks(const Scenario& s, const PassivityMargins& p, const Sta
     at_least("interval_passivity_margin", p.ctrl_interval, *th.min_interval_margin);
   if (th.min_true_energy_margin)
     at_least("true_energy_margin", p.true_energy, *th.min_true_energy_margin);
+  if (th.max_singular_ticks)
+    at_most("singular_ticks", static_cast<double>(c.singular), *th.max_singular_ticks);
 }
 
 }  // namespace orbitank

@@ -22,7 +22,8 @@ TEST_P(ImpedanceOnRobot, NullspaceProjectorIsDynamicallyConsistent) {
   const Robot robot = LoadBuiltinRobot();
   CartesianImpedanceParams p;
   p.law = GetParam();
-  CartesianImpedanceController c(robot.model, robot.model.tcp_frame, ShapedInertia(robot), p);
+  CartesianImpedanceController c(robot.model, robot.model.tcp_frame, ShapedInertia(robot), p,
+                                 robot.HomeConfiguration());
   for (int trial = 0; trial < 5; ++trial) {
     VectorX joints = robot.q_home;
     for (int j = 0; j < 7; ++j) joints[j] += 0.2 * std::sin(1.7 * trial + j);
@@ -43,7 +44,8 @@ TEST_P(ImpedanceOnRobot, TaskModelIsTheChosenLaws) {
   CartesianImpedanceParams p;
   p.law = GetParam();
   const VectorX bt = ShapedInertia(robot);
-  CartesianImpedanceController c(robot.model, robot.model.tcp_frame, bt, p);
+  CartesianImpedanceController c(robot.model, robot.model.tcp_frame, bt, p,
+                                 robot.HomeConfiguration());
   const VectorX q = FullConfiguration(robot, robot.q_home);
   c.UpdateKinematics(q, VectorX::Zero(robot.model.nv));
   ASSERT_TRUE(c.UpdateModel());
@@ -69,7 +71,8 @@ TEST_P(ImpedanceOnRobot, AtRestTheWrenchIsTheFullSpringWithOrWithoutTank) {
     CartesianImpedanceParams p;
     p.law = GetParam();
     p.tank.enabled = tank;
-    CartesianImpedanceController c(robot.model, robot.model.tcp_frame, ShapedInertia(robot), p);
+    CartesianImpedanceController c(robot.model, robot.model.tcp_frame, ShapedInertia(robot), p,
+                                   robot.HomeConfiguration());
     VectorX q = FullConfiguration(robot, robot.q_home);
     c.UpdateKinematics(q, VectorX::Zero(robot.model.nv));
     ASSERT_TRUE(c.Activate());

@@ -36,7 +36,8 @@ TEST_P(GainsOnRobot, NominalModeReproducesTable2AtActivationAndPQIsLambda) {
   const Robot robot = LoadBuiltinRobot();
   CartesianImpedanceParams p;
   p.law = GetParam();
-  CartesianImpedanceController c(robot.model, robot.model.tcp_frame, ShapedInertia(robot), p);
+  CartesianImpedanceController c(robot.model, robot.model.tcp_frame, ShapedInertia(robot), p,
+                                 robot.HomeConfiguration());
   VectorX q = FullConfiguration(robot, robot.q_home);
   c.UpdateKinematics(q, VectorX::Zero(robot.model.nv));
   ASSERT_TRUE(c.Activate());

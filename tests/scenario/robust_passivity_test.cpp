@@ -48,5 +48,23 @@ TEST(TankBookkeeping, NoiseAtStandstillCostsLessThanOnePercent) {
   EXPECT_GE(r.metrics.passivity_margin, -0.005);
 }
 
+// A 40 kg base (the base body, bus + mount), law (27), 5 cm step: with the absolute floor 1e-2 1/kg
+// of J M^-1 J^T the real apparent mass (47-130 kg) was clamped, the singular flag was set for
+// 8059 of 12001 ticks and the TCP stopped short (no 2 % settling). With the floor relative to the
+// robot's own scale (task_inertia.hpp) it settles (measured 6.2 %, 2.02 s) and is never singular.
+TEST(LightBase, Law27SettlesAFiveCentimetreStepWithoutTheSingularFlag) {
+  const RunResult r = RunYaml(
+      "name: light\nduration: 3.0\nmodel: {base_mass: 40}\n"
+      "trajectory: {kind: step, start: 0.2, position: [0.05, 0, 0]}\n"
+      "controller: {law: full, model_divider: 3, observer_kind: p}\n");
+  ASSERT_EQ(r.status, RunStatus::kCompleted) << r.message;
+  EXPECT_EQ(r.status_counts.singular, 0);
+  EXPECT_LE(r.metrics.settling_time, 2.5);  // NaN (never settled) fails too
+  EXPECT_LE(r.metrics.overshoot, 0.10);
+  EXPECT_LE(r.metrics.final_position_error, 1e-3);
+  // The recoil is real: the light base turns about 11x more than the 800 kg one (0.18 deg).
+  EXPECT_GT(r.metrics.base_attitude_drift, 1.5 * M_PI / 180.0);
+}
+
 }  // namespace
 }  // namespace orbitank

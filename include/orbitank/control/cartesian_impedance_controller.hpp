@@ -25,8 +25,9 @@
 //
 // Both: tau_d = J^T F_c + N tau_n (13a), tau_n by (14). e_x, A: orientation_error.hpp;
 // e_d = V - V_d, V = J_full v the TCP twist from the full measured state (base twist from
-// navigation). Singularity robustness: Lambda^-1 = J M^-1 J^T is eigen-decomposed and its
-// eigenvalues clamped to >= lambda_inv_floor (bounded Lambda, P, Q, N); the wrench is clamped to
+// navigation). Singularity robustness: the eigenvalues of J M^-1 J^T, made dimensionless with the
+// robot's own scale at its home pose, are floored (task_inertia.hpp; bounded Lambda, P, Q, N);
+// the wrench is clamped to
 // max_force / max_moment. Model terms (M, J, Lambda, P/Q, K_c, D_c, N) are updated by
 // UpdateModel (every 3rd tick by default, docs/interpretation.md) and held in between; the pose
 // and twist every tick.
@@ -36,13 +37,13 @@
 #include <Eigen/Cholesky>
 
 #include "orbitank/common/eigen_types.hpp"
-#include "orbitank/common/jacobi_eigen.hpp"
 #include "orbitank/control/cartesian_law.hpp"
 #include "orbitank/control/energy_tank_port.hpp"
 #include "orbitank/control/impedance_gains.hpp"
 #include "orbitank/control/nullspace.hpp"
 #include "orbitank/control/orientation_error.hpp"
 #include "orbitank/control/task_drift.hpp"
+#include "orbitank/control/task_inertia.hpp"
 #include "orbitank/interface/reference.hpp"
 #include "orbitank/model/data.hpp"
 #include "orbitank/model/model.hpp"
@@ -54,8 +55,9 @@ struct CartesianImpedanceParams {
   ImpedanceGainParams gains;
   NullspaceParams nullspace;
   EnergyTankParams tank;
-  double lambda_inv_floor =
-      1e-2;  ///< eigenvalue floor of J M^-1 J^T [1/kg]: apparent mass <= 100 (docs/controllers.md)
+  /// Floor of the eigenvalues of J M^-1 J^T normalized at the home pose (task_inertia.hpp): no
+  /// apparent inertia beyond 1/floor times the home pose's largest (docs/controllers.md).
+  double singularity_floor = 0.25;
   double max_force = 200.0;              ///< |F_c translational| limit [N]
   double max_moment = 60.0;              ///< |F_c rotational| limit [Nm]
   bool acceleration_feedforward = true;  ///< Lambda x_dd_d term
@@ -68,7 +70,8 @@ struct CartesianImpedanceParams {
   void Visit(ParamVisitor& v) {
     v("law", law, "", "p4 = simplified tank law (36) under P.4, full = floating-base law (27)");
     gains.Visit(v);
-    v("lambda_inv_floor", lambda_inv_floor, "1/kg", "singularity floor of eig(J M^-1 J^T)");
+    v("singularity_floor", singularity_floor, "",
+      "floor of eig(J M^-1 J^T) normalized at the home pose (0 < floor < 1)");
     v("max_force", max_force, "N", "limit of the Cartesian force F_c");
     v("max_moment", max_moment, "Nm", "limit of the Cartesian moment F_c");
     v("acceleration_feedforward", acceleration_feedforward, "", "Lambda x_dd_d term");
@@ -90,12 +93,13 @@ struct CartesianImpedanceState {
   Vector6 F_c = Vector6::Zero();           ///< applied wrench (after clamping)
   Vector6 F_var = Vector6::Zero();         ///< variable-stiffness wrench before the valve
   Matrix6 Lambda = Matrix6::Identity();    ///< (singularity-robust) task inertia in use
-  double lambda_inv_min = 0.0;             ///< smallest eigenvalue of J M^-1 J^T before the clamp
+  double lambda_inv_min = 0.0;             ///< smallest eigenvalue of the J M^-1 J^T in use
+  double singularity_measure = 1.0;        ///< min eig of the normalized J M^-1 J^T (1 at home)
   int eigen_sweeps = 0;                    ///< Jacobi sweeps of the last model update (warm start)
   bool kconst_below_kc = true;             ///< K_c - K_c_const is positive definite (bound holds)
   double V1_kinetic = 0.0, V1_potential = 0.0;  ///< 1/2 e_d^T Lambda e_d, 1/2 e_x^T K_c_const e_x
   double power_applied = 0.0;                   ///< e_d^T F_c [W]
-  bool singular = false;                        ///< the clamp of Lambda^-1 was active
+  bool singular = false;                        ///< the singularity floor was active
   bool wrench_clamped = false;
   bool model_ok = true;  ///< the last model update was finite / SPD
 };
@@ -103,9 +107,11 @@ struct CartesianImpedanceState {
 class CartesianImpedanceController {
  public:
   /// model: the controller's own nominal model (by reference, must outlive this); frame: TCP
-  /// frame index; shaped_motor_inertia: (I+K_T)^-1 B (size n). Throws ConfigError.
+  /// frame index; shaped_motor_inertia: (I+K_T)^-1 B (size n); q_reference: the configuration
+  /// (model.nq, e.g. the robot's home) that sets the singularity floor's scale. Throws
+  /// ConfigError (also for a singular q_reference).
   CartesianImpedanceController(const Model& model, int frame, ConstRefVectorX shaped_motor_inertia,
-                               const CartesianImpedanceParams& params);
+                               const CartesianImpedanceParams& params, ConstRefVectorX q_reference);
 
   /// Kinematics every tick: FK, full TCP Jacobian, pose and twist at (q, v) (full floating-base
   /// coordinates, model.nq / model.nv). Allocation-free.
@@ -137,6 +143,7 @@ class CartesianImpedanceController {
  private:
   bool ModelFailed();        // marks the model unusable and drops the eigen warm start
   bool UpdateTaskInertia();  // (24) Lambda, Lambda^1/2 with the singularity floor
+  bool UpdateTaskModel();    // M, J, M^-1 J^T at q_ (false: not finite / not SPD)
   Vector6 FeedForward(const CartesianReference& ref) const;  // Lambda x_dd_d + Phi
   Vector6 OutputScale(const Vector6& F);                     // per-axis factor of the wrench clamp
 
@@ -158,7 +165,7 @@ class CartesianImpedanceController {
   Eigen::Matrix<double, Eigen::Dynamic, 6> MinvJt_;  // M^-1 J^T
   Eigen::LLT<MatrixX> llt_;
   Eigen::LLT<Matrix6> kconst_llt_;
-  JacobiEigen6 eig_;  // of J M^-1 J^T, warm-started from the previous model update
+  TaskInertia inertia_;  // (24) with the singularity floor, warm-started between model updates
   Matrix6 Lambda_ = Matrix6::Identity(), Lambda_sqrt_ = Matrix6::Identity();
   Vector6 Phi_ = Vector6::Zero();  // -Lambda x_dd0, held
   // Scratch.

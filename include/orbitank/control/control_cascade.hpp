@@ -114,7 +114,8 @@ struct CascadeDiagnostics {
   Matrix6 K_c = Matrix6::Zero(), D_c = Matrix6::Zero(), K_c_const = Matrix6::Zero();
   bool kconst_below_kc = true;    ///< K_c - K_c_const positive definite (eigenvalues: log side)
   Vector6 K_w = Vector6::Zero();  ///< natural frequencies [rad/s]
-  double lambda_inv_min = 0.0;    ///< min eig(J M^-1 J^T) (singularity measure)
+  double lambda_inv_min = 0.0;    ///< min eig(J M^-1 J^T) in use [1/kg or 1/(kg m^2)]
+  double singularity_measure = 1.0;  ///< min eig of the normalized J M^-1 J^T (1 at home)
   // Tank.
   double tank_energy = 0.0;   ///< T [J]
   double tank_state = 0.0;    ///< x_t

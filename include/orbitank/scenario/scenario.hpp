@@ -55,6 +55,7 @@ struct ModelConfig {
   std::string yaml;                     ///< YAML sidecar path, required with urdf
   BaseType base = BaseType::kFloating;
   std::vector<double> q_init;           ///< initial joint angles [rad]; empty = robot home pose
+  double base_mass = 0.0;  ///< > 0: floating base body mass [kg], inertia scaled with it
 
   template <class A>
   void Visit(A& a) {
@@ -63,6 +64,9 @@ struct ModelConfig {
     a("yaml", yaml, "path", "YAML sidecar of the URDF (drives, base, TCP)");
     a("base", base, "", "floating (servicer in orbit) or fixed (ground test, gravity)");
     a("q_init", q_init, "rad", "initial joint angles (n values); empty = the robot's home pose");
+    a("base_mass", base_mass, "kg",
+      "> 0: mass of the floating base body (bus + arm mount), its inertia scaled with it; "
+      "0 = the robot file's");
   }
   void Validate(const ParamPath& at, const ParamContext& ctx = {}) const;
 };
@@ -307,6 +311,7 @@ struct ThresholdConfig {
   std::optional<double> min_contact_force;       ///< [N] (to show that contact happened)
   std::optional<double> min_interval_margin;     ///< [J] worst interval, controller's V1
   std::optional<double> min_true_energy_margin;  ///< [J] worst interval, true energy
+  std::optional<double> max_singular_ticks;      ///< control ticks with the singularity floor on
   bool allow_tank_deficit = false;               ///< a tank deficit does not fail the run
   bool allow_tank_below_epsilon = false;         ///< T < epsilon does not fail the run
   bool allow_joint_limit = false;                ///< a joint beyond its limit does not fail
@@ -333,6 +338,8 @@ struct ThresholdConfig {
       "worst interval min_t [m(t) - max_{s<=t} m(s)] of the V1 margin");
     a("min_true_energy_margin", min_true_energy_margin, "J",
       "worst interval of the true-energy margin (plant energy + virtual spring + tank)");
+    a("max_singular_ticks", max_singular_ticks, "",
+      "control ticks with the singularity floor active (status singular)");
     a("allow_tank_deficit", allow_tank_deficit, "", "a tank deficit does not fail the run");
     a("allow_tank_below_epsilon", allow_tank_below_epsilon, "", "T < epsilon does not fail the run");
     a("allow_joint_limit", allow_joint_limit, "", "a joint beyond its limit does not fail the run");
