@@ -7,7 +7,6 @@
 name: delay_sweep
 description: "point-to-point task with 0-8 ticks of measurement delay, impedance and position mode"
 extends: point_to_point
-figure: ""
 variants:
   impedance_0:
     controller: {mode: impedance, observer_kind: p}

@@ -4,7 +4,6 @@
 name: full_vs_p4
 description: "point-to-point task with law (27) (full floating base) vs law (36) (P.4)"
 extends: point_to_point
-figure: ""
 variants:
   p4_law36:
     controller: {mode: impedance, law: p4}

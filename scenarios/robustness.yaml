@@ -4,7 +4,6 @@
 name: robustness
 description: "point-to-point task, plant parameters +-20 % and sensor noise, nominal controller"
 extends: point_to_point
-figure: ""
 sensors:
   theta_noise: 1.0e-5          # encoder [rad] (about 19 bit per turn)
   dtheta_noise: 1.0e-3

@@ -1,6 +1,7 @@
 // Validation of a scenario: one Validate per section (scenario.hpp), the controller's parameters
 // through their own Validate (the registry's type), and the checks that relate sections.
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 
@@ -24,6 +25,24 @@ ParamPath ScenarioPath(const Scenario& s) {
     const auto it = s.origins.find(key);
     return it != s.origins.end() ? it->second : s.source;
   });
+}
+
+std::string OutputNameProblem(const std::string& name) {
+  if (name.empty()) return "must not be empty";
+  if (name.size() > kMaxOutputName)
+    return "must have at most " + std::to_string(kMaxOutputName) +
+           " characters (it names the output folder), got " + std::to_string(name.size());
+  const auto ok = [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.';
+  };
+  if (!std::isalnum(static_cast<unsigned char>(name[0])) ||
+      !std::all_of(name.begin(), name.end(), ok))
+    return "must consist of letters, digits, '_', '-' and '.' and start with a letter or "
+           "digit (it names the output folder inside --out), got '" +
+           name + "'";
+  for (const char* reserved : {"index.html", "report.md", "summary.json"})
+    if (name == reserved) return "must not be '" + name + "' (a file of the report)";
+  return "";
 }
 
 void ValidateScenario(const Scenario& s, const ParamContext& ctx) { s.Validate(ScenarioPath(s), ctx); }
@@ -131,9 +150,10 @@ void OutputConfig::Validate(const ParamPath& at, const ParamContext&) const {
 }
 
 void Scenario::Validate(const ParamPath& at, const ParamContext& ctx) const {
-  at.Check(!name.empty(), "name", "must not be empty");
-  at.Check(name.find_first_of("/\\ ") == std::string::npos, "name",
-           "must not contain '/', '\\' or spaces (it names the output folder), got '", name, "'");
+  const std::string name_problem = OutputNameProblem(name);
+  at.Check(name_problem.empty(), "name", name_problem);
+  const std::string variant_problem = variant.empty() ? "" : OutputNameProblem(variant);
+  at.Check(variant_problem.empty(), "variant", variant_problem);
   at.Check(duration > 0.0 && duration <= 36000.0, "duration", "must be in (0, 36000] s, got ",
            duration);
   model.Validate(at / "model", ctx);

@@ -5,6 +5,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -13,6 +14,7 @@
 #include "orbitank/common/embedded_files.hpp"
 #include "orbitank/common/error.hpp"
 #include "param_yaml.hpp"
+#include "yaml_input.hpp"
 
 namespace orbitank {
 namespace {
@@ -22,20 +24,12 @@ namespace fs = std::filesystem;
 // --- loading --------------------------------------------------------------------------------------
 
 YAML::Node ParseYaml(std::string_view text, const std::string& name) {
-  try {
-    return YAML::Load(std::string(text));
-  } catch (const YAML::ParserException& e) {
-    throw ConfigError(name + ":" + std::to_string(e.mark.line + 1) + ":" +
-                      std::to_string(e.mark.column + 1) + ": YAML syntax error: " + e.msg);
-  }
+  return ParseStrictYaml(text, name);
 }
 
-std::string ReadFileText(const std::string& path, const std::string& what) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ConfigError(what + ": cannot open file '" + path + "'");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+std::string DirOf(const std::string& path) {
+  const std::string dir = fs::path(path).parent_path().string();
+  return dir.empty() ? "." : dir;
 }
 
 struct Source {
@@ -93,7 +87,10 @@ void ApplySource(const Source& src, int depth, Scenario* s,
   if (depth > 8) throw ConfigError(src.name + ": 'extends' nested too deeply (a cycle?)");
   const YAML::Node root = ParseYaml(src.text, src.name);
   const Layer layer{src.name, ""};
-  if (root.IsDefined() && !root.IsNull() && !root.IsMap())
+  if (!root.IsDefined() || root.IsNull())
+    throw ConfigError(src.name + ": the file has no keys (empty or only comments); " +
+                      "a scenario needs at least 'name:' or 'extends:'");
+  if (!root.IsMap())
     Fail(layer, root, "", "a scenario file must be a map of keys, got " + Describe(root));
   if (root.IsMap() && root["extends"].IsDefined()) {
     const YAML::Node ext = root["extends"];
@@ -103,8 +100,9 @@ void ApplySource(const Source& src, int depth, Scenario* s,
     if (p.is_relative() && !src.base_dir.empty()) p = fs::path(src.base_dir) / p;
     Source base;
     if (target.find('/') != std::string::npos || target.ends_with(".yaml")) {
-      if (!fs::exists(p)) Fail(layer, ext, "extends", "file not found: '" + p.string() + "'");
-      base = {ReadFileText(p.string(), src.name + ": extends"), p.string(),
+      const std::string problem = FileProblem(p.string());
+      if (!problem.empty()) Fail(layer, ext, "extends", problem + ": '" + p.string() + "'");
+      base = {ReadScenarioText(p.string(), src.name + ": extends"), p.string(),
               p.parent_path().string()};
     } else {
       try {
@@ -114,11 +112,16 @@ void ApplySource(const Source& src, int depth, Scenario* s,
       }
     }
     ApplySource(base, depth + 1, s, origins, variants, variants_file);
+    // The paper's figure label belongs to the file that reproduces it, not to what extends it.
+    s->figure.clear();
+    origins->erase("figure");
   }
   if (root.IsMap() && root["variants"].IsDefined()) {
     const YAML::Node v = root["variants"];
-    if (!v.IsMap() || v.size() == 0)
+    if (!v.IsMap())
       Fail(layer, v, "variants", "expected a map NAME -> overrides, got " + Describe(v));
+    if (v.size() == 0)
+      Fail(layer, v, "variants", "expected at least one variant NAME: {overrides}, got none");
     *variants = v;
     *variants_file = src.name;
   }
@@ -148,7 +151,37 @@ YAML::Node OverrideNode(const std::string& assignment) {
   return node;
 }
 
-std::vector<Scenario> Load(const Source& src, const std::vector<std::string>& overrides) {
+/// True if an override of key path `set` replaces a key that a variant sets (`variant_keys`: the
+/// keys the variants differ in), so that the variant's name may no longer describe the run.
+bool OverridesVariant(const std::string& set,
+                      const std::map<std::string, std::string>& variant_keys) {
+  for (const auto& kv : variant_keys) {
+    const std::string& key = kv.first;
+    if (key == set || key.starts_with(set + ".") || key.starts_with(set + "[")) return true;
+  }
+  return false;
+}
+
+/// The variant's name after the overrides: kept if none replaces a key the variants differ in,
+/// else extended by them ("multi_rate_set_model_divider_1"): the output does not claim a variant
+/// it is not.
+std::string VariantAfterOverrides(const std::string& variant, const std::vector<std::string>& sets,
+                                  const std::map<std::string, std::string>& variant_keys) {
+  std::string name = variant;
+  for (const auto& o : sets) {
+    const std::string path = o.substr(0, o.find('='));
+    if (!OverridesVariant(path, variant_keys)) continue;
+    std::string tag = path.substr(path.rfind('.') + 1) + "_" + o.substr(o.find('=') + 1);
+    for (char& c : tag)
+      if (!std::isalnum(static_cast<unsigned char>(c)) && c != '.' && c != '-') c = '_';
+    name += "_set_" + tag;
+  }
+  return name.substr(0, kMaxOutputName);
+}
+
+/// Loads src with the overrides applied last; only_variant != "" keeps that variant alone.
+std::vector<Scenario> Load(const Source& src, const std::vector<std::string>& overrides,
+                           const std::string& only_variant = "") {
   Scenario base;
   base.source = src.name;
   base.base_dir = src.base_dir;
@@ -169,18 +202,46 @@ std::vector<Scenario> Load(const Source& src, const std::vector<std::string>& ov
 
   std::vector<Scenario> out;
   if (variants_file.empty()) {
+    if (!only_variant.empty())
+      throw ConfigError(src.name + ": has no variants, so there is no variant '" + only_variant +
+                        "'");
     out.push_back(finish(base, origins));
     return out;
   }
+  std::string names;
+  std::map<std::string, std::string> varied;  // every key some variant sets
+  std::vector<std::pair<Scenario, std::map<std::string, std::string>>> runs;
   for (const auto& kv : variants) {
     const std::string vname = kv.first.Scalar();
+    names += (names.empty() ? "" : ", ") + vname;
+    const std::string problem = OutputNameProblem(vname);
+    if (!problem.empty())
+      Fail(Layer{variants_file, "variants."}, kv.first, vname, "variant name " + problem);
     Scenario s = base;
-    std::map<std::string, std::string> orig = origins;
     s.variant = vname;
-    ReadLayer(kv.second, Layer{variants_file, "variants." + vname + "."}, &s, &orig, {});
+    std::map<std::string, std::string> orig = origins, own;
+    ReadLayer(kv.second, Layer{variants_file, "variants." + vname + "."}, &s, &own, {});
+    for (const auto& [key, where] : own) orig[key] = varied[key] = where;
+    if (only_variant.empty() || vname == only_variant) runs.emplace_back(s, orig);
+  }
+  for (auto& [s, orig] : runs) {
+    s.variant = VariantAfterOverrides(s.variant, overrides, varied);
     out.push_back(finish(std::move(s), std::move(orig)));
   }
+  if (out.empty())
+    throw ConfigError(src.name + ": no variant '" + only_variant + "' (variants: " + names + ")");
   return out;
+}
+
+/// "NAME/VARIANT" or "path.yaml/VARIANT": the loadable part and the variant, or false.
+bool SplitVariant(const std::string& arg, std::string* head, std::string* variant) {
+  const auto slash = arg.rfind('/');
+  if (slash == std::string::npos || slash == 0 || slash + 1 == arg.size()) return false;
+  *head = arg.substr(0, slash);
+  *variant = arg.substr(slash + 1);
+  const bool builtin = head->find('/') == std::string::npos &&
+                       EmbeddedFile("scenarios/" + *head + ".yaml").has_value();
+  return builtin || FileProblem(*head).empty();
 }
 
 }  // namespace
@@ -209,12 +270,10 @@ std::vector<std::string> BuiltinModelNames() { return {"caesar_like"}; }
 
 std::vector<Scenario> LoadScenarioFile(const std::string& path,
                                        const std::vector<std::string>& overrides) {
-  if (!fs::exists(path)) throw ConfigError(path + ": scenario file not found");
-  if (fs::is_directory(path)) throw ConfigError(path + ": is a directory, expected a scenario file");
-  const std::string text = ReadFileText(path, path);
-  std::string dir = fs::path(path).parent_path().string();
-  if (dir.empty()) dir = ".";
-  return Load({text, path, dir}, overrides);
+  const std::string problem = FileProblem(path);
+  if (!problem.empty())
+    throw ConfigError(path + ": " + (problem.starts_with("file") ? "scenario " : "") + problem);
+  return Load({ReadScenarioText(path, path), path, DirOf(path)}, overrides);
 }
 
 std::vector<Scenario> LoadScenarioString(std::string_view yaml, const std::string& name,
@@ -228,12 +287,18 @@ std::vector<Scenario> LoadBuiltinScenario(const std::string& name,
   return Load(FindBuiltin(name), overrides);
 }
 
-std::vector<Scenario> LoadScenario(const std::string& path_or_name,
+std::vector<Scenario> LoadScenario(const std::string& arg,
                                    const std::vector<std::string>& overrides) {
-  if (fs::exists(path_or_name) || path_or_name.find('/') != std::string::npos ||
-      path_or_name.ends_with(".yaml"))
-    return LoadScenarioFile(path_or_name, overrides);
-  return LoadBuiltinScenario(path_or_name, overrides);
+  const bool missing = FileProblem(arg) == "file not found";
+  std::string head, variant;
+  if (missing && SplitVariant(arg, &head, &variant)) {
+    const bool file = FileProblem(head).empty();
+    return Load(file ? Source{ReadScenarioText(head, head), head, DirOf(head)} : FindBuiltin(head),
+                overrides, variant);
+  }
+  if (!missing || arg.find('/') != std::string::npos || arg.ends_with(".yaml"))
+    return LoadScenarioFile(arg, overrides);
+  return LoadBuiltinScenario(arg, overrides);
 }
 
 std::string YamlNumber(double v) { return FormatDouble(v); }
@@ -267,8 +332,9 @@ std::string ScenarioSchemaMarkdown() {
     return o;
   };
   for (const auto& r : rows) {
-    md += "| `" + r.path + "` | " + r.type + " | " + (r.def.empty() ? "" : "`" + esc(r.def) + "`") +
-          " | " + r.unit + " | " + esc(r.doc) + " |\n";
+    md += "| `" + r.path + "` | " + r.type + " | ";
+    if (!r.def.empty()) md.append("`").append(esc(r.def)).append("`");
+    md += " | " + r.unit + " | " + esc(r.doc) + " |\n";
   }
   return md;
 }

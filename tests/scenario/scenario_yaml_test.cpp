@@ -183,7 +183,7 @@ TEST(ScenarioYaml, ImpossibleValuesAreErrors) {
                  "wrenches[0].duration: a ramp needs a rise time > 0");
   ExpectContains(ErrorOf("model: {builtin: hal9000}\n"),
                  "model.builtin: unknown built-in model 'hal9000'");
-  ExpectContains(ErrorOf("name: 'a b'\n"), "name: must not contain");
+  ExpectContains(ErrorOf("name: 'a b'\n"), "name: must consist of letters");
   // The line of the offending value is named.
   ExpectContains(ErrorOf("name: x\nduration: -2\n"), "test.yaml:2:");
   ExpectContains(ErrorOf("name: x\n", {"duration=-2"}), "--set duration=-2");

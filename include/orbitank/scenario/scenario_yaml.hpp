@@ -8,6 +8,7 @@
 // Every key is optional (defaults in scenario.hpp). Overrides "key.path=value" (CLI --set) are
 // applied last, to every variant. Unknown keys, wrong types, impossible values and missing files
 // throw ConfigError "<file>[:line:col]: <key.path>: <problem>".
+#include <cstddef>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -30,9 +31,24 @@ std::vector<Scenario> LoadScenarioString(std::string_view yaml, const std::strin
 std::vector<Scenario> LoadBuiltinScenario(const std::string& name,
                                           const std::vector<std::string>& overrides = {});
 
-/// A path to a file, or else the name of a built-in scenario.
+/// A path to a file, or else the name of a built-in scenario; either may be followed by
+/// "/VARIANT" to load that variant alone (e.g. "step_response/multi_rate"). An override that
+/// replaces a key the variant sets renames the variant ("multi_rate_set_model_divider_1"), so
+/// no output claims a variant it is not; other overrides keep the name.
 std::vector<Scenario> LoadScenario(const std::string& path_or_name,
                                    const std::vector<std::string>& overrides = {});
+
+/// Largest scenario file (or text) read: the largest built-in one has 5 KiB; a 50 MB list would
+/// take yaml-cpp minutes and gigabytes.
+constexpr std::size_t kMaxScenarioBytes = 256 * 1024;
+
+/// Longest scenario or variant name (each names an output folder).
+constexpr std::size_t kMaxOutputName = 64;
+
+/// "" if name can name an output folder inside --out, else the problem: 1 to kMaxOutputName
+/// letters, digits, '_', '-' or '.', starting with a letter or digit, and not one of the
+/// report's own files (index.html, report.md, summary.json).
+std::string OutputNameProblem(const std::string& name);
 
 /// Names of the built-in scenarios, in the order of the default run (Sec. 5 first).
 std::vector<std::string> BuiltinScenarioNames();
