@@ -9,6 +9,7 @@ install(TARGETS orbitank orbitank_report orbitank_campaign EXPORT orbitankTarget
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY include/orbitank DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY models scenarios campaigns DESTINATION ${CMAKE_INSTALL_DATADIR}/orbitank)
+install(FILES LICENSE README.md CHANGELOG.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
 install(EXPORT orbitankTargets NAMESPACE orbitank:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/orbitank)
 set(ORBITANK_CONFIG_WITH_MPI ${MPI_CXX_FOUND})
 configure_package_config_file(cmake/orbitankConfig.cmake.in

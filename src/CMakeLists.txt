@@ -27,6 +27,9 @@ target_link_libraries(orbitank PUBLIC Eigen3::Eigen
                                PRIVATE yaml-cpp urdfdom::urdfdom_model Threads::Threads)
 orbitank_set_warnings(orbitank)
 set_target_properties(orbitank PROPERTIES EXPORT_NAME orbitank)
+# The one place the version is defined is project(... VERSION) in the top CMakeLists.txt.
+set_source_files_properties(common/version.cpp PROPERTIES
+  COMPILE_DEFINITIONS "ORBITANK_VERSION=\"${PROJECT_VERSION}\"")
 
 add_subdirectory(campaign)
 add_subdirectory(report)

@@ -33,6 +33,7 @@
 #include "campaign_command.hpp"
 #include "orbitank/common/embedded_files.hpp"
 #include "orbitank/common/error.hpp"
+#include "orbitank/common/version.hpp"
 #include "orbitank/report/report.hpp"
 #include "orbitank/scenario/run_summary.hpp"
 #include "orbitank/scenario/runner.hpp"
@@ -260,7 +261,7 @@ int main(int argc, char** argv) {
       "orbitank: passivity-based Cartesian impedance control of a free-floating space robot with "
       "elastic joints (Le Tien 2018). Simulates YAML scenarios and writes a report."};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "orbitank 0.1.0");
+  app.set_version_flag("--version", std::string("orbitank ") + Version());
 
   std::vector<std::string> run_args, sets;
   std::string out = "out";

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The crash-safe run log of a campaign folder (docs/campaigns.md#resume):
 //   campaign.json  name, spec hash, runs, shard (written once, atomically)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The metrics a campaign records per run: those of summary.json without the timing ones (a
 // rerun of the same seed differs only there), plus the verdict's worst-interval margins and the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Runs a campaign into a folder (docs/campaigns.md): the runs not yet in its run log, on
 // `jobs` threads (ParallelFor) or over MPI ranks (mpi_driver.hpp), each row logged as it

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // A campaign: one base scenario run many times with sampled or swept values of any scenario key
 // (docs/campaigns.md). A spec file (YAML):

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The summary of a campaign from its run table: pass rate with a 95 % interval, what the runs
 // demonstrate (success probability at 90 % and 95 % confidence), per-metric min / percentiles /

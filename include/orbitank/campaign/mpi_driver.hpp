@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Campaigns over MPI ranks (Debian's OpenMPI; docs/campaigns.md#mpi): rank 0 hands out run
 // indices one at a time to whichever rank asks (dynamic load balancing: runs differ in length),

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // One row of a campaign's run table: the run's id, seed and drawn values, what the plant and
 // controller were built with (read back), its metrics, status and verdict. Written as one JSON

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The runs of a campaign: run i's grid point, its seed and its drawn values depend only on the
 // spec and i, never on the order or the process that runs it. Run i is grid point i mod G and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The statistics of a campaign (docs/campaigns.md#statistics): intervals on a pass rate, the
 // runs a zero-failure demonstration needs, percentiles and distribution-free intervals on them.

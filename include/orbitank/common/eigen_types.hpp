@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Short names for the Eigen types used across orbitank.
 #include <Eigen/Core>

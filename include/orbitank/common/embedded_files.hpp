@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Files of models/ and scenarios/ compiled into the library (cmake/OrbitankEmbed.cmake),
 // so the built-in robot and scenarios need no path at run time.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Names of enum values as written in YAML and printed in messages: one table per enum, declared
 // next to the enum as a constexpr function found by argument-dependent lookup,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Warm-started cyclic Jacobi eigen-decomposition of a symmetric 6x6 matrix, A = V diag(mu) V^T.
 //

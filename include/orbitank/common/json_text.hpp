@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // JSON text written by hand (no JSON library): a quoted, escaped string and a number.
 #include <string>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Runs independent jobs 0..count-1 on a few threads (dynamic scheduling: the next free thread
 // takes the next index, so runs of different length balance). Results must be written by index

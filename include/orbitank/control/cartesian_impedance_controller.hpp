@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Cartesian impedance law on the floating base (Sec. 4.2/4.3 of the paper), outer loop of Fig. 2.
 // Output: the desired link torque tau_d for the torque controller (11).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The two Cartesian impedance laws (docs/controllers.md, "The laws (27) and (36)"):
 //  kFloatingBase27 - the full floating-base law (27) on the zero-momentum reduced model

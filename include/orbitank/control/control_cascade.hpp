@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The complete control structure of Fig. 2 as one Controller:
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Singular-value damped pseudo-inverse of a 6 x n Jacobian (docs/controllers.md, "Inverse
 // kinematics"):

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Energy tank of eqs. (32)-(35) with the additions of docs/interpretation.md#tank.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The energy tank as the port of the Cartesian impedance law, (32)-(35): one object owns the
 // tank T with its valves (energy_tank.hpp) and every booking of the flows between the tank and

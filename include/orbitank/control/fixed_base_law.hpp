@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Task model of the tank law (36) under assumption P.4 (29): the base is treated as fixed
 // (x_b const, its twist and acceleration zero, its pose as measured), so the task works on the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Task model of the full floating-base law (27): the zero-momentum reduction of the free-floating
 // robot with the shaped motor inertia B_theta = (I + K_T)^-1 B (13),

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Friction observer in the style of Le Tien, Albu-Schaeffer, De Luca, Hirzinger (IROS 2008),
 // docs/interpretation.md#friction-observer. It runs a nominal motor model inside the controller

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Model-based gravity compensation of the link-side estimate (fixed-base ground test, where the
 // model has gravity; in orbit g = 0 and this adds nothing):

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Cartesian stiffness and damping of eq. (7), in the modes of interpretation.md#table-2:
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Differential inverse kinematics for Cartesian targets in position mode (Sec. 5: "inverse
 // kinematics ... computed online at 1.33 kHz"), for the redundant 7-DOF arm

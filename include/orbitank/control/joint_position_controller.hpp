@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Joint position controller, the paper's high-accuracy tracking mode (Sec. 5, Fig. 2):
 // a state-feedback controller with position integrator on top of the torque loop (11).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Joint torque controller, eq. (11) of the paper (inner loop of Fig. 2):
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Null-space part of the impedance controller, eqs. (13a), (14), (22)-(24):
 //

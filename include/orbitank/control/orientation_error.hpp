@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The one pose-error definition used everywhere in orbitank (controllers, tank, IK, metrics).
 //

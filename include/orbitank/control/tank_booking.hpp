@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // What the energy tank (32)-(35) is charged for the forces the impedance law held over the last
 // tick, robust to measurement noise (docs/interpretation.md, "Noise-robust tank bookkeeping").

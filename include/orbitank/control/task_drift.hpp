@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Operational-space Coriolis/centrifugal term of the Cartesian laws (27) and (36): the TCP
 // "drift" acceleration x_dd0, i.e. the classical TCP acceleration the rigid model would have for

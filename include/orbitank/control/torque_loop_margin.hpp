@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Delay margin of the joint torque loop (11) on the two-mass joint (1)-(3), for choosing gains
 // (docs/controllers.md, "Delay margins"). One joint, motor inertia B, stiffness K, link inertia

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Public API of the rigid-body algorithms (Featherstone-style, on a Model/Data pair).
 // Inputs come first, results are written into Data and returned by const reference.

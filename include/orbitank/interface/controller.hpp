@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Controller lifecycle (ros2_control style): construct + Configure may allocate and throw
 // (ConfigError); Activate and Update are real-time safe: no allocation, no exception.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The boundary between plant and controller: what the sensors report (interpretation.md#sensors)
 // and what the controller commands. Controllers never see the plant's ground truth.

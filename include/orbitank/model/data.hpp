@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Results and scratch of the rigid-body algorithms for one Model. Every buffer is sized in the
 // constructor; after that no algorithm allocates. Fields are grouped by the algorithm that

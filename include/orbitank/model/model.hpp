@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The rigid multibody model: an immutable kinematic tree with an optional free-floating root.
 // All per-call results and scratch live in orbitank::Data (model/data.hpp): Model/Data split.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Energy accounting of the plant (docs/plant.md, "Energy accounting"). Stored energies are
 // evaluated at the current state; works and dissipations are integrated along the trajectory with

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The stiffest elastic mode of the plant (docs/plant.md, "Step size"): the largest natural
 // frequency of the undamped linearization of (1)-(4) at a configuration,

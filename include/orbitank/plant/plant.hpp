@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The ground-truth plant: the free-floating (or fixed-base) rigid arm with elastic joints, motor
 // friction, external wrenches, contact and sensors, eqs. (1)-(4) of the paper:

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Configuration of the plant simulator (plant/plant.hpp). Every field has a default, so
 // `PlantOptions{}` is the nominal plant: 4 kHz control, RK4 at 8 kHz, friction from the robot's

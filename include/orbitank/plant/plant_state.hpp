@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The complete state of the plant simulator: everything Plant::Reset needs to restart a run
 // exactly. Conventions as in model/model.hpp (q = [p_WB, quat xyzw, joints], v = [v_B, omega_B,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The page of a campaign (part of the orbitank_report library), written into its folder:
 //   index.html          pass rate and its interval, what the runs demonstrate, per-metric

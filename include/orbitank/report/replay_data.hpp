@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The data of a run's 3D replay page (docs/replay.md), as a JavaScript file that sets the global
 // window.ORBITANK_REPLAY (file:// pages may not fetch() local files, but may load a <script>):

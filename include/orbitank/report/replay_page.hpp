@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The 3D replay page of each run (docs/replay.md): <run dir>/replay.html and its data
 // <run dir>/replay_data.js (replay_data.hpp); the page's script bundle (three.js, urdf-loader,

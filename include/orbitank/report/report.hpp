@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The report of a set of runs, part of the orbitank_report library, not of the core:
 //   index.html     every plot and the metrics table

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // A robot = rigid multibody Model + what URDF cannot hold: the elastic drives (motor inertia B,
 // joint stiffness K, gear, friction), software limits, the base body, TCP and sensor frames.

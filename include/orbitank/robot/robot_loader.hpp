@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Loading a Robot = the rigid-body layer of the URDF (robot/urdf_model.hpp: fixed joints merged,
 // bodies depth-first, one frame per link) plus what the YAML sidecar adds for the plant and the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The rigid-body layer of a robot: a URDF alone gives a Model, as Pinocchio's buildModel or
 // MuJoCo's URDF import do. No YAML sidecar is needed; docs/robot_files.md ("Layers").

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // What a run's plant and controller were built with, read back from the built objects rather
 // than from the scenario: the proof that a varied key reached the simulation (a campaign tests

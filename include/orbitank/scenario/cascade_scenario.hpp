@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // What the runner and the report read from a scenario whose controller is the cascade (the
 // default type): its parameters, whether it starts in impedance mode, and the energy tank that

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Controllers chosen by name. A scenario's `controller.type` names an entry of the registry; the
 // entry makes the controller's parameter struct (read from the other `controller.` keys through

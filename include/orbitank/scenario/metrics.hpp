@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The metrics every scenario reports (docs/interpretation.md#metrics), accumulated online, one
 // sample per control tick: max and RMS Cartesian position / orientation error, overshoot and

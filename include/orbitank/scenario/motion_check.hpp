@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Is the planned motion executable within the run? (docs/scenarios.md, "Verdict".) Two reasons
 // it may not be: the joint velocity limits stretched it so that it ends after `duration`, or a

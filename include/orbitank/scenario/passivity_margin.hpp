@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Worst-interval passivity margins of a run (docs/controllers.md, "Passivity margins of a run").
 // A loop is passive over [t1, t2] if the energy that entered through its ports covers the growth

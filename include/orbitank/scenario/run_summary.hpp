@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Text summaries of a run: the summary.json the runner writes, the one-line metrics text of the
 // console and the report, and the verdict word.

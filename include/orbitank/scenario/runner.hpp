@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Runs one scenario: builds the robot (nominal for the controller, perturbed for the plant), the
 // plant and the scenario's controller, then loops  Sense -> controller Update -> Step  at the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // A scenario: everything one simulated experiment needs (model, plant, controller, sensors,
 // environment, trajectory, duration, seed, perturbations, pass/fail thresholds), as plain

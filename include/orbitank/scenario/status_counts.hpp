@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // How many control ticks a run spent in each exceptional state (docs/scenarios.md, "Verdict"):
 // the controller's status bits (interface/controller.hpp), the plant's joints beyond their

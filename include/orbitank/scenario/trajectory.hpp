@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Desired TCP trajectories: hold, step, point-to-point and waypoints. Position follows a
 // rest-to-rest time scaling s(t) (quintic, or septic = jerk-continuous), orientation a slerp with

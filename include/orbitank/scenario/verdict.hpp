@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The honest part of a run's verdict (docs/scenarios.md, "Verdict"): besides the scenario's own
 // thresholds a run fails when the tank could not pay (deficit), T went below epsilon, a joint

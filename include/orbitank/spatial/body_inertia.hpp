@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Mass properties of one rigid body as a model describes it (mass, COM, inertia about the COM),
 // and the joint kinds a tree may have. The spatial layer's own vocabulary, so that spatial

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Spatial inertia of a rigid body (or a composite of bodies) about the origin of its frame,
 // stored as mass m, first moment h = m c (c = centre of mass) and the 3x3 rotational inertia

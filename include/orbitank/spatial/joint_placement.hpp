@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Pose of a body in its parent for a 1-DOF joint at position q:
 //   revolute:  X_PC = X_PJ * (Rot(axis, q), 0)

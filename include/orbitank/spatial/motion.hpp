@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Spatial motion/force operations on [linear; angular] 6-vectors split into 3-vector halves.
 // Conventions (Featherstone, "Rigid Body Dynamics Algorithms", ch. 2, reordered to [lin; ang]):

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // A rigid transform X_AB = (R_AB, p_AB): the pose of frame B in frame A, stored as a 3x3 rotation
 // and a 3-vector (12 doubles, contiguous). Cheaper than Eigen::Isometry3d in the inner loops.
