@@ -49,13 +49,17 @@ void Distribution(const std::string& metric, const std::vector<double>& x, const
        metric,
        "runs",
        {{(pd / ("hist_" + metric + ".csv")).string(), "1:2", "count", "boxes fill solid 0.5"}},
-       std::string(kReset) + "set boxwidth " + JsonNumber(0.9 * w, 6) + "\n"});
+       std::string(kReset) + "set boxwidth " + JsonNumber(0.9 * w, 6) + "\n",
+       {},
+       {}});
   plots->push_back({"ecdf_" + metric + ".png",
                     metric + ": empirical CDF",
                     metric,
                     "fraction of runs",
                     {{(pd / ("ecdf_" + metric + ".csv")).string(), "1:2", "ECDF", "steps lw 1.5"}},
-                    std::string(kReset) + "set yrange [0:1]\n"});
+                    std::string(kReset) + "set yrange [0:1]\n",
+                    {},
+                    {}});
 }
 
 /// The varied keys whose values are numbers (sensitivity axes).
@@ -105,7 +109,9 @@ void GridMap(const CampaignSpec& spec, const std::vector<RunRow>& rows, const fs
        ax.key,
        ay.key,
        {{(pd / "grid_map.csv").string(), "1:2:3", "pass rate", "points pt 5 ps 6 lc palette"}},
-       tics});
+       tics,
+       {},
+       {}});
 }
 
 }  // namespace
@@ -134,7 +140,9 @@ std::vector<std::string> WriteCampaignPlots(const CampaignSpec& spec, const Camp
            k,
            m,
            {{csv, "(column(\"" + k + "\")):(column(\"" + m + "\"))", "runs", "points pt 7 ps 0.6"}},
-           ""});
+           "",
+           {},
+           {}});
   }
   if (spec.grid.size() == 2) GridMap(spec, out.rows, pd, &plots);
   if (plots.empty()) return pngs;

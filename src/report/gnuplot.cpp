@@ -33,13 +33,10 @@ std::string ShellQuote(const std::string& s) {
   return o + "'";
 }
 
-std::string Terminal() {
-  static const std::string t = [] {
-    const int rc = std::system("gnuplot -e 'set terminal pngcairo' >/dev/null 2>&1");
-    return std::string(rc == 0 ? "pngcairo size 960,540 font 'sans,11' noenhanced"
-                               : "png size 960,540 noenhanced");
-  }();
-  return t;
+std::string Terminal(int width, int height) {
+  static const bool cairo = std::system("gnuplot -e 'set terminal pngcairo' >/dev/null 2>&1") == 0;
+  const std::string size = " size " + std::to_string(width) + "," + std::to_string(height);
+  return cairo ? "pngcairo" + size + " font 'sans,11' noenhanced" : "png" + size + " noenhanced";
 }
 
 const char* kHeader =
@@ -55,24 +52,53 @@ std::string Col(const std::string& name, double scale) {
   return o.str();
 }
 
-void EmitPlot(std::ostream& gp, const std::string& dir, const PlotSpec& p) {
-  gp << "set output " << Quote((fs::path(dir) / p.png).string()) << "\n";
+/// path as seen from dir (both as given, relative to the current folder or absolute).
+std::string RelativeTo(const std::string& path, const std::string& dir) {
+  const fs::path rel = fs::absolute(path).lexically_normal().lexically_relative(
+      fs::absolute(dir).lexically_normal());
+  return rel.empty() ? path : rel.string();
+}
+
+/// One frame: title, labels, the plot's own commands and its curves. Settings of the previous
+/// frame (ranges, arrows, labels) are reset first.
+void EmitFrame(std::ostream& gp, const std::string& dir, const PlotSpec& p, bool panel) {
+  gp << "unset arrow\nunset label\nset autoscale\n"
+     << (panel ? "set key inside right top opaque\n" : "set key outside right top\n");
   gp << "set title " << Quote(p.title) << "\n";
   gp << "set xlabel " << Quote(p.xlabel) << "\nset ylabel " << Quote(p.ylabel) << "\n";
-  gp << "unset arrow\n" << p.extra;
+  for (const ColumnStats& c : p.stats)  // every ::0::0 is the first row after the header
+    gp << "stats " << Quote(RelativeTo(c.file, dir)) << " using (" << Column(c.column) << ")"
+       << (c.first_row ? " every ::0::0" : "") << " name " << Quote(c.var) << " nooutput\n";
+  gp << p.extra;
   gp << "plot ";
   for (std::size_t i = 0; i < p.series.size(); ++i) {
     const Series& s = p.series[i];
-    gp << (i ? ", \\\n     " : "") << Quote(s.file);
+    gp << (i ? ", \\\n     " : "") << Quote(RelativeTo(s.file, dir));
     gp << " using " << s.using_ << " with " << s.style << " title " << Quote(s.title);
   }
   gp << "\n";
 }
 
-/// Runs the script; returns "" or a warning.
-std::string RunGnuplot(const std::string& script_path) {
+void EmitPlot(std::ostream& gp, const std::string& dir, const PlotSpec& p) {
+  const int rows = static_cast<int>((p.panels.size() + 1) / 2);
+  gp << "set terminal " << (p.panels.empty() ? Terminal(960, 540) : Terminal(1280, 300 * rows))
+     << "\n";
+  gp << "set output " << Quote(p.png) << "\n";
+  if (p.panels.empty()) {
+    EmitFrame(gp, dir, p, false);
+    return;
+  }
+  gp << "set multiplot layout " << rows << ",2 title " << Quote(p.title) << "\n";
+  for (const PlotSpec& panel : p.panels) EmitFrame(gp, dir, panel, true);
+  gp << "unset multiplot\n";
+}
+
+/// Runs the script in its folder; returns "" or a warning.
+std::string RunGnuplot(const std::string& dir, const std::string& script_path) {
   const std::string log = script_path + ".log";
-  const std::string cmd = "gnuplot " + ShellQuote(script_path) + " >" + ShellQuote(log) + " 2>&1";
+  const std::string cmd = "cd " + ShellQuote(dir) + " && gnuplot " +
+                          ShellQuote(fs::path(script_path).filename().string()) + " >" +
+                          ShellQuote(fs::absolute(log).string()) + " 2>&1";
   const int rc = std::system(cmd.c_str());
   if (rc != 0) return "gnuplot failed on " + script_path + " (see " + log + ")";
   std::error_code ec;
@@ -90,6 +116,11 @@ std::string TimeSeries(const std::string& y, double scale) {
   return Col("t", 1.0) + ":" + Col(y, scale);
 }
 
+std::string TimeExpr(const std::string& expr) { return Col("t", 1.0) + ":(" + expr + ")"; }
+
+std::string Column(const std::string& name) { return "column(\"" + name + "\")"; }
+
+
 void AddSeries(PlotSpec* plot, const std::string& csv, const std::string& prefix,
                const std::vector<std::string>& suffixes, double scale,
                const std::string& title_prefix) {
@@ -103,12 +134,12 @@ std::string RenderPlots(const std::string& dir, const std::string& script_name,
   {
     std::ofstream gp(script);
     if (!gp) return "cannot write " + script;
-    gp << "set terminal " << Terminal() << "\n" << kHeader;
+    gp << "# gnuplot " << script_name << " (in this folder) redraws the plots.\n" << kHeader;
     for (const auto& p : plots) EmitPlot(gp, dir, p);
   }
-  const std::string warn = RunGnuplot(script);
+  const std::string warn = RunGnuplot(dir, script);
   for (const auto& p : plots) {
-    const std::string path = (fs::path(dir) / p.png).string();
+    const std::string path = (fs::path(dir) / p.png).string();  // from here, not from dir
     if (fs::exists(path)) pngs->push_back(path);
   }
   return warn;

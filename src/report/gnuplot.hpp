@@ -14,23 +14,39 @@ struct Series {
   std::string style = "lines lw 1.5";
 };
 
+/// Statistics of a CSV column in the gnuplot variables <var>_min, <var>_max: of the first row
+/// only (a start value, to plot a change from the start) or of all rows.
+struct ColumnStats {
+  std::string file, column, var;
+  bool first_row = true;
+};
+
 struct PlotSpec {
   std::string png;  ///< file name
   std::string title, xlabel = "time [s]", ylabel;
   std::vector<Series> series;
-  std::string extra;  ///< extra gnuplot commands (e.g. a horizontal line)
+  std::string extra;  ///< extra gnuplot commands (e.g. a range); each plot starts from defaults
+  std::vector<ColumnStats> stats;  ///< computed before the curves are drawn
+  /// Non-empty: one PNG of these panels (two columns; png and title from this spec, its series
+  /// are not drawn).
+  std::vector<PlotSpec> panels;
 };
 
 /// gnuplot using expression "t : scale * column(y)".
 std::string TimeSeries(const std::string& y, double scale = 1.0);
+/// gnuplot using expression "t : (expr)", expr in terms of Column(...).
+std::string TimeExpr(const std::string& expr);
+/// The gnuplot value of a CSV column, column("name").
+std::string Column(const std::string& name);
 
 /// One series per suffix: column "<prefix><suffix>", titled "<title_prefix><suffix>".
 void AddSeries(PlotSpec* plot, const std::string& csv, const std::string& prefix,
                const std::vector<std::string>& suffixes, double scale,
                const std::string& title_prefix);
 
-/// Writes the plots as one gnuplot script dir/script_name, runs it and appends the PNGs that
-/// exist afterwards to *pngs. Returns "" or a warning.
+/// Writes the plots as one gnuplot script dir/script_name, runs it in dir and appends the PNGs
+/// that exist afterwards to *pngs. Returns "" or a warning. Every path in the script is relative
+/// to dir, so `cd dir && gnuplot script_name` redraws the plots where they sit.
 std::string RenderPlots(const std::string& dir, const std::string& script_name,
                         const std::vector<PlotSpec>& plots, std::vector<std::string>* pngs);
 

@@ -50,7 +50,7 @@ TEST(Report, WritesIndexReportAndSummary) {
   ss << md.rdbuf();
   EXPECT_NE(ss.str().find("| short/a |"), std::string::npos);
   if (GnuplotAvailable()) {
-    EXPECT_TRUE(fs::exists(root / "short" / "a" / "fig5_translation_errors.png"));
+    EXPECT_TRUE(fs::exists(root / "short" / "a" / "translation_errors.png"));
     EXPECT_TRUE(fs::exists(root / "short" / "a" / "tank_energy.png"));
     EXPECT_TRUE(fs::exists(root / "short" / "compare_position_error.png"));
     EXPECT_GE(runs[0].plots.size(), 8u);

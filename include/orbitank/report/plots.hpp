@@ -1,11 +1,19 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The plots of runs (gnuplot, PNG), part of the orbitank_report library, not of the core:
-//   <run dir>/*.png          per run: TCP position / step response (Fig. 3), desired trajectory
-//                            (Fig. 4), translation errors (Fig. 5), orientation error, tank energy,
-//                            cumulative generated energy, base attitude, joint and motor torques,
-//                            contact force
+//   <run dir>/*.png          per run: TCP position / step response (Fig. 3 where the scenario
+//                            reproduces it) and the normalized step against the ideal 2nd-order
+//                            curve, desired trajectory (Fig. 4), translation errors (Fig. 5),
+//                            orientation error; with a tank its energy, flows and valves;
+//                            cumulative generated energy, K_c(q) eigenvalues, the plant's energy
+//                            balance; per joint tau against tau_d, motor torques, deflection
+//                            theta - q, friction estimate against the true friction, joint
+//                            motion; base attitude and translation, contact force
+//                            (docs/scenarios.md, "Outputs")
 //   <scenario>/compare_*.png variants of one scenario overlaid (e.g. law (27) vs (36))
 // If gnuplot is missing the plots are skipped with a warning; a run never fails because of it.
+// The scripts (plots.gp, compare.gp) use paths relative to their folder: `gnuplot plots.gp`
+// there redraws the PNGs.
 #include <string>
 #include <vector>
 

@@ -1,0 +1,44 @@
+// The free-floating base and the environment of one run: the satellite's attitude change and
+// translation (the reaction to the arm and to contact forces), and the external wrench.
+#include "run_plot_sets.hpp"
+
+namespace orbitank::report {
+namespace {
+
+const std::vector<std::string> kXyz = {"x", "y", "z"};
+
+}  // namespace
+
+bool HasEnvironment(const Scenario& s) { return !s.contacts.empty() || !s.wrenches.empty(); }
+
+void AddBasePlots(const RunResult& r, const std::string& csv, std::vector<PlotSpec>* plots) {
+  const Scenario& s = r.scenario;
+  PlotSpec att = Plot("base_attitude.png", "Base (satellite) attitude change" + Tag(s),
+                      "rotation vector of R_B(t) R_B(0)^T [deg]");
+  AddSeries(&att, csv, "base_rot_", kXyz, kDeg, "about ");
+  plots->push_back(att);
+  PlotSpec pos = Plot("base_translation.png", "Base (satellite) translation" + Tag(s),
+                      "p_B(t) - p_B(0) [mm]");
+  for (const std::string& ax : kXyz) {
+    pos.stats.push_back({csv, "base_p_" + ax, "B" + ax});
+    std::string change = "(";  // appended: GCC 12 warns falsely on "(" + std::string&&
+    change.append(Column("base_p_" + ax)).append(" - B" + ax + "_min)*1000");
+    pos.series.push_back({csv, TimeExpr(change), ax});
+  }
+  plots->push_back(pos);
+  if (HasEnvironment(s)) {
+    PlotSpec f = Plot("contact_force.png", "External wrench at the TCP" + Tag(s), "F_ext [N]");
+    AddSeries(&f, csv, "F_ext_", {"fx", "fy", "fz"}, 1.0, "");
+    f.series.push_back({csv, TimeExpr(ForceNorm()), "|F|", "lines lw 1.2 dt 3 lc rgb 'black'"});
+    plots->push_back(f);
+  }
+}
+
+std::string ForceNorm() {
+  std::string sum;
+  for (const char* c : {"F_ext_fx", "F_ext_fy", "F_ext_fz"})
+    sum += (sum.empty() ? "" : " + ") + Column(c) + "**2";
+  return "sqrt(" + sum + ")";
+}
+
+}  // namespace orbitank::report

@@ -1,0 +1,97 @@
+// Energy plots of one run: the tank (32)-(35) with its flows and valves, the cumulative
+// generated energy (the balance (39)), the stiffness K_c(q) the tank pays for, and the plant's own energy balance.
+#include <sstream>
+
+#include "orbitank/scenario/cascade_scenario.hpp"
+#include "run_plot_sets.hpp"
+
+namespace orbitank::report {
+namespace {
+
+const char* kDashed = "lines lw 1.2 dt 2";
+
+/// T from zero up (a small change is not blown up to the full height) with epsilon in range.
+PlotSpec TankEnergy(const Scenario& s, const EnergyTankParams& tank, const std::string& csv) {
+  PlotSpec p = Plot("tank_energy.png", "Energy tank T (32)-(35)" + Tag(s), "tank energy T [J]");
+  std::ostringstream eps;
+  eps.precision(10);
+  eps << tank.epsilon;
+  p.series.push_back({csv, TimeSeries("tank_T"), "T"});
+  p.series.push_back({csv, TimeExpr(eps.str()), "epsilon = " + eps.str() + " J (35)",
+                      "lines lw 1.2 dt 2 lc rgb 'red'"});
+  p.extra = "set yrange [0:*]\n";
+  return p;
+}
+
+PlotSpec TankFlows(const Scenario& s, const std::string& csv) {
+  PlotSpec p = Plot("tank_flows.png", "Energy tank: flows, valves, deficit" + Tag(s), "");
+  PlotSpec power = Plot("", "power in and out", "[W]");
+  power.series.push_back({csv, TimeSeries("tank_inflow"), "in: sigma delta P_diss"});
+  power.series.push_back({csv, TimeSeries("tank_outflow"), "out: P_out", kDashed});
+  PlotSpec valves = Plot("", "valves", "[-]");
+  valves.series.push_back({csv, TimeSeries("tank_gamma"), "gamma (outflow)"});
+  valves.series.push_back({csv, TimeSeries("tank_sigma"), "sigma (inflow)", kDashed});
+  valves.extra = "set yrange [-0.05:1.05]\n";
+  PlotSpec energy = Plot("", "energy in and out, deficit", "[J]");
+  energy.series.push_back({csv, TimeSeries("tank_E_in"), "int in"});
+  energy.series.push_back({csv, TimeSeries("tank_E_out"), "int out", kDashed});
+  energy.series.push_back({csv, TimeSeries("tank_deficit"), "deficit (0: passive)"});
+  p.panels = {power, valves, energy};
+  return p;
+}
+
+/// -m(t): the energy the loop generated since t = 0, net of what it dissipated, against the
+/// controller's storage and against the true energy; its largest rise is the worst-interval
+/// margin (docs/controllers.md, "Passivity margins of a run").
+PlotSpec GeneratedEnergy(const Scenario& s, bool tank, const std::string& csv) {
+  PlotSpec p = Plot("generated_energy.png",
+                    "Cumulative generated energy -(W(0,t) - (S(t) - S(0)))" + Tag(s),
+                    "[J] (a rise: energy generated)");
+  p.series.push_back({csv, TimeSeries("passivity_margin", -1.0),
+                      tank ? "against V1 (38), with the tank" : "against (31), no tank"});
+  p.series.push_back({csv, TimeSeries("true_energy_margin", -1.0), "against the true energy",
+                      kDashed});
+  return p;
+}
+
+PlotSpec Stiffness(const Scenario& s, const std::string& csv) {
+  PlotSpec p = Plot("stiffness_eigenvalues.png",
+                    "Stiffness K_c(q) (7): eigenvalues of the 6x6 matrix" + Tag(s),
+                    "[N/m, Nm/rad]");
+  p.series.push_back({csv, TimeSeries("Kc_eig_max"), "max eig K_c"});
+  p.series.push_back({csv, TimeSeries("Kc_eig_min"), "min eig K_c"});
+  p.series.push_back({csv, TimeSeries("Kc_minus_Kconst_min_eig"),
+                      "min eig (K_c - K_c_const): < 0 where the tank pays", kDashed});
+  return p;
+}
+
+PlotSpec EnergyBalance(const Scenario& s, const std::string& csv) {
+  PlotSpec p = Plot("energy_balance.png", "Plant energy balance" + Tag(s), "");
+  PlotSpec terms = Plot("", "energy and the work on the plant", "[J]");
+  terms.series.push_back({csv, TimeSeries("E_plant"), "E stored (kinetic + potential)"});
+  terms.series.push_back({csv, TimeSeries("E_actuator_work"), "actuator work", kDashed});
+  terms.series.push_back({csv, TimeSeries("E_friction"), "friction dissipation", kDashed});
+  terms.series.push_back({csv, TimeSeries("E_external_work"), "external work", kDashed});
+  PlotSpec residual = Plot("", "residual (integration error)", "[J]");
+  residual.series.push_back({csv, TimeSeries("E_balance_residual"), "(E - E(0)) - net input"});
+  p.panels = {terms, residual};
+  return p;
+}
+
+}  // namespace
+
+void AddEnergyPlots(const RunResult& r, const std::string& csv, std::vector<PlotSpec>* plots) {
+  const Scenario& s = r.scenario;
+  const EnergyTankParams* tank = ActiveTank(s);
+  if (ImpedanceMode(s)) {
+    if (tank != nullptr) {
+      plots->push_back(TankEnergy(s, *tank, csv));
+      plots->push_back(TankFlows(s, csv));
+    }
+    plots->push_back(GeneratedEnergy(s, tank != nullptr, csv));
+    plots->push_back(Stiffness(s, csv));
+  }
+  plots->push_back(EnergyBalance(s, csv));
+}
+
+}  // namespace orbitank::report

@@ -1,0 +1,164 @@
+// The plots say what their titles say: tank plots only with a tank and with epsilon in range,
+// paper-figure names only for the scenarios that reproduce the figure, the contact force along
+// the contact, labelled storages in the margin overlay, the plots a control engineer asks for
+// where the data exist, scripts that redraw where they sit, and an index.html with a viewport
+// and a table of contents.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <unistd.h>
+#include <vector>
+
+#include "orbitank/report/plots.hpp"
+#include "orbitank/report/report.hpp"
+#include "orbitank/scenario/runner.hpp"
+#include "orbitank/scenario/scenario_yaml.hpp"
+
+namespace orbitank {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string Read(const fs::path& p) {
+  std::ifstream in(p);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::vector<std::string> Pngs(const RunResult& r) {
+  std::vector<std::string> out;
+  for (const auto& p : r.plots) out.push_back(fs::path(p).filename().string());
+  return out;
+}
+
+bool Has(const std::vector<std::string>& v, const std::string& x) {
+  return std::find(v.begin(), v.end(), x) != v.end();
+}
+
+/// The gnuplot commands of one PNG in a script (from its `set output` to the next).
+std::string Section(const std::string& script, const std::string& png) {
+  const auto at = script.find("set output '" + png + "'");
+  if (at == std::string::npos) return "";
+  return script.substr(at, script.find("set output", at + 1) - at);
+}
+
+class RunPlots : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (!GnuplotAvailable()) GTEST_SKIP() << "gnuplot not installed";
+    root_ = fs::temp_directory_path() / ("orbitank_plots_" + std::to_string(getpid()));
+    fs::remove_all(root_);
+  }
+  void TearDown() override { fs::remove_all(root_); }
+
+  RunResult Run(const std::string& what, std::vector<std::string> sets) {
+    sets.push_back("thresholds.allow_unexecutable_motion=true");  // shortened runs
+    Scenario s = LoadScenario(what, sets).front();
+    RunOptions opt;
+    opt.out_dir = (root_ / s.name / s.variant).string();
+    RunResult r = RunScenario(s, opt);
+    EXPECT_EQ(WriteRunPlots(&r), "");
+    return r;
+  }
+
+  fs::path root_;
+};
+
+TEST_F(RunPlots, StepResponseOfThePaper) {
+  const RunResult r = Run("step_response/multi_rate", {"duration=0.8"});
+  const auto png = Pngs(r);
+  for (const char* p : {"fig3_step_response.png", "step_normalized.png", "tank_energy.png",
+                        "tank_flows.png", "generated_energy.png", "stiffness_eigenvalues.png",
+                        "energy_balance.png", "joint_torques.png", "link_deflection.png",
+                        "friction.png", "joint_motion.png", "base_attitude.png",
+                        "base_translation.png"})
+    EXPECT_TRUE(Has(png, p)) << p;
+  const std::string gp = Read(fs::path(r.out_dir) / "plots.gp");
+  // Epsilon is a curve (inside the autoscaled range) and T is drawn from zero.
+  const std::string tank = Section(gp, "tank_energy.png");
+  EXPECT_NE(tank.find("set yrange [0:*]"), std::string::npos) << tank;
+  EXPECT_NE(tank.find("title 'epsilon = 0.1 J (35)'"), std::string::npos) << tank;
+  EXPECT_EQ(tank.find("\nset arrow"), std::string::npos) << tank;
+  // The normalized step: the ideal curve of zeta = 0.7 and the 2 % band.
+  const std::string step = Section(gp, "step_normalized.png");
+  EXPECT_NE(step.find("ideal: zeta = 0.7"), std::string::npos) << step;
+  EXPECT_NE(step.find("2 % band (0.98)"), std::string::npos) << step;
+  // Torque tracking per joint around the step.
+  const std::string tau = Section(gp, "joint_torques.png");
+  EXPECT_NE(tau.find("set multiplot layout 4,2"), std::string::npos) << tau;
+  EXPECT_NE(tau.find("column(\"tau_d_7\")"), std::string::npos) << tau;
+  EXPECT_NE(tau.find("set xrange [0.1:0.8]"), std::string::npos) << tau;  // step at 0.2 s
+  EXPECT_NE(Section(gp, "base_translation.png").find("base_p_z"), std::string::npos);
+}
+
+TEST_F(RunPlots, NoTankNoFigureNoTankPlots) {
+  // interaction extends nothing from the paper's figures and wall_no_tank has no tank.
+  const RunResult r = Run("interaction/wall_no_tank", {"duration=0.5"});
+  const auto png = Pngs(r);
+  EXPECT_FALSE(Has(png, "tank_energy.png"));
+  EXPECT_FALSE(Has(png, "tank_flows.png"));
+  EXPECT_TRUE(Has(png, "generated_energy.png"));
+  EXPECT_TRUE(Has(png, "translation_errors.png"));
+  EXPECT_TRUE(Has(png, "desired_trajectory.png"));
+  for (const auto& p : png) EXPECT_FALSE(p.starts_with("fig")) << p;
+  const std::string gp = Read(fs::path(r.out_dir) / "plots.gp");
+  EXPECT_EQ(gp.find("Fig."), std::string::npos);
+  EXPECT_NE(Section(gp, "generated_energy.png").find("'against (31), no tank'"), std::string::npos);
+  // full_vs_p4 extends point_to_point (Figs. 4, 5) but is not those figures.
+  const RunResult p4 = Run("full_vs_p4/p4_law36", {"duration=0.3"});
+  for (const auto& p : Pngs(p4)) EXPECT_FALSE(p.starts_with("fig")) << p;
+  const RunResult p2p = Run("point_to_point/impedance", {"duration=0.3"});
+  EXPECT_TRUE(Has(Pngs(p2p), "fig5_translation_errors.png"));
+  EXPECT_TRUE(Has(Pngs(p2p), "fig4_desired_trajectory.png"));
+}
+
+TEST_F(RunPlots, ScriptsRedrawWhereTheySit) {
+  const RunResult r = Run("interaction/wall_tank", {"duration=0.3"});
+  const fs::path dir = r.out_dir;
+  const std::string gp = Read(dir / "plots.gp");
+  EXPECT_EQ(gp.find(root_.string()), std::string::npos) << "absolute paths in plots.gp";
+  EXPECT_EQ(gp.find("'/"), std::string::npos) << "absolute paths in plots.gp";
+  fs::remove(dir / "tcp_position.png");
+  const std::string cmd = "cd '" + dir.string() + "' && gnuplot plots.gp >/dev/null 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  EXPECT_TRUE(fs::exists(dir / "tcp_position.png"));
+}
+
+TEST_F(RunPlots, ComparisonsShowTheContactAndTheirStorages) {
+  std::vector<RunResult> runs = {Run("interaction/wall_tank", {"duration=0.3"}),
+                                 Run("interaction/wall_no_tank", {"duration=0.3"})};
+  std::vector<std::string> warnings;
+  WriteReport(runs, ReportInfo{root_.string(), "orbitank run interaction", 1.0}, &warnings);
+  const std::string gp = Read(root_ / "interaction" / "compare.gp");
+  const std::string force = Section(gp, "compare_contact_force.png");
+  EXPECT_NE(force.find("column(\"F_ext_fz\")"), std::string::npos) << force;
+  EXPECT_NE(force.find("|F_ext|"), std::string::npos) << force;
+  const std::string margin = Section(gp, "compare_generated_energy.png");
+  EXPECT_NE(margin.find("'wall_tank (V1 (38), tank)'"), std::string::npos) << margin;
+  EXPECT_NE(margin.find("'wall_no_tank ((31), no tank)'"), std::string::npos) << margin;
+  // Tank energy only of the run that has a tank: a single curve is no comparison.
+  EXPECT_EQ(Section(gp, "compare_tank_energy.png"), "");
+  EXPECT_EQ(gp.find(root_.string()), std::string::npos) << "absolute paths in compare.gp";
+
+  const std::string html = Read(root_ / "index.html");
+  EXPECT_NE(html.find("<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">"),
+            std::string::npos);
+  const auto nav = html.find("<nav id=\"contents\">");
+  ASSERT_NE(nav, std::string::npos);
+  EXPECT_LT(nav, html.find("<table>"));  // the report opens with its contents
+  // Every plot of a run is listed in the contents and has its anchor.
+  for (const auto& r : runs)
+    for (const auto& p : r.plots) {
+      const std::string id = "run-" + r.scenario.full_name() + "-" + fs::path(p).stem().string();
+      EXPECT_NE(html.find("href=\"#" + id + "\""), std::string::npos) << id;
+      EXPECT_NE(html.find("id=\"" + id + "\""), std::string::npos) << id;
+    }
+}
+
+}  // namespace
+}  // namespace orbitank
