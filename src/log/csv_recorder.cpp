@@ -1,5 +1,6 @@
 #include "orbitank/log/csv_recorder.hpp"
 
+#include <cerrno>
 #include <cmath>
 #include <cstring>
 
@@ -36,7 +37,8 @@ void CsvRecorder::Open(const std::string& path) {
   std::string header;
   for (std::size_t i = 0; i < names_.size(); ++i) header += (i ? "," : "") + names_[i];
   header += "\n";
-  std::fputs(header.c_str(), file_);
+  write_error_.clear();
+  if (std::fputs(header.c_str(), file_) < 0) Fail();
   line_.assign(names_.size() * 26 + 2, '\0');  // 24 chars per number at most + separators
   rows_ = 0;
 }
@@ -57,16 +59,22 @@ void CsvRecorder::WriteRow() {
     p += w;
   }
   *p++ = '\n';
-  std::fwrite(line_.data(), 1, static_cast<std::size_t>(p - line_.data()), file_);
+  const auto size = static_cast<std::size_t>(p - line_.data());
+  if (std::fwrite(line_.data(), 1, size, file_) != size) Fail();
   ++rows_;
 }
 
 void CsvRecorder::Close() {
   if (file_ != nullptr) {
-    std::fflush(file_);
-    std::fclose(file_);
+    if (std::fflush(file_) != 0) Fail();
+    if (std::fclose(file_) != 0) Fail();
     file_ = nullptr;
   }
+}
+
+void CsvRecorder::Fail() {
+  // Allocates once, on the first failure only (the row loop stays allocation-free otherwise).
+  if (write_error_.empty()) write_error_ = path_ + ": cannot write: " + std::strerror(errno);
 }
 
 }  // namespace orbitank

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "orbitank/common/atomic_file.hpp"
 #include "orbitank/common/error.hpp"
 #include "orbitank/scenario/run_summary.hpp"
 
@@ -99,9 +100,7 @@ std::string RelPath(const std::string& path, const std::string& root) {
 }
 
 void WriteFile(const std::string& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  ORBITANK_THROW_UNLESS(static_cast<bool>(out), path, ": cannot write");
-  out << text;
+  WriteFileAtomically(path, text);
 }
 
 }  // namespace orbitank::report

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // A CSV time-series writer with named columns, for simulation logs. Columns are declared before
 // Open(); afterwards Set() + WriteRow() neither allocate nor throw. Every row is written whole
@@ -40,16 +41,22 @@ class CsvRecorder {
   void Close();
 
   long rows() const { return rows_; }
+  /// "" while every write succeeded, else the first failure (disk full, file-size limit): the
+  /// file then lacks rows and may end in a cut line. Checked by the runner after Close().
+  const std::string& write_error() const { return write_error_; }
   const std::vector<std::string>& columns() const { return names_; }
   const std::string& path() const { return path_; }
 
  private:
+  void Fail();  ///< records the first write error
+
   std::vector<std::string> names_;
   std::vector<double> values_;
   std::vector<char> line_;
   std::FILE* file_ = nullptr;
   std::string path_;
   long rows_ = 0;
+  std::string write_error_;
 };
 
 }  // namespace orbitank
