@@ -2,29 +2,20 @@
 // full disk) is an OutputError that leaves the old file as it was and no temporary behind.
 #include <gtest/gtest.h>
 
-#include <sys/resource.h>
 #include <unistd.h>
 
-#include <csignal>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 
 #include "orbitank/common/atomic_file.hpp"
 #include "orbitank/common/error.hpp"
+#include "testing/files.hpp"
 
 namespace orbitank {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string Read(const fs::path& p) {
-  std::ifstream in(p);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 class AtomicFile : public ::testing::Test {
  protected:
@@ -40,33 +31,27 @@ class AtomicFile : public ::testing::Test {
 TEST_F(AtomicFile, WritesAndReplaces) {
   const fs::path f = dir_ / "summary.json";
   WriteFileAtomically(f.string(), "first");
-  EXPECT_EQ(Read(f), "first");
+  EXPECT_EQ(testing::ReadText(f), "first");
   WriteFileAtomically(f.string(), "second, longer");
-  EXPECT_EQ(Read(f), "second, longer");
+  EXPECT_EQ(testing::ReadText(f), "second, longer");
   EXPECT_EQ(std::distance(fs::directory_iterator(dir_), fs::directory_iterator()), 1);
 }
 
 TEST_F(AtomicFile, ARefusedWriteIsAnErrorAndKeepsTheOldFile) {
   const fs::path f = dir_ / "summary.json";
   WriteFileAtomically(f.string(), "old");
-  // A file-size limit of 4 KiB (what a full disk does to a larger file); SIGXFSZ ignored, as
-  // orbitank does, so the write fails with EFBIG instead of killing the process.
-  rlimit saved{};
-  ASSERT_EQ(getrlimit(RLIMIT_FSIZE, &saved), 0);
-  const auto old_handler = std::signal(SIGXFSZ, SIG_IGN);
-  rlimit small = saved;
-  small.rlim_cur = 4096;
-  ASSERT_EQ(setrlimit(RLIMIT_FSIZE, &small), 0);
   std::string error;
-  try {
-    WriteFileAtomically(f.string(), std::string(100000, 'x'));
-  } catch (const OutputError& e) {
-    error = e.what();
+  {
+    // A file-size limit of 4 KiB (what a full disk does to a larger file).
+    const testing::FileSizeLimit limit(4096);
+    try {
+      WriteFileAtomically(f.string(), std::string(100000, 'x'));
+    } catch (const OutputError& e) {
+      error = e.what();
+    }
   }
-  setrlimit(RLIMIT_FSIZE, &saved);
-  std::signal(SIGXFSZ, old_handler);
   EXPECT_NE(error.find("summary.json: cannot write: File too large"), std::string::npos) << error;
-  EXPECT_EQ(Read(f), "old");
+  EXPECT_EQ(testing::ReadText(f), "old");
   EXPECT_EQ(std::distance(fs::directory_iterator(dir_), fs::directory_iterator()), 1)
       << "temporary left behind";
 }

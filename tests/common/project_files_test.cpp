@@ -10,6 +10,7 @@
 #include <string>
 
 #include "orbitank/common/version.hpp"
+#include "testing/files.hpp"
 
 namespace orbitank {
 namespace {
@@ -17,18 +18,12 @@ namespace {
 namespace fs = std::filesystem;
 const fs::path kRoot = ORBITANK_SOURCE_DIR;
 
-std::string Read(const fs::path& p) {
-  std::ifstream in(p);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 TEST(ProjectFiles, LicenseIsStated) {
-  const std::string license = Read(kRoot / "LICENSE");
+  const std::string license = testing::ReadText(kRoot / "LICENSE");
   EXPECT_NE(license.find("BSD 3-Clause License"), std::string::npos);
-  EXPECT_NE(Read(kRoot / "README.md").find("[LICENSE](LICENSE)"), std::string::npos);
-  EXPECT_NE(Read(kRoot / "cmake/orbitankConfig.cmake.in").find("orbitank_LICENSE \"BSD-3-Clause\""),
+  EXPECT_NE(testing::ReadText(kRoot / "README.md").find("[LICENSE](LICENSE)"), std::string::npos);
+  EXPECT_NE(testing::ReadText(kRoot / "cmake/orbitankConfig.cmake.in").find("orbitank_LICENSE \"BSD-3-Clause\""),
             std::string::npos);
   int headers = 0;
   for (const auto& e : fs::recursive_directory_iterator(kRoot / "include/orbitank")) {
@@ -44,10 +39,10 @@ TEST(ProjectFiles, LicenseIsStated) {
 
 TEST(ProjectFiles, VersionIsTheCMakeProjectVersion) {
   std::smatch m;
-  const std::string cmake = Read(kRoot / "CMakeLists.txt");
+  const std::string cmake = testing::ReadText(kRoot / "CMakeLists.txt");
   ASSERT_TRUE(std::regex_search(cmake, m, std::regex(R"(project\(orbitank VERSION ([0-9.]+))")));
   EXPECT_EQ(std::string(Version()), m[1].str());
-  EXPECT_NE(Read(kRoot / "CHANGELOG.md").find("## [" + m[1].str() + "]"), std::string::npos)
+  EXPECT_NE(testing::ReadText(kRoot / "CHANGELOG.md").find("## [" + m[1].str() + "]"), std::string::npos)
       << "CHANGELOG.md has no entry for " << m[1].str();
 }
 

@@ -17,18 +17,13 @@
 #include "orbitank/report/report.hpp"
 #include "orbitank/scenario/runner.hpp"
 #include "orbitank/scenario/scenario_yaml.hpp"
+#include "testing/files.hpp"
 
 namespace orbitank {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string Read(const fs::path& p) {
-  std::ifstream in(p);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 std::vector<std::string> Pngs(const RunResult& r) {
   std::vector<std::string> out;
@@ -78,7 +73,7 @@ TEST_F(RunPlots, StepResponseOfThePaper) {
                         "friction.png", "joint_motion.png", "base_attitude.png",
                         "base_translation.png"})
     EXPECT_TRUE(Has(png, p)) << p;
-  const std::string gp = Read(fs::path(r.out_dir) / "plots.gp");
+  const std::string gp = testing::ReadText(fs::path(r.out_dir) / "plots.gp");
   // Epsilon is a curve (inside the autoscaled range) and T is drawn from zero.
   const std::string tank = Section(gp, "tank_energy.png");
   EXPECT_NE(tank.find("set yrange [0:*]"), std::string::npos) << tank;
@@ -106,7 +101,7 @@ TEST_F(RunPlots, NoTankNoFigureNoTankPlots) {
   EXPECT_TRUE(Has(png, "translation_errors.png"));
   EXPECT_TRUE(Has(png, "desired_trajectory.png"));
   for (const auto& p : png) EXPECT_FALSE(p.starts_with("fig")) << p;
-  const std::string gp = Read(fs::path(r.out_dir) / "plots.gp");
+  const std::string gp = testing::ReadText(fs::path(r.out_dir) / "plots.gp");
   EXPECT_EQ(gp.find("Fig."), std::string::npos);
   EXPECT_NE(Section(gp, "generated_energy.png").find("'against (31), no tank'"), std::string::npos);
   // full_vs_p4 extends point_to_point (Figs. 4, 5) but is not those figures.
@@ -120,7 +115,7 @@ TEST_F(RunPlots, NoTankNoFigureNoTankPlots) {
 TEST_F(RunPlots, ScriptsRedrawWhereTheySit) {
   const RunResult r = Run("interaction/wall_tank", {"duration=0.3"});
   const fs::path dir = r.out_dir;
-  const std::string gp = Read(dir / "plots.gp");
+  const std::string gp = testing::ReadText(dir / "plots.gp");
   EXPECT_EQ(gp.find(root_.string()), std::string::npos) << "absolute paths in plots.gp";
   EXPECT_EQ(gp.find("'/"), std::string::npos) << "absolute paths in plots.gp";
   fs::remove(dir / "tcp_position.png");
@@ -134,7 +129,7 @@ TEST_F(RunPlots, ComparisonsShowTheContactAndTheirStorages) {
                                  Run("interaction/wall_no_tank", {"duration=0.3"})};
   std::vector<std::string> warnings;
   WriteReport(runs, ReportInfo{root_.string(), "orbitank run interaction", 1.0}, &warnings);
-  const std::string gp = Read(root_ / "interaction" / "compare.gp");
+  const std::string gp = testing::ReadText(root_ / "interaction" / "compare.gp");
   const std::string force = Section(gp, "compare_contact_force.png");
   EXPECT_NE(force.find("column(\"F_ext_fz\")"), std::string::npos) << force;
   EXPECT_NE(force.find("|F_ext|"), std::string::npos) << force;
@@ -145,7 +140,7 @@ TEST_F(RunPlots, ComparisonsShowTheContactAndTheirStorages) {
   EXPECT_EQ(Section(gp, "compare_tank_energy.png"), "");
   EXPECT_EQ(gp.find(root_.string()), std::string::npos) << "absolute paths in compare.gp";
 
-  const std::string html = Read(root_ / "index.html");
+  const std::string html = testing::ReadText(root_ / "index.html");
   EXPECT_NE(html.find("<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">"),
             std::string::npos);
   const auto nav = html.find("<nav id=\"contents\">");

@@ -2,14 +2,13 @@
 // runner turns it into a failed run (orbitank exits 3).
 #include <gtest/gtest.h>
 
-#include <sys/resource.h>
 #include <unistd.h>
 
-#include <csignal>
 #include <filesystem>
 #include <string>
 
 #include "orbitank/log/csv_recorder.hpp"
+#include "testing/files.hpp"
 
 namespace orbitank {
 namespace {
@@ -22,19 +21,14 @@ TEST(CsvWriteError, AFileSizeLimitIsRecorded) {
   const int c = csv.AddColumns("x", 20);
   csv.Open(f.string());
   EXPECT_EQ(csv.write_error(), "");
-  rlimit saved{};
-  ASSERT_EQ(getrlimit(RLIMIT_FSIZE, &saved), 0);
-  const auto old_handler = std::signal(SIGXFSZ, SIG_IGN);
-  rlimit small = saved;
-  small.rlim_cur = 16384;
-  ASSERT_EQ(setrlimit(RLIMIT_FSIZE, &small), 0);
-  for (int row = 0; row < 2000; ++row) {
-    csv.Set(c, static_cast<double>(row));
-    csv.WriteRow();
+  {
+    const testing::FileSizeLimit limit(16384);
+    for (int row = 0; row < 2000; ++row) {
+      csv.Set(c, static_cast<double>(row));
+      csv.WriteRow();
+    }
+    csv.Close();
   }
-  csv.Close();
-  setrlimit(RLIMIT_FSIZE, &saved);
-  std::signal(SIGXFSZ, old_handler);
   EXPECT_NE(csv.write_error().find("cannot write: File too large"), std::string::npos)
       << csv.write_error();
   fs::remove(f);
