@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The desired motion of the TCP a task-space controller follows (world frame).
 #include "orbitank/common/eigen_types.hpp"

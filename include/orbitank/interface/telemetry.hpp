@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // What a controller reports besides its command, for logs and metrics only (never fed back):
 // the standard quantities the passivity metrics need, and named channels for the run log.
