@@ -5,7 +5,6 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
-#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -151,34 +150,6 @@ YAML::Node OverrideNode(const std::string& assignment) {
   return node;
 }
 
-/// True if an override of key path `set` replaces a key that a variant sets (`variant_keys`: the
-/// keys the variants differ in), so that the variant's name may no longer describe the run.
-bool OverridesVariant(const std::string& set,
-                      const std::map<std::string, std::string>& variant_keys) {
-  for (const auto& kv : variant_keys) {
-    const std::string& key = kv.first;
-    if (key == set || key.starts_with(set + ".") || key.starts_with(set + "[")) return true;
-  }
-  return false;
-}
-
-/// The variant's name after the overrides: kept if none replaces a key the variants differ in,
-/// else extended by them ("multi_rate_set_model_divider_1"): the output does not claim a variant
-/// it is not.
-std::string VariantAfterOverrides(const std::string& variant, const std::vector<std::string>& sets,
-                                  const std::map<std::string, std::string>& variant_keys) {
-  std::string name = variant;
-  for (const auto& o : sets) {
-    const std::string path = o.substr(0, o.find('='));
-    if (!OverridesVariant(path, variant_keys)) continue;
-    std::string tag = path.substr(path.rfind('.') + 1) + "_" + o.substr(o.find('=') + 1);
-    for (char& c : tag)
-      if (!std::isalnum(static_cast<unsigned char>(c)) && c != '.' && c != '-') c = '_';
-    name += "_set_" + tag;
-  }
-  return name.substr(0, kMaxOutputName);
-}
-
 /// Loads src with the overrides applied last; only_variant != "" keeps that variant alone.
 std::vector<Scenario> Load(const Source& src, const std::vector<std::string>& overrides,
                            const std::string& only_variant = "") {
@@ -209,23 +180,17 @@ std::vector<Scenario> Load(const Source& src, const std::vector<std::string>& ov
     return out;
   }
   std::string names;
-  std::map<std::string, std::string> varied;  // every key some variant sets
-  std::vector<std::pair<Scenario, std::map<std::string, std::string>>> runs;
   for (const auto& kv : variants) {
     const std::string vname = kv.first.Scalar();
     names += (names.empty() ? "" : ", ") + vname;
     const std::string problem = OutputNameProblem(vname);
     if (!problem.empty())
       Fail(Layer{variants_file, "variants."}, kv.first, vname, "variant name " + problem);
+    if (!only_variant.empty() && vname != only_variant) continue;
     Scenario s = base;
     s.variant = vname;
-    std::map<std::string, std::string> orig = origins, own;
-    ReadLayer(kv.second, Layer{variants_file, "variants." + vname + "."}, &s, &own, {});
-    for (const auto& [key, where] : own) orig[key] = varied[key] = where;
-    if (only_variant.empty() || vname == only_variant) runs.emplace_back(s, orig);
-  }
-  for (auto& [s, orig] : runs) {
-    s.variant = VariantAfterOverrides(s.variant, overrides, varied);
+    std::map<std::string, std::string> orig = origins;
+    ReadLayer(kv.second, Layer{variants_file, "variants." + vname + "."}, &s, &orig, {});
     out.push_back(finish(std::move(s), std::move(orig)));
   }
   if (out.empty())

@@ -1,6 +1,6 @@
 // Strict scenario input: what yaml-cpp would accept silently is an error (duplicate keys, empty
 // files, unclosed quotes), input size is bounded, names cannot leave the output folder, and
-// NAME/VARIANT and --set on variants behave as documented in scenario_yaml.hpp.
+// NAME/VARIANT loads one variant (scenario_yaml.hpp).
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -133,20 +133,6 @@ TEST(ScenarioInput, OneVariantByName) {
   EXPECT_EQ(b.front().duration, 2.0);
   ExpectContains(LoadError("tank_depletion/x"), "no variant 'x'");
   ExpectContains(LoadError("tank_worth/x"), "no variant 'x'");
-}
-
-TEST(ScenarioInput, OverridesOfWhatVariantsVaryRenameThem) {
-  // A key the variants differ in (all_4khz sets model_divider): multi_rate is no longer it.
-  const auto set = LoadScenario("step_response", {"controller.model_divider=1"});
-  ASSERT_EQ(set.size(), 4u);
-  EXPECT_EQ(set[0].variant, "multi_rate_set_model_divider_1");
-  EXPECT_EQ(set[1].variant, "all_4khz_set_model_divider_1");
-  const auto one = LoadScenario("step_response/multi_rate", {"controller.model_divider=1"});
-  EXPECT_EQ(one.front().variant, "multi_rate_set_model_divider_1");
-  // A key no variant sets keeps the names.
-  const auto kept = LoadScenario("step_response", {"duration=1"});
-  EXPECT_EQ(kept[0].variant, "multi_rate");
-  EXPECT_EQ(kept[3].variant, "pi_observer");
 }
 
 }  // namespace

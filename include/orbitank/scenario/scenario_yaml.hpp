@@ -33,9 +33,7 @@ std::vector<Scenario> LoadBuiltinScenario(const std::string& name,
                                           const std::vector<std::string>& overrides = {});
 
 /// A path to a file, or else the name of a built-in scenario; either may be followed by
-/// "/VARIANT" to load that variant alone (e.g. "step_response/multi_rate"). An override that
-/// replaces a key the variant sets renames the variant ("multi_rate_set_model_divider_1"), so
-/// no output claims a variant it is not; other overrides keep the name.
+/// "/VARIANT" to load that variant alone (e.g. "step_response/multi_rate").
 std::vector<Scenario> LoadScenario(const std::string& path_or_name,
                                    const std::vector<std::string>& overrides = {});
 
