@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Singularity-robust task inertia Lambda = (J M^-1 J^T)^-1 of (24) and its symmetric root, with
 // a floor in consistent units (docs/controllers.md, "Singularities"; docs/interpretation.md
