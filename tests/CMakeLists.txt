@@ -43,6 +43,7 @@ if(TARGET orbitank_cli)
 endif()
 
 add_subdirectory(replay)
+add_subdirectory(cli)
 if(ORBITANK_HAVE_PYTHON)
   add_subdirectory(python)
 else()  # visible in ctest's summary as skipped

@@ -38,6 +38,8 @@ class RunLog {
   void Write(const RunTick& tick, const Plant& plant, const MetricsAccumulator& metrics);
   void Close() { csv_.Close(); }
   long rows() const { return csv_.rows(); }
+  /// "" or the CSV's first refused write (CsvRecorder::write_error).
+  const std::string& write_error() const { return csv_.write_error(); }
 
  private:
   struct Slot {  // a telemetry channel's place in the row

@@ -26,6 +26,7 @@ std::string FormatFixed(double v, double scale, int precision) {
 
 std::string Verdict(const RunResult& r) {
   if (r.passed()) return "PASS";
+  if (!r.output_error.empty()) return "WRITE ERROR";
   return r.status == RunStatus::kCompleted ? "FAIL" : ToString(r.status);
 }
 
@@ -89,6 +90,7 @@ std::string SummaryJson(const RunResult& r) {
   o << "  \"truncated\": " << (r.status == RunStatus::kCompleted ? "false" : "true") << ",\n";
   o << "  \"message\": " << JsonString(r.message) << ",\n";
   o << "  \"passed\": " << (r.passed() ? "true" : "false") << ",\n";
+  o << "  \"output_error\": " << JsonString(r.output_error) << ",\n";
   o << "  \"duration\": " << Json(r.scenario.duration) << ",\n";
   o << "  \"wall_time\": " << Json(r.wall_time) << ",\n";
   o << "  \"trajectory_stretch\": " << Json(r.trajectory_stretch) << ",\n";

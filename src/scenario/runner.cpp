@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "orbitank/common/atomic_file.hpp"
 #include "orbitank/common/error.hpp"
 #include "orbitank/scenario/run_summary.hpp"
 #include "orbitank/scenario/scenario_yaml.hpp"
@@ -43,9 +44,7 @@ using Clock = std::chrono::steady_clock;
 double Seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
 
 void WriteText(const std::string& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  ORBITANK_THROW_UNLESS(static_cast<bool>(out), path, ": cannot write");
-  out << text;
+  WriteFileAtomically(path, text);  // OutputError if refused: never a partial file
 }
 
 /// Creates out_dir, sets the result's file paths and writes scenario.yaml there.
@@ -53,7 +52,11 @@ void PrepareOutputs(const std::string& out_dir, RunResult* result) {
   const Scenario& s = result->scenario;
   std::error_code ec;
   fs::create_directories(out_dir, ec);
-  ORBITANK_THROW_UNLESS(!ec, out_dir, ": cannot create the output folder: ", ec.message());
+  if (ec) throw OutputError(out_dir + ": cannot create the output folder: " + ec.message());
+  // An earlier run's summary next to this run's new CSV would claim its results (a run killed
+  // with SIGKILL writes none): it goes first.
+  fs::remove(fs::path(out_dir) / "summary.json", ec);
+  if (ec) throw OutputError(out_dir + "/summary.json: cannot remove: " + ec.message());
   result->out_dir = out_dir;
   result->csv_path = (fs::path(out_dir) / "timeseries.csv").string();
   result->summary_path = (fs::path(out_dir) / "summary.json").string();
@@ -224,6 +227,7 @@ bool RunLoop::Step() {
 void RunLoop::Finish() {
   log_->Close();
   result_->csv_rows = log_->rows();
+  result_->output_error = log_->write_error();
   Metrics& m = result_->metrics;
   m = metrics_.Result();
   if (!has_storage_) {  // no storage, no tank: the margin and the tank metrics are undefined
@@ -250,7 +254,11 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
   RunLoop loop(setup, s, &result);
   if (!options.out_dir.empty()) {
     PrepareOutputs(options.out_dir, &result);
-    loop.OpenLog(result.csv_path);
+    try {
+      loop.OpenLog(result.csv_path);
+    } catch (const ConfigError& e) {
+      throw OutputError(e.what());
+    }
   }
 
   // --- loop (no exceptions from here on) ------------------------------------------------------
@@ -262,8 +270,8 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
   if (!result.summary_path.empty()) {
     try {
       WriteText(result.summary_path, SummaryJson(result));
-    } catch (const ConfigError& e) {
-      if (result.message.empty()) result.message = e.what();
+    } catch (const OutputError& e) {
+      if (result.output_error.empty()) result.output_error = e.what();
     }
   }
   return result;

@@ -43,6 +43,9 @@ struct RunResult {
   Scenario scenario;  ///< as run (fully resolved)
   RunStatus status = RunStatus::kCompleted;
   std::string message;  ///< why it stopped early ("" if completed)
+  /// A refused write of the CSV or the summary (disk full, file-size limit; "" if none): the
+  /// outputs are incomplete, so the run fails (orbitank exits 3).
+  std::string output_error;
   Metrics metrics;
   std::vector<Check> checks;
   PassivityMargins passivity;         ///< worst-interval margins, controller and true energy
@@ -65,7 +68,9 @@ struct RunResult {
 
   bool all_checks_pass() const;
   /// Completed and every threshold met.
-  bool passed() const { return status == RunStatus::kCompleted && all_checks_pass(); }
+  bool passed() const {
+    return status == RunStatus::kCompleted && all_checks_pass() && output_error.empty();
+  }
 };
 
 /// Robot of the scenario's model section (nominal, unperturbed), with the fixed-base variant
