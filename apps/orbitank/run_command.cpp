@@ -117,6 +117,10 @@ void RunOne(const Scenario& s, int jobs, bool progress, Slot* slot) {
   try {
     slot->result = RunScenario(s, opt);
     slot->ran = true;
+    if (!slot->result.output_error.empty()) {  // the CSV or the summary was refused
+      slot->error = slot->result.output_error;
+      slot->output_error = true;
+    }
     RunResult* r = &slot->result;  // stable: the slots are not resized while runs go on
     slot->plots = std::async(std::launch::async, [r] { return WriteRunPlots(r); });
   } catch (const OutputError& e) {
