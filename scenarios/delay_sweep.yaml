@@ -3,7 +3,8 @@
 # (docs/controllers.md, "Delay margins") put the end between 4 and 5 ticks (joints 5/6,
 # about 4.6); the runs up to 4 ticks must meet the accuracy targets, the runs beyond it must
 # show the instability plainly (the oscillating arm throws the base beyond 0.6 deg; a stable
-# run turns it 0.47 deg).
+# run turns it 0.47 deg): they are marked expect_unstable, so their verdict reads
+# "UNSTABLE (expected)", and one that stayed stable would fail.
 name: delay_sweep
 description: "point-to-point task with 0-8 ticks of measurement delay, impedance and position mode"
 extends: point_to_point
@@ -31,23 +32,19 @@ variants:
   impedance_5:
     controller: {mode: impedance, observer_kind: p}
     sensors: {delay_ticks: 5}
-    thresholds: {min_base_attitude_drift: 0.0105, allow_joint_limit: true,  # beyond the margin:
-                 allow_tank_deficit: true, allow_tank_below_epsilon: true}  # unstable, as shown
+    thresholds: {expect_unstable: true, min_base_attitude_drift: 0.0105}  # beyond the margin
   impedance_6:
     controller: {mode: impedance, observer_kind: p}
     sensors: {delay_ticks: 6}
-    thresholds: {min_base_attitude_drift: 0.0105, allow_joint_limit: true,  # beyond the margin:
-                 allow_tank_deficit: true, allow_tank_below_epsilon: true}  # unstable, as shown
+    thresholds: {expect_unstable: true, min_base_attitude_drift: 0.0105}  # beyond the margin
   impedance_7:
     controller: {mode: impedance, observer_kind: p}
     sensors: {delay_ticks: 7}
-    thresholds: {min_base_attitude_drift: 0.0105, allow_joint_limit: true,  # beyond the margin:
-                 allow_tank_deficit: true, allow_tank_below_epsilon: true}  # unstable, as shown
+    thresholds: {expect_unstable: true, min_base_attitude_drift: 0.0105}  # beyond the margin
   impedance_8:
     controller: {mode: impedance, observer_kind: p}
     sensors: {delay_ticks: 8}
-    thresholds: {min_base_attitude_drift: 0.0105, allow_joint_limit: true,  # beyond the margin:
-                 allow_tank_deficit: true, allow_tank_below_epsilon: true}  # unstable, as shown
+    thresholds: {expect_unstable: true, min_base_attitude_drift: 0.0105}  # beyond the margin
   position_0:
     controller: {mode: position, observer_kind: pi}
     sensors: {delay_ticks: 0}
@@ -71,20 +68,16 @@ variants:
   position_5:
     controller: {mode: position, observer_kind: pi}
     sensors: {delay_ticks: 5}
-    thresholds: {min_base_attitude_drift: 0.0105, allow_joint_limit: true,  # beyond the margin:
-                 allow_tank_deficit: true, allow_tank_below_epsilon: true}  # unstable, as shown
+    thresholds: {expect_unstable: true, min_base_attitude_drift: 0.0105}  # beyond the margin
   position_6:
     controller: {mode: position, observer_kind: pi}
     sensors: {delay_ticks: 6}
-    thresholds: {min_base_attitude_drift: 0.0105, allow_joint_limit: true,  # beyond the margin:
-                 allow_tank_deficit: true, allow_tank_below_epsilon: true}  # unstable, as shown
+    thresholds: {expect_unstable: true, min_base_attitude_drift: 0.0105}  # beyond the margin
   position_7:
     controller: {mode: position, observer_kind: pi}
     sensors: {delay_ticks: 7}
-    thresholds: {min_base_attitude_drift: 0.0105, allow_joint_limit: true,  # beyond the margin:
-                 allow_tank_deficit: true, allow_tank_below_epsilon: true}  # unstable, as shown
+    thresholds: {expect_unstable: true, min_base_attitude_drift: 0.0105}  # beyond the margin
   position_8:
     controller: {mode: position, observer_kind: pi}
     sensors: {delay_ticks: 8}
-    thresholds: {min_base_attitude_drift: 0.0105, allow_joint_limit: true,  # beyond the margin:
-                 allow_tank_deficit: true, allow_tank_below_epsilon: true}  # unstable, as shown
+    thresholds: {expect_unstable: true, min_base_attitude_drift: 0.0105}  # beyond the margin

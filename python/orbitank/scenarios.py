@@ -19,6 +19,7 @@ class ScenarioResult:
     status: str
     message: str
     passed: bool
+    verdict: str = ""  # "PASS", "FAIL", "UNSTABLE (expected)", "diverged", ...
     metrics: dict = field(default_factory=dict)
     checks: list = field(default_factory=list)
     summary: dict = field(default_factory=dict)
@@ -28,8 +29,7 @@ class ScenarioResult:
     wall_time: float = 0.0
 
     def __repr__(self):
-        verdict = "PASS" if self.passed else "FAIL"
-        return (f"<orbitank.ScenarioResult '{self.name}' {self.status} {verdict}, "
+        return (f"<orbitank.ScenarioResult '{self.name}' {self.status} {self.verdict}, "
                 f"{len(self.metrics)} metrics, {len(self.timeseries)} signals>")
 
 
@@ -43,7 +43,7 @@ def read_timeseries(csv_path):
 
 def _result(raw, keep_dir):
     r = ScenarioResult(name=raw["name"], status=raw["status"], message=raw["message"],
-                       passed=raw["passed"])
+                       passed=raw["passed"], verdict=raw["verdict"])
     if raw["status"] == "error":
         return r
     r.metrics, r.checks, r.warnings = raw["metrics"], raw["checks"], list(raw["warnings"])
@@ -72,7 +72,8 @@ def run_scenarios(scenarios, out_dir=None, jobs=0):
     try:
         raws = iter(_orbitank._run_scenarios(valid, dirs, jobs))
         return [_result(next(raws), out_dir is not None) if isinstance(s, _orbitank.Scenario)
-                else ScenarioResult(name="", status="error", message=str(s), passed=False)
+                else ScenarioResult(name="", status="error", message=str(s), passed=False,
+                                    verdict="error")
                 for s in items]
     finally:
         if out_dir is None:

@@ -173,6 +173,7 @@ py::dict ResultDict(const RunResult& r) {
   d["status"] = ToString(r.status);
   d["message"] = r.message;
   d["passed"] = r.passed();
+  d["verdict"] = Verdict(r);  // "UNSTABLE (expected)" for a confirmed expect_unstable run
   py::dict metrics;  // the summary's metrics, then the campaign's (margins, status counts)
   for (const auto& nm : MetricValues(r.metrics)) metrics[py::str(nm.name)] = nm.value;
   for (const auto& [k, v] : CampaignMetrics(r))
@@ -219,7 +220,8 @@ py::list RunScenarios(py::handle scenarios, const std::vector<std::string>& out_
       out.append(ResultDict(results[i]));
     } else {
       out.append(py::dict(py::arg("name") = list[i].full_name(), py::arg("status") = "error",
-                          py::arg("message") = errors[i], py::arg("passed") = false));
+                          py::arg("message") = errors[i], py::arg("passed") = false,
+                          py::arg("verdict") = "error"));
     }
   }
   return out;

@@ -11,6 +11,7 @@
 
 #include "orbitank/common/error.hpp"
 #include "orbitank/common/json_text.hpp"
+#include "orbitank/scenario/run_summary.hpp"
 #include "orbitank/scenario/cascade_scenario.hpp"
 
 namespace orbitank {
@@ -220,9 +221,7 @@ std::string ReplayDataScript(const RunResult& run, const Robot& robot, const std
   o << "// orbitank replay data (docs/replay.md); generated, do not edit.\n"
     << "window.ORBITANK_REPLAY = {\"format\":1,\n\"run\":{\"name\":" << JsonString(sc.full_name())
     << ",\"description\":" << JsonString(sc.description) << ",\"status\":"
-    << JsonString(run.passed()
-                      ? "PASS"
-                      : (run.status == RunStatus::kCompleted ? "FAIL" : ToString(run.status)))
+    << JsonString(Verdict(run))
     << ",\"duration\":" << Num(sc.duration) << ",\"max_rate_hz\":" << Num(kReplayMaxRateHz)
     << "},\n"
     << "\"robot\":" << RobotJson(robot, urdf) << ",\n"

@@ -19,9 +19,15 @@ const char* kHead =
     "<title>orbitank report</title>\n"
     "<style>body{font-family:sans-serif;margin:1.5em;max-width:1400px}table{border-collapse:"
     "collapse;font-size:90%}td,th{border:1px solid #bbb;padding:3px 6px;text-align:right}"
-    "td:first-child{text-align:left}.pass{color:#070}.fail{color:#b00;font-weight:bold}"
+    "td:first-child{text-align:left}.pass{color:#070}.expected{color:#a60}"
+    ".fail{color:#b00;font-weight:bold}"
     "img{width:620px;max-width:100%;margin:4px;border:1px solid #ddd}.wide{overflow-x:auto}"
     "nav li{margin:2px 0}nav a.png{font-size:85%;margin-right:.6em}</style></head><body>\n";
+
+const char* VerdictClass(const RunResult& r) {
+  if (!r.passed()) return "fail";
+  return r.scenario.thresholds.expect_unstable ? "expected" : "pass";
+}
 
 std::string Anchor(const RunResult& r) { return "run-" + r.scenario.full_name(); }
 
@@ -53,13 +59,13 @@ void Contents(const std::vector<RunResult>& runs, const ReportLayout& layout, st
 }
 
 void Table(const std::vector<RunResult>& runs, std::ostream& h) {
-  h << "<h2 id=\"metrics\">Metrics</h2>\n<div class=\"wide\"><table><tr><th>run</th><th>status</th>";
+  h << "<h2 id=\"metrics\">Metrics</h2>\n<div "
+       "class=\"wide\"><table><tr><th>run</th><th>status</th>";
   for (const auto& c : MetricColumns()) h << "<th>" << HtmlEscape(c.header) << "</th>";
   h << "</tr>\n";
   for (const auto& r : runs) {
     h << "<tr><td><a href=\"#" << Anchor(r) << "\">" << HtmlEscape(r.scenario.full_name())
-      << "</a></td><td class=\"" << (r.passed() ? "pass" : "fail") << "\">" << Verdict(r)
-      << "</td>";
+      << "</a></td><td class=\"" << VerdictClass(r) << "\">" << Verdict(r) << "</td>";
     for (const auto& c : MetricColumns()) h << "<td>" << HtmlEscape(c.value(r)) << "</td>";
     h << "</tr>\n";
   }
@@ -89,12 +95,9 @@ void Run(const RunResult& r, const std::string& root, std::ostream& h) {
 
 void WriteHtml(const std::vector<RunResult>& runs, const ReportLayout& layout,
                const std::string& command, const std::string& root) {
-  int passed = 0;
-  for (const auto& r : runs) passed += r.passed() ? 1 : 0;
   std::ostringstream h;
   h << kHead << "<h1>orbitank report</h1>\n<p>Produced by <code>" << HtmlEscape(command)
-    << "</code>: " << runs.size() << " runs, " << passed
-    << " passed. See also <a href=\"report.md\">report.md</a> and "
+    << "</code>: " << VerdictTally(runs) << ". See also <a href=\"report.md\">report.md</a> and "
     << "<a href=\"summary.json\">summary.json</a>.</p>\n";
   const std::vector<std::string> campaigns = CampaignPagesUnder(root);
   if (!campaigns.empty()) {

@@ -77,10 +77,8 @@ void Run(const RunResult& r, const std::string& root, std::ostream& md) {
 void WriteMarkdown(const std::vector<RunResult>& runs, const ReportLayout& layout,
                    const std::string& command, double total_wall_time, const std::string& root) {
   std::ostringstream md;
-  int passed = 0;
-  for (const auto& r : runs) passed += r.passed() ? 1 : 0;
-  md << "# orbitank report\n\nProduced by `" << command << "` (" << runs.size() << " runs, "
-     << passed << " passed, wall time " << FormatFixed(total_wall_time, 1.0, 1) << " s).\n\n";
+  md << "# orbitank report\n\nProduced by `" << command << "` (" << VerdictTally(runs)
+     << ", wall time " << FormatFixed(total_wall_time, 1.0, 1) << " s).\n\n";
   md << "Paper: Le Tien (2018), JCSC 34(1); Sec. 5 reports a step response (Fig. 3), a "
         "point-to-point trajectory (Fig. 4) and its translation errors (Fig. 5, ~1 cm). Metrics "
         "are defined in docs/scenarios.md; position errors are ground truth (plant TCP vs "

@@ -139,6 +139,7 @@ std::vector<Check> EvaluateThresholds(const ThresholdConfig& th, const Metrics& 
     if (lim) out.push_back({name, ">=", v, *lim, !std::isnan(v) && v >= *lim});
   };
   upper("max_position_error", th.max_position_error, m.max_position_error);
+  lower("max_position_error", th.min_position_error, m.max_position_error);
   upper("rms_position_error", th.rms_position_error, m.rms_position_error);
   upper("max_orientation_error", th.max_orientation_error, m.max_orientation_error);
   upper("overshoot", th.max_overshoot, m.overshoot);

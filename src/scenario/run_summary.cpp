@@ -25,9 +25,22 @@ std::string FormatFixed(double v, double scale, int precision) {
 }
 
 std::string Verdict(const RunResult& r) {
-  if (r.passed()) return "PASS";
+  if (r.passed()) return r.scenario.thresholds.expect_unstable ? "UNSTABLE (expected)" : "PASS";
   if (!r.output_error.empty()) return "WRITE ERROR";
   return r.status == RunStatus::kCompleted ? "FAIL" : ToString(r.status);
+}
+
+std::string VerdictTally(const std::vector<RunResult>& runs) {
+  std::size_t passed = 0, unstable = 0;
+  for (const auto& r : runs) {
+    if (!r.passed()) continue;
+    ++(r.scenario.thresholds.expect_unstable ? unstable : passed);
+  }
+  std::ostringstream o;
+  o << runs.size() << " runs, " << passed << " passed, ";
+  if (unstable) o << unstable << " unstable as expected, ";
+  o << (runs.size() - passed - unstable) << " failed";
+  return o.str();
 }
 
 std::string MetricsLine(const RunResult& r) {
@@ -90,13 +103,17 @@ std::string SummaryJson(const RunResult& r) {
   o << "  \"truncated\": " << (r.status == RunStatus::kCompleted ? "false" : "true") << ",\n";
   o << "  \"message\": " << JsonString(r.message) << ",\n";
   o << "  \"passed\": " << (r.passed() ? "true" : "false") << ",\n";
+  o << "  \"verdict\": " << JsonString(Verdict(r)) << ",\n";
+  o << "  \"expect_unstable\": " << (r.scenario.thresholds.expect_unstable ? "true" : "false")
+    << ",\n";
   o << "  \"output_error\": " << JsonString(r.output_error) << ",\n";
   o << "  \"duration\": " << Json(r.scenario.duration) << ",\n";
   o << "  \"wall_time\": " << Json(r.wall_time) << ",\n";
   o << "  \"trajectory_stretch\": " << Json(r.trajectory_stretch) << ",\n";
   o << "  \"motion_problem\": " << JsonString(r.motion_problem) << ",\n";
-  o << "  \"plant_step\": {\"omega_max\": " << Json(r.omega_max) << ", \"omega_max_h\": "
-    << Json(r.omega_max_h) << ", \"substeps\": " << r.plant_substeps << "},\n";
+  o << "  \"plant_step\": {\"omega_max\": " << Json(r.omega_max)
+    << ", \"omega_max_h\": " << Json(r.omega_max_h) << ", \"substeps\": " << r.plant_substeps
+    << "},\n";
   o << "  \"warnings\": [";
   for (std::size_t i = 0; i < r.warnings.size(); ++i)
     o << (i ? ", " : "") << JsonString(r.warnings[i]);

@@ -149,6 +149,16 @@ void OutputConfig::Validate(const ParamPath& at, const ParamContext&) const {
   at.Check(log_rate_hz > 0.0, "log_rate_hz", "must be > 0, got ", log_rate_hz);
 }
 
+void ThresholdConfig::Validate(const ParamPath& at, const ParamContext&) const {
+  if (!expect_unstable) return;
+  // Without evidence the claim "unstable" could not fail: require a threshold that a stable
+  // run violates (a lower bound).
+  const bool evidence = min_position_error || min_base_attitude_drift || min_overshoot;
+  at.Check(evidence, "expect_unstable",
+           "needs at least one threshold that a stable run fails (its evidence), e.g. "
+           "min_position_error, min_base_attitude_drift or min_overshoot");
+}
+
 void Scenario::Validate(const ParamPath& at, const ParamContext& ctx) const {
   const std::string name_problem = OutputNameProblem(name);
   at.Check(name_problem.empty(), "name", name_problem);
@@ -182,6 +192,7 @@ void Scenario::Validate(const ParamPath& at, const ParamContext& ctx) const {
   trajectory.Validate(at / "trajectory", ctx);
   perturbation.Validate(at / "perturbation", ctx);
   metrics.Validate(at / "metrics", ctx);
+  thresholds.Validate(at / "thresholds", ctx);
   output.Validate(at / "output", ctx);
 }
 

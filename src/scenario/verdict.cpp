@@ -9,6 +9,7 @@ namespace orbitank {
 void AppendVerdictChecks(const Scenario& s, const PassivityMargins& p, const StatusCounts& c,
                          const Metrics& m, std::vector<Check>* checks) {
   const ThresholdConfig& th = s.thresholds;
+  const bool unstable = th.expect_unstable;  // an instability passes limits and drains the tank
   auto at_most = [&](const char* name, double v, double lim) {
     checks->push_back({name, "<=", v, lim, !std::isnan(v) && v <= lim});
   };
@@ -16,13 +17,13 @@ void AppendVerdictChecks(const Scenario& s, const PassivityMargins& p, const Sta
     checks->push_back({name, ">=", v, lim, !std::isnan(v) && v >= lim});
   };
   at_most("non_finite_ticks", static_cast<double>(c.non_finite), 0.0);
-  if (!th.allow_joint_limit) at_most("joint_limit_ticks", static_cast<double>(c.joint_limit), 0.0);
+  if (!th.allow_joint_limit && !unstable)
+    at_most("joint_limit_ticks", static_cast<double>(c.joint_limit), 0.0);
   const EnergyTankParams* tank = ActiveTank(s);
-  if (tank && !th.allow_tank_deficit)
+  if (tank && !th.allow_tank_deficit && !unstable)
     at_most("tank_deficit_ticks", static_cast<double>(c.tank_deficit), 0.0);
-  if (tank && !th.allow_tank_below_epsilon)
-    at_least("tank_above_epsilon", m.min_tank_energy,
-             tank->epsilon - kTankEpsilonTolerance);
+  if (tank && !th.allow_tank_below_epsilon && !unstable)
+    at_least("tank_above_epsilon", m.min_tank_energy, tank->epsilon - kTankEpsilonTolerance);
   if (th.min_interval_margin)
     at_least("interval_passivity_margin", p.ctrl_interval, *th.min_interval_margin);
   if (th.min_true_energy_margin)

@@ -153,6 +153,61 @@ TEST(Verdict, DelayedRunWithADeficitFailsWithTheReason) {
   EXPECT_NE(ss.str().find("\"passed\": false"), std::string::npos);
 }
 
+// A run that is meant to show an instability (delay_sweep beyond the margin) must not read
+// PASS, and its claim must be able to fail: evidence is required, and a stable run fails.
+TEST(Verdict, ExpectedInstabilityNeedsEvidence) {
+  Scenario s = Builtin("point_to_point", "impedance");
+  s.thresholds = ThresholdConfig();
+  s.thresholds.expect_unstable = true;
+  s.thresholds.max_position_error = 0.002;  // an upper bound: a stable run meets it
+  try {
+    ValidateScenario(s);
+    FAIL() << "expect_unstable without evidence accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("thresholds.expect_unstable"), std::string::npos)
+        << e.what();
+  }
+  s.thresholds.min_position_error = 0.01;
+  EXPECT_NO_THROW(ValidateScenario(s));
+}
+
+TEST(Verdict, ExpectedInstabilityIsShownOrTheRunFails) {
+  const fs::path dir = fs::temp_directory_path() / "orbitank_verdict_test" / "unstable";
+  fs::remove_all(dir);
+  RunOptions opt;
+  opt.out_dir = dir.string();
+  const std::vector<std::string> claim = {
+      "thresholds.max_position_error=~", "thresholds.min_tank_energy=~",
+      "thresholds.min_passivity_margin=~", "thresholds.expect_unstable=true",
+      "thresholds.min_position_error=0.01"};
+  std::vector<std::string> delayed = claim;
+  delayed.push_back("sensors.delay_ticks=8");
+  const RunResult bad = RunScenario(Builtin("point_to_point", "impedance", delayed), opt);
+  ASSERT_EQ(bad.status, RunStatus::kCompleted) << bad.message;
+  EXPECT_GT(bad.metrics.max_position_error, 0.01);
+  EXPECT_TRUE(bad.passed());
+  EXPECT_EQ(Verdict(bad), "UNSTABLE (expected)");
+  EXPECT_EQ(VerdictTally({bad}), "1 runs, 0 passed, 1 unstable as expected, 0 failed");
+  std::ifstream js(bad.summary_path);
+  std::stringstream ss;
+  ss << js.rdbuf();
+  EXPECT_NE(ss.str().find("\"verdict\": \"UNSTABLE (expected)\""), std::string::npos);
+
+  // The same claim on the undelayed, stable loop is false: FAIL, not PASS.
+  const RunResult good = RunScenario(Builtin("point_to_point", "impedance", claim), opt);
+  ASSERT_EQ(good.status, RunStatus::kCompleted) << good.message;
+  EXPECT_LT(good.metrics.max_position_error, 0.01);
+  EXPECT_FALSE(good.passed());
+  EXPECT_EQ(Verdict(good), "FAIL");
+
+  // A divergence is proof of the instability; without the claim it fails.
+  RunResult diverged = good;
+  diverged.status = RunStatus::kDiverged;
+  EXPECT_TRUE(diverged.passed());
+  diverged.scenario.thresholds.expect_unstable = false;
+  EXPECT_FALSE(diverged.passed());
+}
+
 TEST(MotionCheck, MotionThatEndsAfterTheRunIsRejected) {
   // Issue 10, item 7: a target beyond reach was stretched x100+ and the run passed.
   const Scenario s = Builtin("point_to_point", "impedance", {"trajectory.position=[0, 0, 0.9]"});

@@ -3,6 +3,7 @@
 // Text summaries of a run: the summary.json the runner writes, the one-line metrics text of the
 // console and the report, and the verdict word.
 #include <string>
+#include <vector>
 
 #include "orbitank/scenario/runner.hpp"
 
@@ -18,8 +19,12 @@ std::string VerdictJson(const PassivityMargins& p, const StatusCounts& c);
 /// One-line text summary of a run's metrics (for the console).
 std::string MetricsLine(const RunResult& r);
 
-/// "PASS", "FAIL" (completed, a threshold missed) or the status ("diverged", "interrupted").
+/// "PASS", "UNSTABLE (expected)" (thresholds.expect_unstable, instability shown), "FAIL"
+/// (completed, a threshold missed), "WRITE ERROR" or the status ("diverged", "interrupted").
 std::string Verdict(const RunResult& r);
+
+/// "N runs, P passed, U unstable as expected, F failed" (the U part only if there are some).
+std::string VerdictTally(const std::vector<RunResult>& runs);
 
 /// v * scale with precision decimals; "-" if not finite.
 std::string FormatFixed(double v, double scale, int precision);

@@ -68,8 +68,12 @@ struct RunResult {
 
   bool all_checks_pass() const;
   /// Completed and every threshold met.
+  /// With thresholds.expect_unstable: the instability was shown (the evidence thresholds met,
+  /// or the run diverged); the verdict then reads "UNSTABLE (expected)".
   bool passed() const {
-    return status == RunStatus::kCompleted && all_checks_pass() && output_error.empty();
+    if (!output_error.empty()) return false;
+    if (scenario.thresholds.expect_unstable && status == RunStatus::kDiverged) return true;
+    return status == RunStatus::kCompleted && all_checks_pass();
   }
 };
 

@@ -297,6 +297,7 @@ struct PerturbationConfig {
 /// Pass/fail limits; an absent (null) entry is not checked.
 struct ThresholdConfig {
   std::optional<double> max_position_error;      ///< [m]
+  std::optional<double> min_position_error;      ///< [m] max |p - p_d| must reach it (a failure shown)
   std::optional<double> rms_position_error;      ///< [m]
   std::optional<double> max_orientation_error;   ///< [rad]
   std::optional<double> max_overshoot;           ///< fraction
@@ -317,10 +318,16 @@ struct ThresholdConfig {
   bool allow_tank_below_epsilon = false;         ///< T < epsilon does not fail the run
   bool allow_joint_limit = false;                ///< a joint beyond its limit does not fail
   bool allow_unexecutable_motion = false;        ///< run (and report) a motion that cannot be done
+  /// The run demonstrates an instability (e.g. beyond a delay margin): its thresholds are the
+  /// evidence, joint limits and the tank are not checked, a divergence confirms it, and the
+  /// verdict reads "UNSTABLE (expected)", never PASS. A run that stays stable fails.
+  bool expect_unstable = false;
 
   template <class A>
   void Visit(A& a) {
     a("max_position_error", max_position_error, "m", "max |p - p_d|");
+    a("min_position_error", min_position_error, "m",
+      "max |p - p_d| must reach at least this (evidence of an expected failure)");
     a("rms_position_error", rms_position_error, "m", "RMS |p - p_d|");
     a("max_orientation_error", max_orientation_error, "rad", "max angle of R_d^T R");
     a("max_overshoot", max_overshoot, "", "step overshoot (fraction of the step), upper limit");
@@ -346,7 +353,11 @@ struct ThresholdConfig {
     a("allow_joint_limit", allow_joint_limit, "", "a joint beyond its limit does not fail the run");
     a("allow_unexecutable_motion", allow_unexecutable_motion, "",
       "run a motion that ends after duration or leaves the workspace (reported, not rejected)");
+    a("expect_unstable", expect_unstable, "",
+      "the run shows an instability: the thresholds are its evidence (at least one), joint "
+      "limits and tank are not checked, verdict UNSTABLE (expected); a stable run fails");
   }
+  void Validate(const ParamPath& at, const ParamContext& ctx = {}) const;
 };
 
 struct MetricsConfig {
