@@ -19,7 +19,8 @@ void WorstInterval::Add(double t, double m) {
 }
 
 void PassivityBook::Add(const PassivitySample& s) {
-  const double true_storage = s.plant_energy + s.virtual_spring + s.tank_energy;
+  const double true_storage =
+      s.plant_energy + s.virtual_spring + s.tank_energy + s.gravity_storage + s.torque_loop_storage;
   if (first_) {
     first_ = false;
     t_prev_ = s.t;
@@ -27,24 +28,20 @@ void PassivityBook::Add(const PassivitySample& s) {
     ctrl_port_prev_ = s.ctrl_port_power;
     ctrl_storage0_ = ctrl_storage_prev_ = s.ctrl_storage;
     ref_prev_ = s.reference_power;
-    drive_prev_ = s.drive_port_power;
     base_prev_ = s.base_reaction_power;
     loop_prev_ = s.torque_loop_power;
     true_storage0_ = true_storage_prev_ = true_storage;
     port0_ = s.plant_port_work;
-    drive0_ = s.drive_energy;
   }
   // Trapezoidal rule over the control tick, as for the port of (39).
   const double dt = s.t - t_prev_;
   t_prev_ = s.t;
   ctrl_work_ += 0.5 * dt * (s.ctrl_port_power + ctrl_port_prev_);
   ref_work_ += 0.5 * dt * (s.reference_power + ref_prev_);
-  drive_work_ += 0.5 * dt * (s.drive_port_power + drive_prev_);
   base_work_ += 0.5 * dt * (s.base_reaction_power + base_prev_);
   loop_work_ += 0.5 * dt * (s.torque_loop_power + loop_prev_);
   ctrl_port_prev_ = s.ctrl_port_power;
   ref_prev_ = s.reference_power;
-  drive_prev_ = s.drive_port_power;
   base_prev_ = s.base_reaction_power;
   loop_prev_ = s.torque_loop_power;
   // A step of x_d puts energy into the storage through the reference, not through a port.
@@ -60,8 +57,8 @@ void PassivityBook::Add(const PassivitySample& s) {
   ctrl_.Add(s.t, m_ctrl);
   ctrl_loop_.Add(s.t, m_ctrl + loop_work_);
   true_.Add(s.t, true_now_);
-  // The named ports: their work comes in, the drives' own stored energy leaves the storage.
-  explained_.Add(s.t, true_now_ + drive_work_ + (s.drive_energy - drive0_) + base_work_);
+  // The named ports that generate outside every storage (passivity_margin.hpp).
+  explained_.Add(s.t, true_now_ + loop_work_ + base_work_);
   max_residual_ = std::max(max_residual_, std::abs(s.ledger_residual));
 }
 
@@ -79,7 +76,6 @@ PassivityMargins PassivityBook::Result() const {
   r.torque_loop_work = loop_work_;
   r.true_energy_explained = explained_.worst();
   r.base_reaction_work = base_work_;
-  r.drive_port_work = drive_work_;
   r.reference_work = ref_work_;
   return r;
 }

@@ -22,14 +22,25 @@ PassivitySample PassivityProbe::Sample(double t, const TelemetrySample& ts, cons
   const Model& model = plant.model();
   const int n = model.njoints;
   const auto dq = plant.state().v.segment(model.joint_v_offset(), n);
-  // The drives as the torque loop (11) shapes them: B_theta on the motor, the rest is a port.
-  s.drive_energy = E.kinetic_motors + E.spring_potential - 0.5 * dq.dot(b_theta_.cwiseProduct(dq));
-  if (ts.desired_torque != nullptr && ts.desired_torque->size() == n)
-    s.drive_port_power = (plant.joint_torque() - *ts.desired_torque).dot(dq);
+  // (11) shapes the motor to B_theta theta_dd + tau + D_s tau_dot = tau_d: the loop itself
+  // supplies the kinetic energy 1/2 dtheta^T (B - B_theta) dtheta, so it is a (negative)
+  // storage of the controller, not generation (docs/interpretation.md, "True energy book").
+  const auto& dth = plant.state().dtheta;
+  s.torque_loop_storage = -(E.kinetic_motors - 0.5 * dth.dot(b_theta_.cwiseProduct(dth)));
+  if (gravity_.active()) {
+    // The gravity compensation g(q_hat) (q_hat = theta - K^-1 tau = q) stores
+    // -U_g(q) - tau^T K^-1 g + 1/2 g^T K^-1 g: with the plant's U_g and joint springs the arm
+    // then stores 1/2 (tau - g)^T K^-1 (tau - g) (docs/interpretation.md, "True energy book").
+    gravity_.Update(plant.state().q);
+    const VectorX& g = gravity_.torque();
+    const auto dtheta_q = plant.state().theta - plant.state().q.segment(model.joint_q_offset(), n);
+    const double U_g = -plant.data().mass_total * model.gravity.dot(plant.data().com_W);
+    s.gravity_storage = -U_g - dtheta_q.dot(g) + 0.5 * g.dot(k_inv_.cwiseProduct(g));
+  }
   // (11) makes the motor B_theta theta_dd + tau + D_s tau_dot = tau_d: the link receives
   // -D_s tau_dot, which the rigid model behind V1 does not contain (docs/controllers.md).
   s.torque_loop_power = -dq.dot(d_s_k_.cwiseProduct(plant.state().dtheta - dq));
-  if (model.floating()) {
+  if (base_port_) {
     // Twist the base motion alone gives the TCP (world axes): the anchor of the virtual spring
     // moves with the base, which the fixed-base law (36) (P.4) leaves out.
     const Isometry3& X_B = plant.data().X_WB[0];

@@ -139,9 +139,10 @@ PassivityProbe MakePassivityProbe(const Scenario& s, const RunSetup& setup) {
   const CascadeParams* cascade = CascadeOf(s);  // the torque loop (11) of the cascade
   const VectorX one_plus_kt = VectorX::Ones(n) + (cascade ? cascade->torque.k_T : VectorX::Zero(n));
   return PassivityProbe(
-      setup.robot.MotorInertia().cwiseQuotient(one_plus_kt),
+      setup.plant->model(), setup.plant->robot().MotorInertia().cwiseQuotient(one_plus_kt),
       (cascade ? cascade->torque.k_S : VectorX::Zero(n)).cwiseQuotient(one_plus_kt),
-      setup.plant->robot().Stiffness());
+      setup.plant->robot().Stiffness(),
+      !cascade || cascade->impedance.law == CartesianLaw::kFixedBaseP4_36);
 }
 
 }  // namespace orbitank

@@ -77,7 +77,6 @@ std::string VerdictJson(const PassivityMargins& p, const StatusCounts& c) {
     << "    \"true_energy_margin_from\": " << Json(p.true_energy_t1) << ",\n"
     << "    \"true_energy_margin_to\": " << Json(p.true_energy_t2) << ",\n"
     << "    \"true_energy_margin_explained\": " << Json(p.true_energy_explained) << ",\n"
-    << "    \"drive_port_work\": " << Json(p.drive_port_work) << ",\n"
     << "    \"base_reaction_work\": " << Json(p.base_reaction_work) << ",\n"
     << "    \"reference_work\": " << Json(p.reference_work) << ",\n"
     << "    \"energy_balance_residual\": " << Json(p.energy_balance_residual) << "\n"

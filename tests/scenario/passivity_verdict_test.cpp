@@ -242,5 +242,50 @@ TEST(MotionCheck, TargetOutsideTheWorkspaceIsRejectedEvenWithTimeToSpare) {
     }
 }
 
+// The true-energy book (docs/interpretation.md, "True energy book"): the plant's physical energy
+// plus the controller's own storages. Before, the book missed two storages of the controller -
+// the gravity compensation's potential and the torque loop's shaping of the motor inertia - and
+// read -0.17 J (fixed base, constant stiffness, no tank) and -0.28 J (5 cm step in orbit) for
+// loops that the controller's book V1 found passive (-0.0001 J, -0.021 J).
+TEST(TrueEnergyBook, ControllerStoragesBalanceThePlantsEnergy) {
+  // The arm is lifted by 0.3 J through the gravity compensation and the motors spin up by
+  // 0.2 J that the torque loop supplies: no generation. Then 0.05 J appear from nowhere.
+  PassivityBook b;
+  PassivitySample s;
+  s.impedance = true;
+  b.Add(s);
+  s.t = 1.0;
+  s.plant_energy = 0.5;
+  s.gravity_storage = -0.3;
+  s.torque_loop_storage = -0.2;
+  b.Add(s);
+  EXPECT_NEAR(b.Result().true_energy, 0.0, 1e-12);
+  s.t = 2.0;
+  s.plant_energy = 0.55;
+  b.Add(s);
+  EXPECT_NEAR(b.Result().true_energy, -0.05, 1e-12);
+}
+
+// Constant K and D, no tank: the loop cannot generate energy. The gravity compensation of the
+// fixed base lifts the arm in the null space after the step (+0.18 J of gravity potential).
+TEST(TrueEnergyBook, FixedBaseConstantStiffnessStepIsPassive) {
+  const RunResult r = RunScenario(
+      Builtin("step_response", "multi_rate",
+              {"model.base=fixed", "controller.stiffness_mode=constant",
+               "controller.tank.enabled=false", "duration=2.5"}));
+  ASSERT_EQ(r.status, RunStatus::kCompleted) << r.message;
+  EXPECT_GT(r.passivity.ctrl_interval, -0.005);
+  EXPECT_GT(r.passivity.true_energy, -0.005);  // was -0.173 J
+}
+
+// In orbit (no gravity) the torque loop's B - B_theta is the storage that was missing: the true
+// book now agrees with the controller's V1 to a few mJ.
+TEST(TrueEnergyBook, OrbitStepAgreesWithTheControllersBook) {
+  const RunResult r = RunScenario(Builtin("step_response", "multi_rate", {"duration=2.5"}));
+  ASSERT_EQ(r.status, RunStatus::kCompleted) << r.message;
+  EXPECT_GT(r.passivity.true_energy, -0.03);  // was -0.28 J
+  EXPECT_NEAR(r.passivity.true_energy, r.passivity.ctrl_interval, 0.01);
+}
+
 }  // namespace
 }  // namespace orbitank

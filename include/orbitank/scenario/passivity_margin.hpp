@@ -10,15 +10,18 @@
 //    -q_dot^T D_s tau_dot into the links as a named port (the loop (11) that V1's rigid model
 //    does not contain, docs/controllers.md "Passivity on the plant");
 //  - true energy: S = the plant's physical energy (links, base, motors, joint springs, contact
-//    springs, target, friction bristles; energy_ledger.hpp) + the controller's virtual spring
-//    1/2 e^T K e + the tank T; ports: the scripted external wrenches, the base attitude control
-//    and the moving reference F_c^T V_D. Two more ports of the closed loop are named, their
-//    work reported, and a second ("explained") true margin counts them:
-//    - drives: the torque loop (11), friction (compensation) and the joint springs put
-//      (tau - tau_d)^T q_dot into the links beyond the commanded tau_d; the drives' own storage
-//      (motor kinetic energy beyond 1/2 q_dot^T B_theta q_dot, joint springs) leaves the storage;
+//    springs, target, gravity, friction bristles; energy_ledger.hpp) + the controller's storage:
+//    the virtual spring 1/2 e^T K e, the tank T, the torque loop's -1/2 dtheta^T (B - B_theta)
+//    dtheta ((11) shapes the motor inertia B to B_theta = (I + K_T)^-1 B) and the gravity
+//    compensation's -U_g(q) - tau^T K^-1 g(q) + 1/2 g^T K^-1 g (docs/interpretation.md,
+//    "True energy book"); ports: the scripted external wrenches, the base attitude control and
+//    the moving reference F_c^T V_D. Two more ports of the closed loop generate energy outside
+//    every storage; their work is reported and a second ("explained") true margin counts them:
+//    - torque loop: (11)'s -D_s tau_dot acts on the motor only; its part -q_dot^T D_s tau_dot
+//      reaches the links (the rest, -(dtheta - dq)^T D_s K (dtheta - dq), dissipates);
 //    - base reaction: the virtual spring is anchored in the world, but its reaction acts on the
-//      free-floating base: -F_c^T V_base,TCP (zero on a fixed base; what P.4 neglects for (36)).
+//      free-floating base: -F_c^T V_base,TCP (zero on a fixed base; what P.4 neglects for (36);
+//      law (27) contains it, so it is no port there).
 // Add() allocates nothing.
 #include <limits>
 
@@ -40,36 +43,35 @@ class WorstInterval {
 /// One control tick for the two books (world frame, ground truth from the plant).
 struct PassivitySample {
   double t = 0.0;
-  bool impedance = true;        ///< impedance mode (position mode has no storage to check)
+  bool impedance = true;  ///< impedance mode (position mode has no storage to check)
   // controller book
-  double ctrl_storage = 0.0;    ///< V1 (38) or (31) [J]
-  double ctrl_port_power = 0.0; ///< e_dot^T F_ext [W]
-  bool reference_jump = false;  ///< x_d stepped since the last sample: its storage jump is removed
-  double torque_loop_power = 0.0;   ///< -q_dot^T D_s tau_dot [W]
+  double ctrl_storage = 0.0;     ///< V1 (38) or (31) [J]
+  double ctrl_port_power = 0.0;  ///< e_dot^T F_ext [W]
+  bool reference_jump = false;   ///< x_d stepped since the last sample: its storage jump is removed
+  double torque_loop_power = 0.0;  ///< -q_dot^T D_s tau_dot [W]
   // true book
-  double plant_energy = 0.0;        ///< EnergyLedger::Total() [J]
-  double drive_energy = 0.0;        ///< motor kinetic (beyond B_theta) + joint springs [J]
-  double plant_port_work = 0.0;     ///< cumulative external + base control work (ledger) [J]
-  double virtual_spring = 0.0;      ///< 1/2 e^T K e of the controller [J]
-  double tank_energy = 0.0;         ///< T [J] (0 without tank)
-  double reference_power = 0.0;     ///< F_c^T V_D [W]
-  double drive_port_power = 0.0;    ///< (tau - tau_d)^T q_dot [W]
-  double base_reaction_power = 0.0; ///< -F_c^T V_base,TCP [W]
-  double ledger_residual = 0.0;     ///< EnergyLedger::Residual() [J]
+  double plant_energy = 0.0;         ///< EnergyLedger::Total() [J]
+  double plant_port_work = 0.0;      ///< cumulative external + base control work (ledger) [J]
+  double virtual_spring = 0.0;       ///< 1/2 e^T K e of the controller [J]
+  double tank_energy = 0.0;          ///< T [J] (0 without tank)
+  double gravity_storage = 0.0;      ///< the gravity compensation's storage [J] (0 in orbit)
+  double torque_loop_storage = 0.0;  ///< -1/2 dtheta^T (B - B_theta) dtheta [J]
+  double reference_power = 0.0;      ///< F_c^T V_D [W]
+  double base_reaction_power = 0.0;  ///< -F_c^T V_base,TCP [W]
+  double ledger_residual = 0.0;      ///< EnergyLedger::Residual() [J]
 };
 
 struct PassivityMargins {
   static constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-  double ctrl_interval = kNaN;         ///< worst interval, controller book [J]
+  double ctrl_interval = kNaN;  ///< worst interval, controller book [J]
   double ctrl_interval_t1 = kNaN, ctrl_interval_t2 = kNaN;
-  double ctrl_interval_loop = kNaN;    ///< the same with the torque loop as a port [J]
-  double torque_loop_work = kNaN;      ///< int -q_dot^T D_s tau_dot at the end [J]
-  double true_energy = kNaN;           ///< worst interval, true book [J]
+  double ctrl_interval_loop = kNaN;  ///< the same with the torque loop as a port [J]
+  double torque_loop_work = kNaN;    ///< int -q_dot^T D_s tau_dot at the end [J]
+  double true_energy = kNaN;         ///< worst interval, true book [J]
   double true_energy_t1 = kNaN, true_energy_t2 = kNaN;
-  double true_energy_explained = kNaN; ///< the same with the drive and base ports [J]
-  double drive_port_work = kNaN;       ///< int (tau - tau_d)^T q_dot at the end [J]
-  double base_reaction_work = kNaN;    ///< int -F_c^T V_base,TCP at the end [J]
-  double reference_work = kNaN;        ///< int F_c^T V_D at the end [J]
+  double true_energy_explained = kNaN;   ///< the same with the torque loop and base ports [J]
+  double base_reaction_work = kNaN;      ///< int -F_c^T V_base,TCP at the end [J]
+  double reference_work = kNaN;          ///< int F_c^T V_D at the end [J]
   double energy_balance_residual = 0.0;  ///< max |ledger residual| (plant integration) [J]
 };
 
@@ -84,9 +86,9 @@ class PassivityBook {
   bool first_ = true;
   double t_prev_ = 0.0;
   double ctrl_port_prev_ = 0.0, ctrl_work_ = 0.0, ctrl_storage0_ = 0.0, ctrl_storage_prev_ = 0.0;
-  double ref_prev_ = 0.0, ref_work_ = 0.0, drive_prev_ = 0.0, drive_work_ = 0.0;
+  double ref_prev_ = 0.0, ref_work_ = 0.0;
   double base_prev_ = 0.0, base_work_ = 0.0, loop_prev_ = 0.0, loop_work_ = 0.0;
-  double true_storage0_ = 0.0, true_storage_prev_ = 0.0, port0_ = 0.0, drive0_ = 0.0;
+  double true_storage0_ = 0.0, true_storage_prev_ = 0.0, port0_ = 0.0;
   double true_now_ = 0.0;
   bool impedance_ = false;
   WorstInterval ctrl_, ctrl_loop_, true_, explained_;
