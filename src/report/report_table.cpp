@@ -41,6 +41,13 @@ const std::vector<Column>& MetricColumns() {
       // Worst-interval margins (docs/controllers.md, "Passivity margins of a run").
       {"interval margin V1 [J]", [](R r) { return Fmt(r.passivity.ctrl_interval, 1.0, 4); }},
       {"true-energy margin [J]", [](R r) { return Fmt(r.passivity.true_energy, 1.0, 4); }},
+      // The same with the named ports that generate outside every storage (passivity_margin.hpp).
+      {"true + ports [J]", [](R r) { return Fmt(r.passivity.true_energy_explained, 1.0, 4); }},
+      {"port work loop / base [J]",
+       [](R r) {
+         return Fmt(r.passivity.torque_loop_work, 1.0, 4) + " / " +
+                Fmt(r.passivity.base_reaction_work, 1.0, 4);
+       }},
       {"max abs(u) [Nm]", [](R r) { return Fmt(r.metrics.max_motor_torque, 1.0, 1); }},
       {"max abs(tau) [Nm]", [](R r) { return Fmt(r.metrics.max_link_torque, 1.0, 1); }},
       {"max du/tick [Nm]", [](R r) { return Fmt(r.metrics.max_torque_jump, 1.0, 3); }},
