@@ -31,6 +31,8 @@ TEST(GravityCompensation, FixedBaseHoldDoesNotSagInBothLaws) {
     EXPECT_NEAR(r.metrics.min_tank_energy, 2.0, 1e-3) << law;
     EXPECT_NEAR(r.metrics.final_tank_energy, 2.0, 1e-3) << law;
     EXPECT_GE(r.metrics.passivity_margin, -1e-3) << law;
+    // The true book with the gravity compensation's storage (docs/interpretation.md).
+    EXPECT_GE(r.passivity.true_energy, -1e-3) << law;
   }
 }
 
@@ -46,6 +48,7 @@ TEST(TankBookkeeping, NoiseAtStandstillCostsLessThanOnePercent) {
   EXPECT_GE(r.metrics.final_tank_energy, 0.99 * 2.0);
   EXPECT_LE(r.metrics.final_tank_energy, 2.0 + 0.01);  // and no false filling either
   EXPECT_GE(r.metrics.passivity_margin, -0.005);
+  EXPECT_GE(r.passivity.true_energy, -0.005);  // and against the true energy (measured -0.0000)
 }
 
 // A 40 kg base (the base body, bus + mount), law (27), 5 cm step: with the absolute floor 1e-2 1/kg
