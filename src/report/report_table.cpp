@@ -40,6 +40,7 @@ const std::vector<Column>& MetricColumns() {
       {"min T [J]", [](R r) { return Fmt(r.metrics.min_tank_energy, 1.0, 3); }},
       // Worst-interval margins (docs/controllers.md, "Passivity margins of a run").
       {"interval margin V1 [J]", [](R r) { return Fmt(r.passivity.ctrl_interval, 1.0, 4); }},
+      {"V1 + loop port [J]", [](R r) { return Fmt(r.passivity.ctrl_interval_loop, 1.0, 4); }},
       {"true-energy margin [J]", [](R r) { return Fmt(r.passivity.true_energy, 1.0, 4); }},
       // The same with the named ports that generate outside every storage (passivity_margin.hpp).
       {"true + ports [J]", [](R r) { return Fmt(r.passivity.true_energy_explained, 1.0, 4); }},
