@@ -155,6 +155,8 @@ std::uint32_t CartesianImpedanceController::Compute(const CartesianReference& re
                                                     double dt, RefVectorX tau_d) {
   std::uint32_t status = kControlOk;
   CartesianImpedanceState& s = state_;
+  gains_.Advance(dt);  // online gain changes ramp per tick (applied at the model rate)
+  nullspace_.Advance(dt);
   s.error = ComputePoseError(s.X_WT, ref.X_WD);  // (5) e_x
   s.e_dot = s.V_T - ref.V_D;                     // e_dot (twist error)
   const ImpedanceGains& g = gains_.gains();

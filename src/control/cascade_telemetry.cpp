@@ -44,7 +44,7 @@ std::vector<TelemetryChannel> ControlCascade::Channels() const {
 void ControlCascade::Sample(TelemetrySample* out) const {
   const CascadeDiagnostics& d = diag_;
   const bool impedance = mode_ == ControlMode::kImpedance;
-  const bool tank = params_.impedance.tank.enabled;
+  const bool tank = impedance_->tank_port().enabled();  // a timed event may switch it
   out->has_storage = impedance;
   out->has_tank = impedance && tank;
   out->tank_energy = d.tank_energy;

@@ -4,12 +4,11 @@
 #include <cmath>
 
 #include "orbitank/common/error.hpp"
+#include "orbitank/control/smooth_step.hpp"
 
 namespace orbitank {
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 int ResolveFrame(const Robot& robot, const std::string& name) {
   if (name.empty()) {
@@ -62,11 +61,6 @@ VectorX Or(const VectorX& a, const VectorX& fallback, int n, const char* what) {
   ORBITANK_THROW_UNLESS(v.allFinite() && (v.array() > 0.0).all(), "control cascade: ", what,
                         " must be finite and > 0");
   return v;
-}
-
-double SmoothStep(double x) {
-  x = std::max(0.0, std::min(1.0, x));
-  return 0.5 * (1.0 - std::cos(kPi * x));  // C^1 ramp
 }
 
 }  // namespace

@@ -16,6 +16,14 @@ void EnergyTankPort::Reset(const Matrix6& Lambda) {
   lambda_updated_ = false;
 }
 
+void EnergyTankPort::SetEnabled(bool on) {
+  if (on && !enabled()) {
+    have_prev_ = false;
+    p_other_prev_ = 0.0;
+  }
+  tank_.SetEnabled(on);
+}
+
 void EnergyTankPort::InertiaUpdated(const Matrix6& Lambda) {
   Lambda_prev_ = Lambda_;
   Lambda_ = Lambda;

@@ -6,6 +6,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "orbitank/common/error.hpp"
+#include "orbitank/control/smooth_step.hpp"
 
 namespace orbitank {
 
@@ -48,34 +49,47 @@ ImpedanceGainScheduler::ImpedanceGainScheduler(const ImpedanceGainParams& p) : p
   p.Validate(ParamPath("impedance gains"));
   gains_.K_c = p.stiffness.asDiagonal();
   K_c_const_ = p.k_const_scale * gains_.K_c;
+  to_gains_ = from_gains_ = gains_;
+  to_.stiffness = from_.stiffness = p.stiffness;
+  to_.xi = from_.xi = p.damping_ratio;
+}
+
+bool ImpedanceGainScheduler::ShapeAt(const Vector6& stiffness, const Vector6& xi,
+                                     const Matrix6& Lambda, const Matrix6& Lambda_sqrt,
+                                     Shape* out) const {
+  Shape g;
+  g.stiffness = stiffness;
+  g.xi = xi;
+  switch (params_.mode) {
+    case ImpedanceGainMode::kNominal: {
+      // K_d = Q^T K_w^2 Q at this Lambda; R = Q Lambda^-1/2 is orthogonal (Q^T Q = Lambda).
+      Matrix6 Q;
+      if (!DoubleDiagonalize(Lambda, stiffness.asDiagonal(), &Q, &g.K_w)) return false;
+      Matrix6 inv_sqrt;
+      SymmetricSqrtAndInverse(Lambda_sqrt, 0.0, nullptr, &inv_sqrt);
+      g.R = Q * inv_sqrt;
+      break;
+    }
+    case ImpedanceGainMode::kConstant:
+      break;  // K_d itself; Q follows Lambda(q) at every update
+    case ImpedanceGainMode::kLiteral:
+      g.K_w = stiffness.cwiseSqrt();
+      break;
+  }
+  *out = g;
+  return true;
 }
 
 bool ImpedanceGainScheduler::Activate(const Matrix6& Lambda0) {
   if (!IsSpd(Lambda0)) return false;
   Matrix6 L0_sqrt, L0_inv;
   SymmetricSqrtAndInverse(Lambda0, 0.0, &L0_sqrt, &L0_inv);
-  const Matrix6 K_d = params_.stiffness.asDiagonal();
-  switch (params_.mode) {
-    case ImpedanceGainMode::kNominal: {
-      Matrix6 Q0;
-      if (!DoubleDiagonalize(Lambda0, K_d, &Q0, &K_w_)) return false;
-      // R = Q0 Lambda0^-1/2 is orthogonal (Q0^T Q0 = Lambda0).
-      Matrix6 inv_sqrt;
-      SymmetricSqrtAndInverse(L0_sqrt, 0.0, nullptr, &inv_sqrt);
-      R_ = Q0 * inv_sqrt;
-      break;
-    }
-    case ImpedanceGainMode::kConstant:
-      R_.setIdentity();
-      break;
-    case ImpedanceGainMode::kLiteral:
-      R_.setIdentity();
-      K_w_ = params_.stiffness.cwiseSqrt();
-      break;
-  }
+  if (!ShapeAt(params_.stiffness, params_.damping_ratio, Lambda0, L0_sqrt, &to_)) return false;
+  from_ = to_;
+  progress_ = 1.0;
   Update(Lambda0, L0_sqrt);
   if (params_.mode == ImpedanceGainMode::kConstant) {
-    K_c_const_ = K_d;
+    K_c_const_ = params_.stiffness.asDiagonal();
   } else if (params_.use_explicit_K_const) {
     K_c_const_ = params_.K_const;
   } else {
@@ -84,35 +98,76 @@ bool ImpedanceGainScheduler::Activate(const Matrix6& Lambda0) {
   return true;
 }
 
-const ImpedanceGains& ImpedanceGainScheduler::Update(const Matrix6& Lambda, const Matrix6& Lambda_sqrt) {
-  const Vector6& xi = params_.damping_ratio;
+bool ImpedanceGainScheduler::Retarget(const Vector6& stiffness, const Vector6& damping_ratio,
+                                      const Matrix6& Lambda, const Matrix6& Lambda_sqrt,
+                                      double ramp_time) {
+  if (!stiffness.allFinite() || (stiffness.array() <= 0.0).any()) return false;
+  if (!damping_ratio.allFinite() || (damping_ratio.array() <= 0.0).any()) return false;
+  if (!IsSpd(Lambda)) return false;
+  Shape next;
+  if (!ShapeAt(stiffness, damping_ratio, Lambda, Lambda_sqrt, &next)) return false;
+  from_ = to_;  // a ramp still running ends at its target
+  from_gains_ = to_gains_;
+  to_ = next;
+  params_.stiffness = stiffness;  // a later re-activation keeps the new values
+  params_.damping_ratio = damping_ratio;
+  ramp_time_ = ramp_time;
+  progress_ = ramp_time > 0.0 ? 0.0 : 1.0;
+  return true;
+}
+
+void ImpedanceGainScheduler::Advance(double dt) {
+  if (progress_ >= 1.0) return;
+  progress_ += dt / ramp_time_;
+  if (progress_ > 1.0 - 1e-9) progress_ = 1.0;  // the sum of ticks may miss 1 by rounding
+  Blend();
+}
+
+void ImpedanceGainScheduler::Blend() {
+  // Online change: convex blend of the old and the new gains, per tick (the model-rate steps
+  // of a blend held between updates would pass (1 + K_T) times into u, docs/scenarios.md#events).
+  gains_ = to_gains_;
+  if (progress_ >= 1.0) return;
+  const double s = SmoothStep(progress_);
+  gains_.K_c = (1.0 - s) * from_gains_.K_c + s * to_gains_.K_c;
+  gains_.D_c = (1.0 - s) * from_gains_.D_c + s * to_gains_.D_c;
+}
+
+void ImpedanceGainScheduler::Compose(const Shape& shape, const Matrix6& Lambda,
+                                     const Matrix6& Lambda_sqrt, ImpedanceGains* g) const {
   switch (params_.mode) {
     case ImpedanceGainMode::kNominal:
     case ImpedanceGainMode::kLiteral: {
       // Q = R Lambda^1/2, P = Q^T: Lambda = P Q (7)
-      gains_.Q.noalias() = R_ * Lambda_sqrt;
-      gains_.P = gains_.Q.transpose();
-      gains_.K_w = K_w_;
+      g->Q.noalias() = shape.R * Lambda_sqrt;
+      g->P = g->Q.transpose();
+      g->K_w = shape.K_w;
       break;
     }
     case ImpedanceGainMode::kConstant: {
       Matrix6 Q;
       Vector6 k_w;
-      const Matrix6 K_d = params_.stiffness.asDiagonal();
-      if (DoubleDiagonalize(Lambda, K_d, &Q, &k_w)) {
-        gains_.Q = Q;
-        gains_.P = Q.transpose();
-        gains_.K_w = k_w;
+      if (DoubleDiagonalize(Lambda, shape.stiffness.asDiagonal(), &Q, &k_w)) {
+        g->Q = Q;
+        g->P = Q.transpose();
+        g->K_w = k_w;
       }
       break;
     }
   }
   // (7): K_c = P K_w^2 Q, D_c = 2 P D_xi K_w Q
-  const Vector6 kw2 = gains_.K_w.cwiseAbs2();
-  gains_.K_c.noalias() = gains_.P * kw2.asDiagonal() * gains_.Q;
-  gains_.D_c.noalias() = gains_.P * (2.0 * xi.cwiseProduct(gains_.K_w)).asDiagonal() * gains_.Q;
-  gains_.K_c = 0.5 * (gains_.K_c + gains_.K_c.transpose()).eval();
-  gains_.D_c = 0.5 * (gains_.D_c + gains_.D_c.transpose()).eval();
+  const Vector6 kw2 = g->K_w.cwiseAbs2();
+  g->K_c.noalias() = g->P * kw2.asDiagonal() * g->Q;
+  g->D_c.noalias() = g->P * (2.0 * shape.xi.cwiseProduct(g->K_w)).asDiagonal() * g->Q;
+  g->K_c = 0.5 * (g->K_c + g->K_c.transpose()).eval();
+  g->D_c = 0.5 * (g->D_c + g->D_c.transpose()).eval();
+}
+
+const ImpedanceGains& ImpedanceGainScheduler::Update(const Matrix6& Lambda,
+                                                     const Matrix6& Lambda_sqrt) {
+  Compose(to_, Lambda, Lambda_sqrt, &to_gains_);
+  if (progress_ < 1.0) Compose(from_, Lambda, Lambda_sqrt, &from_gains_);
+  Blend();
   return gains_;
 }
 

@@ -1,8 +1,10 @@
 #include "orbitank/control/nullspace.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "orbitank/common/error.hpp"
+#include "orbitank/control/smooth_step.hpp"
 
 namespace orbitank {
 
@@ -27,6 +29,28 @@ void NullspaceTask::Reset(ConstRefVectorX q_now) {
 
 void NullspaceTask::Compute(ConstRefVectorX q, ConstRefVectorX dq, RefVectorX tau_n) const {
   tau_n = params_.stiffness * (q_n_ - q) - params_.damping * dq;  // (14)
+}
+
+bool NullspaceTask::Retarget(double stiffness, double damping, double ramp_time) {
+  if (!(std::isfinite(stiffness) && stiffness >= 0.0 && std::isfinite(damping) && damping >= 0.0))
+    return false;
+  from_k_ = params_.stiffness;  // a ramp still running continues from where it is
+  from_d_ = params_.damping;
+  to_k_ = stiffness;
+  to_d_ = damping;
+  ramp_time_ = ramp_time;
+  progress_ = 0.0;
+  Advance(0.0);
+  return true;
+}
+
+void NullspaceTask::Advance(double dt) {
+  if (progress_ >= 1.0) return;
+  progress_ = ramp_time_ > 0.0 ? progress_ + dt / ramp_time_ : 1.0;
+  if (progress_ > 1.0 - 1e-9) progress_ = 1.0;  // the sum of ticks may miss 1 by rounding
+  const double s = SmoothStep(progress_);
+  params_.stiffness = (1.0 - s) * from_k_ + s * to_k_;
+  params_.damping = (1.0 - s) * from_d_ + s * to_d_;
 }
 
 }  // namespace orbitank

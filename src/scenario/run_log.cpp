@@ -68,6 +68,7 @@ RunLog::RunLog(int njoints, const Telemetry* telemetry, const Isometry3& X_tcp0,
   c_Eext_ = csv_.AddColumn("E_external_work");
   c_Eres_ = csv_.AddColumn("E_balance_residual");
   c_st_ = csv_.AddColumn("control_status");
+  c_ev_ = csv_.AddColumn("event");  // events applied so far: decimation cannot hide one
   c_ct_ = csv_.AddColumn("compute_us");
   AddChannels(TelemetryGroup::kOther);
 }
@@ -133,6 +134,7 @@ void RunLog::Write(const RunTick& tick, const Plant& plant, const MetricsAccumul
   csv_.Set(c_Eext_, E.external_work);
   csv_.Set(c_Eres_, E.Residual());
   csv_.Set(c_st_, static_cast<double>(tick.status));
+  csv_.Set(c_ev_, static_cast<double>(tick.events));
   csv_.Set(c_ct_, s.compute_time * 1e6);
   WriteChannels();
   csv_.WriteRow();

@@ -22,6 +22,7 @@ struct RunTick {
   bool has_storage = false;  ///< the controller's storage is defined (passivity margin)
   double true_margin = 0.0;  ///< running margin of the true-energy book [J] (0 without storage)
   std::uint32_t status = 0;  ///< ControlStatus bits of the controller's Update
+  int events = 0;            ///< timed events applied up to this tick
 };
 
 class RunLog {
@@ -60,7 +61,7 @@ class RunLog {
   int c_t_, c_pd_, c_qd_, c_pdr_, c_pr_, c_p_, c_q_, c_ep_, c_er_, c_epn_, c_ern_;
   int c_qj_, c_dq_, c_th_, c_dth_, c_tau_, c_u_, c_tf_, c_F_;
   int c_bp_, c_bq_, c_br_, c_bra_, c_V_, c_W_, c_pm_, c_tm_;
-  int c_Etot_, c_Eact_, c_Efr_, c_Eext_, c_Eres_, c_st_, c_ct_;
+  int c_Etot_, c_Eact_, c_Efr_, c_Eext_, c_Eres_, c_st_, c_ev_, c_ct_;
 };
 
 }  // namespace orbitank

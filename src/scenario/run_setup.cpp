@@ -125,6 +125,7 @@ RunSetup BuildRunSetup(const Scenario& s, RunResult* result) {
   r.controller = MakeController(s, robot);  // by name (controller.type)
   // What the run really uses, from the built objects (campaigns test it against their draws).
   result->applied = AppliedValues(robot, *r.plant, *r.controller);
+  r.events = EventSchedule(s, *r.controller, r.plant->control_dt(), robot.model.njoints);
 
   r.trajectory = std::make_unique<Trajectory>(PlanTrajectory(s, robot));
   RequireExecutableMotion(s, robot, *r.trajectory);

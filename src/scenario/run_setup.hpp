@@ -5,6 +5,7 @@
 // nothing after it does.
 #include <memory>
 
+#include "event_schedule.hpp"
 #include "orbitank/interface/controller.hpp"
 #include "orbitank/plant/plant.hpp"
 #include "orbitank/robot/robot.hpp"
@@ -23,10 +24,11 @@ struct RunSetup {
   std::unique_ptr<Controller> controller;
   std::unique_ptr<Trajectory> trajectory;
   StepInfo step;  ///< the step's geometry (trajectory kind step)
+  EventSchedule events;  ///< the timed events at their ticks
 };
 
-/// Builds the run in the order robot, plant, controller, trajectory (the first invalid key
-/// throws). Fills the result's plant step (omega_max, substeps, warnings) and motion_problem.
+/// Builds the run in the order robot, plant, controller, events, trajectory (the first invalid
+/// key throws). Fills the result's plant step (omega_max, substeps, warnings) and motion_problem.
 RunSetup BuildRunSetup(const Scenario& s, RunResult* result);
 
 /// The true-energy probe of the run: the drives as the cascade's torque loop (11) shapes them

@@ -15,6 +15,24 @@ namespace {
 
 std::string Json(double v) { return JsonNumber(v, 9); }
 
+/// The timed events and what the run measured around each (event_outcome.hpp).
+std::string EventsJson(const std::vector<EventOutcome>& events) {
+  std::ostringstream o;
+  o << "  \"events\": [";
+  for (std::size_t i = 0; i < events.size(); ++i) {
+    const EventOutcome& e = events[i];
+    o << (i ? ",\n" : "\n") << "    {\"index\": " << e.index << ", \"t\": " << Json(e.t)
+      << ", \"change\": " << JsonString(e.change)
+      << ", \"applied\": " << (e.applied ? "true" : "false")
+      << ", \"tick_time\": " << Json(e.tick_time) << ", \"window\": " << Json(e.window)
+      << ", \"torque_jump\": " << Json(e.torque_jump)
+      << ", \"torque_jump_before\": " << Json(e.torque_jump_before)
+      << ", \"tcp_error\": " << Json(e.tcp_error) << ", \"tcp_jump\": " << Json(e.tcp_jump) << "}";
+  }
+  o << (events.empty() ? "],\n" : "\n  ],\n");
+  return o.str();
+}
+
 }  // namespace
 
 std::string FormatFixed(double v, double scale, int precision) {
@@ -131,6 +149,7 @@ std::string SummaryJson(const RunResult& r) {
       << ", \"limit\": " << Json(c.limit) << ", \"pass\": " << (c.pass ? "true" : "false") << "}";
   }
   o << (r.checks.empty() ? "],\n" : "\n  ],\n");
+  o << EventsJson(r.events);
   o << "  \"files\": {\"csv\": " << JsonString(fs::path(r.csv_path).filename().string())
     << ", \"scenario\": " << JsonString(fs::path(r.scenario_path).filename().string()) << "}\n";
   o << "}\n";

@@ -119,6 +119,7 @@ class RunLoop {
   TelemetrySample telemetry_sample_;
   RunTick tick_;
   double t_prev_ = -1.0;
+  bool rebase_ = false;       ///< an event of this tick re-bases the storage
   bool has_storage_ = false;  ///< in any tick
 };
 
@@ -131,6 +132,8 @@ void RunLoop::Run(const RunOptions& options, Clock::time_point wall0) {
   result_->status = RunStatus::kCompleted;
   for (long k = 0; k <= ticks; ++k) {
     const double t = plant_.time();
+    // Timed events first: this tick's Update already runs with the change.
+    rebase_ = setup_.events.Apply(k, controller_) > 0 && setup_.events.RebasesStorage(k);
     traj.Evaluate(t, &tick_.ref);
     cref_.X_WD.linear() = tick_.ref.q.toRotationMatrix();
     cref_.X_WD.translation() = tick_.ref.p;
@@ -142,6 +145,8 @@ void RunLoop::Run(const RunOptions& options, Clock::time_point wall0) {
     const auto c0 = Clock::now();
     tick_.status = controller_.Update(meas_, dt, &cmd_);
     Observe(t, Seconds(Clock::now() - c0));
+    setup_.events.Observe(k, t, cmd_.u, tick_.sample.p - tick_.sample.p_des);
+    tick_.events = setup_.events.applied();
     Book();
     CheckDivergence(t);
     const bool stopped = result_->status != RunStatus::kCompleted;
@@ -183,7 +188,7 @@ void RunLoop::Observe(double t, double compute) {
   m.q_base = Quaternion(X_B.rotation());
   m.p_base = X_B.translation();
   m.compute_time = compute;
-  m.reference_jump = false;
+  m.reference_jump = rebase_;  // a tank switched on/off: the storage changes its definition
   for (const auto& seg : setup_.trajectory->segments())
     if (seg.duration <= 0.0 && t_prev_ < seg.t0 && seg.t0 <= t) m.reference_jump = true;
   t_prev_ = t;
@@ -236,6 +241,7 @@ void RunLoop::Finish() {
     m.final_tank_energy = Metrics::kNaN;
   }
   result_->passivity = passivity_.Result();
+  result_->events = setup_.events.outcomes();
 }
 
 }  // namespace
@@ -266,6 +272,7 @@ RunResult RunScenario(const Scenario& scenario, const RunOptions& options) {
   loop.Finish();
   result.checks = EvaluateThresholds(s.thresholds, result.metrics);
   AppendVerdictChecks(s, result.passivity, result.status_counts, result.metrics, &result.checks);
+  AppendEventChecks(s.thresholds, result.events, &result.checks);
   result.wall_time = Seconds(Clock::now() - wall0);
   if (!result.summary_path.empty()) {
     try {

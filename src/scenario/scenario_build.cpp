@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <random>
 
+#include "event_schedule.hpp"
 #include "orbitank/common/error.hpp"
 #include "orbitank/robot/robot_loader.hpp"
 #include "orbitank/scenario/motion_check.hpp"
@@ -155,7 +156,8 @@ Robot BuildRobot(const Scenario& s) {
 
 void CheckScenario(const Scenario& s) {
   const Robot robot = BuildRobot(s);
-  MakeController(s, robot);
+  const auto controller = MakeController(s, robot);
+  EventSchedule(s, *controller, 1.0 / s.controller.rate_hz, robot.model.njoints);
   RequireExecutableMotion(s, robot, PlanTrajectory(s, robot));
 }
 

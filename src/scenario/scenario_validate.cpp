@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "orbitank/scenario/cascade_scenario.hpp"
 #include "orbitank/scenario/scenario_yaml.hpp"
 
 namespace orbitank {
@@ -190,6 +191,9 @@ void Scenario::Validate(const ParamPath& at, const ParamContext& ctx) const {
   }
   for (std::size_t i = 0; i < wrenches.size(); ++i) wrenches[i].Validate(at.Element("wrenches", i), ctx);
   trajectory.Validate(at / "trajectory", ctx);
+  for (std::size_t i = 0; i < events.size(); ++i) events[i].Validate(at.Element("events", i), ctx);
+  const CascadeParams* cascade = CascadeOf(*this);
+  ValidateEventTimes(events, duration, cascade ? cascade->mode_blend_time : -1.0, at);
   perturbation.Validate(at / "perturbation", ctx);
   metrics.Validate(at / "metrics", ctx);
   thresholds.Validate(at / "thresholds", ctx);

@@ -32,4 +32,18 @@ void AppendVerdictChecks(const Scenario& s, const PassivityMargins& p, const Sta
     at_most("singular_ticks", static_cast<double>(c.singular), *th.max_singular_ticks);
 }
 
+void AppendEventChecks(const ThresholdConfig& th, const std::vector<EventOutcome>& events,
+                       std::vector<Check>* checks) {
+  bool all_applied = true;
+  for (const EventOutcome& e : events) all_applied = all_applied && e.applied;
+  auto at_most = [&](const char* name, const std::optional<double>& lim,
+                     double EventOutcome::*field) {
+    if (!lim) return;
+    const double v = all_applied ? MaxOverEvents(events, field) : EventOutcome::kNaN;
+    checks->push_back({name, "<=", v, *lim, !std::isnan(v) && v <= *lim});
+  };
+  at_most("max_event_torque_jump", th.max_event_torque_jump, &EventOutcome::torque_jump);
+  at_most("max_event_tcp_jump", th.max_event_tcp_jump, &EventOutcome::tcp_jump);
+}
+
 }  // namespace orbitank

@@ -128,6 +128,15 @@ class CartesianImpedanceController {
   std::uint32_t Compute(const CartesianReference& ref, ConstRefVectorX q_joints, ConstRefVectorX dq,
                         double dt, RefVectorX tau_d);
 
+  /// Online change of the desired stiffness and damping ratio (a timed event): the gains ramp
+  /// to the new ones over ramp_time, fixed at the current Lambda (impedance_gains.hpp); the tank
+  /// pays the change as variable stiffness. False (no change) for invalid values.
+  /// Allocation-free.
+  bool RetargetGains(const Vector6& stiffness, const Vector6& damping_ratio, double ramp_time) {
+    return gains_.Retarget(stiffness, damping_ratio, Lambda_, Lambda_sqrt_, ramp_time);
+  }
+  /// Energy tank on/off online (energy_tank_port.hpp). Allocation-free.
+  void SetTankEnabled(bool on) { tank_.SetEnabled(on); }
   const CartesianImpedanceState& state() const { return state_; }
   const ImpedanceGainScheduler& gains() const { return gains_; }
   const EnergyTank& tank() const { return tank_.tank(); }

@@ -152,6 +152,10 @@ class ControlCascade : public Controller, public Telemetry {
                          ConstRefVectorX tau_ff = VectorX());
   /// Null-space posture q_n of (14).
   void SetNullspacePosture(ConstRefVectorX q_n);
+  /// Online changes of a timed event (cascade_change.cpp): stiffness, damping and null-space
+  /// gains ramp (impedance_gains.hpp), the tank switches, the mode blends (SetMode).
+  std::string ChangeProblem(const ControllerChange& change) const override;
+  void ApplyChange(const ControllerChange& change) override;
 
   /// Telemetry (cascade_telemetry.cpp): the storage of (38) / (31), the port, and the log
   /// channels of the last Update.

@@ -73,6 +73,9 @@ class EnergyTank {
   double energy_out() const { return E_out_; }  ///< integral of outflow [J]
   double deficit() const { return deficit_; }   ///< booked outflow T could not cover [J]
   void set_last_gamma(double g) { gamma_ = g; }
+  /// Online on/off (a timed event): off, gamma = 1 and nothing is booked (T is held); on, the
+  /// valves and the booking resume from the held T.
+  void SetEnabled(bool on) { params_.enabled = on; }
   const EnergyTankParams& params() const { return params_; }
 
  private:

@@ -58,6 +58,9 @@ class EnergyTankPort {
 
   const EnergyTank& tank() const { return tank_; }
   bool enabled() const { return tank_.params().enabled; }
+  /// Online on/off (EnergyTank::SetEnabled). Switched on, the first tick books nothing: the
+  /// forces held while it was off were not the tank's. Allocation-free.
+  void SetEnabled(bool on);
   double p_diss() const { return p_diss_; }  ///< dissipation booked in the last interval [W]
   double p_out() const { return p_out_; }    ///< outflow booked in the last interval [W]
 

@@ -65,29 +65,60 @@ struct ImpedanceGains {
   Vector6 K_w = Vector6::Zero();                             ///< natural frequencies [rad/s]
 };
 
+// Online change (a scenario's timed event, docs/interpretation.md#gain-change): Retarget fixes
+// the new K_w, R (or K_d) at the current Lambda, as Activate does at q0, and the gains move from
+// the old to the new ones along a C^1 ramp: K_c = (1 - s) K_c,old(q) + s K_c,new(q), the same
+// for D_c (convex: SPD throughout); the terms follow q at the model rate, s every tick. K_c_const
+// stays, so V1 of (38) does not jump and the whole change is variable stiffness K_c - K_c_const,
+// whose work the tank pays through gamma (35).
 class ImpedanceGainScheduler {
  public:
   /// Throws ConfigError for non-positive stiffness / damping ratio / scale or a non-SPD K_const.
   explicit ImpedanceGainScheduler(const ImpedanceGainParams& params);
 
   /// At activation: fixes K_w, R (nominal mode) and K_c_const from Lambda0 = Lambda(q0) (SPD).
-  /// Returns false (and keeps the previous gains) if Lambda0 is not SPD / not finite.
+  /// Returns false (and keeps the previous gains) if Lambda0 is not SPD / not finite. Ends a
+  /// ramp (the new values hold from here).
   bool Activate(const Matrix6& Lambda0);
   /// Model-rate update from Lambda(q) (SPD). Lambda_sqrt = Lambda^1/2 (symmetric root), passed in
   /// because the caller has the eigen-decomposition already. Allocation-free.
   const ImpedanceGains& Update(const Matrix6& Lambda, const Matrix6& Lambda_sqrt);
+  /// Online change to a new desired stiffness and damping ratio, fixed at the current Lambda
+  /// and reached over ramp_time [s] (<= 0: at the next Update). A ramp still running ends at
+  /// its target first. Returns false (nothing changes) for invalid values or a non-SPD
+  /// Lambda. Allocation-free.
+  bool Retarget(const Vector6& stiffness, const Vector6& damping_ratio, const Matrix6& Lambda,
+                const Matrix6& Lambda_sqrt, double ramp_time);
+  /// Advances a ramp by dt (every control tick). Allocation-free.
+  void Advance(double dt);
+  bool ramping() const { return progress_ < 1.0; }
 
   const ImpedanceGains& gains() const { return gains_; }
   const Matrix6& K_c_const() const { return K_c_const_; }
-  const Matrix6& R() const { return R_; }
+  const Matrix6& R() const { return to_.R; }
   const ImpedanceGainParams& params() const { return params_; }
 
  private:
+  /// What fixes the gains of one set of values: R and K_w (nominal, literal) or K_d (constant).
+  struct Shape {
+    Matrix6 R = Matrix6::Identity();
+    Vector6 K_w = Vector6::Zero();
+    Vector6 stiffness = Vector6::Zero();
+    Vector6 xi = Vector6::Zero();
+  };
+  bool ShapeAt(const Vector6& stiffness, const Vector6& xi, const Matrix6& Lambda,
+               const Matrix6& Lambda_sqrt, Shape* out) const;
+  /// (7) for one shape at Lambda(q) into *g (constant mode keeps g's Q if Lambda fails).
+  void Compose(const Shape& shape, const Matrix6& Lambda, const Matrix6& Lambda_sqrt,
+               ImpedanceGains* g) const;
+
   ImpedanceGainParams params_;
-  ImpedanceGains gains_;
-  Matrix6 R_ = Matrix6::Identity();
+  void Blend();  // gains_ from from_gains_, to_gains_ at the ramp's progress
+
+  ImpedanceGains gains_, from_gains_, to_gains_;
+  Shape from_, to_;
+  double progress_ = 1.0, ramp_time_ = 0.0;
   Matrix6 K_c_const_ = Matrix6::Zero();
-  Vector6 K_w_ = Vector6::Zero();
 };
 
 /// Finite, symmetric (1e-9) and positive definite.

@@ -45,9 +45,18 @@ class NullspaceTask {
   /// (14) tau_n = K_n (q_n - q) - D_n q_dot. Allocation-free.
   void Compute(ConstRefVectorX q, ConstRefVectorX dq, RefVectorX tau_n) const;
   const VectorX& posture() const { return q_n_; }
+  /// Online change of K_n, D_n (>= 0, a timed event): reached over ramp_time [s] along the C^1
+  /// ramp (smooth_step.hpp; <= 0: at once). Returns false (no change) for invalid gains.
+  bool Retarget(double stiffness, double damping, double ramp_time);
+  /// Advances a ramp by dt (every control tick). Allocation-free.
+  void Advance(double dt);
+  double stiffness() const { return params_.stiffness; }
+  double damping() const { return params_.damping; }
 
  private:
-  NullspaceParams params_;
+  NullspaceParams params_;  // the gains in use (during a ramp: between from_ and to_)
+  double from_k_ = 0.0, from_d_ = 0.0, to_k_ = 0.0, to_d_ = 0.0;
+  double progress_ = 1.0, ramp_time_ = 0.0;
   VectorX q_n_;
   bool fixed_posture_ = false;
 };

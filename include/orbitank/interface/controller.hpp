@@ -3,7 +3,9 @@
 // Controller lifecycle (ros2_control style): construct + Configure may allocate and throw
 // (ConfigError); Activate and Update are real-time safe: no allocation, no exception.
 #include <cstdint>
+#include <string>
 
+#include "orbitank/interface/controller_change.hpp"
 #include "orbitank/interface/measurement.hpp"
 #include "orbitank/interface/reference.hpp"
 #include "orbitank/interface/telemetry.hpp"
@@ -35,6 +37,13 @@ class Controller {
   virtual void SetCartesianReference(const CartesianReference& /*ref*/) {}
   /// What the controller reports for logs and metrics (nullptr: nothing), read after Update.
   virtual const Telemetry* telemetry() const { return nullptr; }
+  /// Why the controller cannot apply `change` online ("" = it can). Configuration time: the
+  /// scenario check asks this for every timed event before a run starts.
+  virtual std::string ChangeProblem(const ControllerChange& /*change*/) const {
+    return "this controller accepts no online changes";
+  }
+  /// Applies a change ChangeProblem accepted (timed events). Real-time safe.
+  virtual void ApplyChange(const ControllerChange& /*change*/) {}
 };
 
 }  // namespace orbitank

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "orbitank/robot/robot.hpp"
+#include "orbitank/scenario/event_outcome.hpp"
 #include "orbitank/scenario/metrics.hpp"
 #include "orbitank/scenario/passivity_margin.hpp"
 #include "orbitank/scenario/scenario.hpp"
@@ -50,6 +51,7 @@ struct RunResult {
   std::vector<Check> checks;
   PassivityMargins passivity;         ///< worst-interval margins, controller and true energy
   StatusCounts status_counts;         ///< ticks in each exceptional state
+  std::vector<EventOutcome> events;   ///< the timed events and what they did (event_outcome.hpp)
   double wall_time = 0.0;             ///< [s]
   double trajectory_stretch = 1.0;    ///< planned / requested duration (limits)
   double trajectory_end = 0.0;        ///< [s]

@@ -20,6 +20,7 @@
 #include "orbitank/model/model.hpp"
 #include "orbitank/plant/plant_options.hpp"
 #include "orbitank/scenario/controller_registry.hpp"
+#include "orbitank/scenario/event_config.hpp"
 
 namespace orbitank {
 
@@ -314,6 +315,8 @@ struct ThresholdConfig {
   std::optional<double> min_interval_margin;     ///< [J] worst interval, controller's V1
   std::optional<double> min_true_energy_margin;  ///< [J] worst interval, true energy
   std::optional<double> max_singular_ticks;      ///< control ticks with the singularity floor on
+  std::optional<double> max_event_torque_jump;   ///< [Nm per tick] around any timed event
+  std::optional<double> max_event_tcp_jump;      ///< [m] change of the TCP error at an event
   bool allow_tank_deficit = false;               ///< a tank deficit does not fail the run
   bool allow_tank_below_epsilon = false;         ///< T < epsilon does not fail the run
   bool allow_joint_limit = false;                ///< a joint beyond its limit does not fail
@@ -348,6 +351,10 @@ struct ThresholdConfig {
       "worst interval of the true-energy margin (plant energy + virtual spring + tank)");
     a("max_singular_ticks", max_singular_ticks, "",
       "control ticks with the singularity floor active (status singular)");
+    a("max_event_torque_jump", max_event_torque_jump, "Nm",
+      "max |u_i(k) - u_i(k-1)| from a timed event to the end of its ramp / blend (+0.1 s)");
+    a("max_event_tcp_jump", max_event_tcp_jump, "m",
+      "max change of the TCP error |p - p_d| over the same window, against its value at the event");
     a("allow_tank_deficit", allow_tank_deficit, "", "a tank deficit does not fail the run");
     a("allow_tank_below_epsilon", allow_tank_below_epsilon, "", "T < epsilon does not fail the run");
     a("allow_joint_limit", allow_joint_limit, "", "a joint beyond its limit does not fail the run");
@@ -401,6 +408,7 @@ struct Scenario {
   std::vector<ContactConfig> contacts;
   std::vector<WrenchConfig> wrenches;
   TrajectoryConfig trajectory;
+  std::vector<EventConfig> events;
   PerturbationConfig perturbation;
   MetricsConfig metrics;
   ThresholdConfig thresholds;
@@ -427,6 +435,8 @@ struct Scenario {
     a("contacts", contacts, "", "compliant contacts at the TCP");
     a("wrenches", wrenches, "", "external wrenches at the TCP");
     a("trajectory", trajectory, "", "desired TCP motion");
+    a("events", events, "",
+      "timed changes of the controller during the run (docs/scenarios.md#events)");
     a("perturbation", perturbation, "", "plant parameter errors (controller keeps nominal)");
     a("metrics", metrics, "", "metric options");
     a("thresholds", thresholds, "", "pass/fail limits (null = not checked)");

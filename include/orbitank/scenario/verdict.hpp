@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "orbitank/scenario/event_outcome.hpp"
 #include "orbitank/scenario/metrics.hpp"
 #include "orbitank/scenario/passivity_margin.hpp"
 #include "orbitank/scenario/scenario.hpp"
@@ -22,5 +23,9 @@ inline constexpr double kTankEpsilonTolerance = 1e-3;
 /// Appends the verdict's checks (names as in summary.json) to *checks.
 void AppendVerdictChecks(const Scenario& s, const PassivityMargins& p, const StatusCounts& c,
                          const Metrics& m, std::vector<Check>* checks);
+/// The checks of thresholds.max_event_torque_jump / max_event_tcp_jump: the worst applied
+/// event (an event the run did not reach fails them).
+void AppendEventChecks(const ThresholdConfig& th, const std::vector<EventOutcome>& events,
+                       std::vector<Check>* checks);
 
 }  // namespace orbitank
