@@ -2,6 +2,7 @@
 // (event_config.hpp, docs/scenarios.md#events).
 #include "orbitank/scenario/event_config.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -42,8 +43,14 @@ void EventConfig::Validate(const ParamPath& at, const ParamContext&) const {
   CheckGain(at, "nullspace_damping", nullspace_damping);
   at.Check(std::isfinite(ramp_time) && ramp_time > 0.0 && ramp_time <= 60.0, "ramp_time",
            "must be in (0, 60] s (a step of a gain is not safe online), got ", ramp_time);
-  at.Check(!ToChange().empty(), "",
-           "changes nothing (set stiffness, damping_ratio, mode, tank or nullspace_*)");
+  if (!wrench.empty()) {
+    at.Check(wrench.size() == 6, "wrench", "needs 6 values [fx fy fz tx ty tz], got ",
+             wrench.size());
+    for (std::size_t i = 0; i < 6; ++i)
+      at.Check(std::isfinite(wrench[i]), "wrench", "value ", i + 1, " must be finite");
+  }
+  at.Check(!ToChange().empty() || !wrench.empty(), "",
+           "changes nothing (set stiffness, damping_ratio, mode, tank, nullspace_* or wrench)");
 }
 
 ControllerChange EventConfig::ToChange() const {
@@ -80,7 +87,19 @@ std::string EventConfig::Describe() const {
   if (tank != TankRequest::kKeep) part(std::string("tank ") + EnumName(tank));
   if (nullspace_stiffness) part("nullspace_stiffness " + List({*nullspace_stiffness}) + ramp);
   if (nullspace_damping) part("nullspace_damping " + List({*nullspace_damping}) + ramp);
+  if (!wrench.empty()) part("wrench " + List(wrench));
   return o.str();
+}
+
+std::vector<EventWrench> EventWrenches(const std::vector<EventConfig>& events) {
+  std::vector<EventWrench> out;
+  for (const EventConfig& e : events)
+    if (e.wrench.size() == 6) out.push_back({*e.t, -1.0, ToVector6(e.wrench)});
+  std::stable_sort(out.begin(), out.end(),
+                   [](const EventWrench& a, const EventWrench& b) { return a.start < b.start; });
+  for (std::size_t i = 0; i + 1 < out.size(); ++i)
+    out[i].duration = out[i + 1].start - out[i].start;
+  return out;
 }
 
 void ValidateEventTimes(const std::vector<EventConfig>& events, double duration,
@@ -107,6 +126,7 @@ void ValidateEventTimes(const std::vector<EventConfig>& events, double duration,
       clash(ca.mode != ModeRequest::kKeep && cb.mode != ModeRequest::kKeep,
             std::max(mode_blend_time, 1e-12), "the mode");
       clash(ca.tank != TankRequest::kKeep && cb.tank != TankRequest::kKeep, 1e-12, "the tank");
+      clash(!a.wrench.empty() && !b.wrench.empty(), 1e-12, "the wrench");
     }
   }
 }

@@ -39,7 +39,9 @@ EventSchedule::EventSchedule(const Scenario& s, const Controller& controller, do
     const ParamPath pe = at.Element("events", i);
     Entry entry;
     entry.change = e.ToChange();
-    const std::string problem = controller.ChangeProblem(entry.change);
+    // (A wrench alone is the plant's: scripted at setup, nothing asked of the controller.)
+    const std::string problem =
+        entry.change.empty() ? std::string() : controller.ChangeProblem(entry.change);
     pe.Check(problem.empty(), "", "controller '", s.controller.type,
              "' cannot apply it: ", problem);
     // The first control tick at or after t (a tolerance for t given as a multiple of dt).
@@ -73,7 +75,7 @@ EventSchedule::EventSchedule(const Scenario& s, const Controller& controller, do
 int EventSchedule::Apply(long k, Controller& controller) {
   int n = 0;
   while (next_ < entries_.size() && entries_[next_].tick == k) {
-    controller.ApplyChange(entries_[next_].change);
+    if (!entries_[next_].change.empty()) controller.ApplyChange(entries_[next_].change);
     EventOutcome& o = outcomes_[order_[next_]];
     o.applied = true;
     ++next_;

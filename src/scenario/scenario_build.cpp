@@ -95,6 +95,15 @@ PlantOptions MakePlantOptions(const Scenario& s, const Robot& robot, const Isome
     e.wrench = w.wrench;
     o.wrenches.push_back(e);
   }
+  for (const EventWrench& w : EventWrenches(s.events)) {  // timed events (docs/scenarios.md#events)
+    ExternalWrenchScript e;
+    e.frame = tcp;
+    e.kind = w.duration < 0.0 ? WrenchProfile::kStep : WrenchProfile::kPulse;
+    e.start = w.start;
+    e.duration = std::max(w.duration, 0.0);
+    e.wrench = w.wrench;
+    if (!w.wrench.isZero(0.0)) o.wrenches.push_back(e);
+  }
   const auto& n = s.sensors;
   o.sensors.seed = s.seed;
   o.sensors.delay_ticks = n.delay_ticks;

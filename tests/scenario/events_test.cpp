@@ -199,5 +199,23 @@ TEST(Events, AtTheFirstAndTheLastTickAndTwoOnOneTick) {
                  "events[0].t: 2.4001 s falls after the last control tick (2.4 s)");
 }
 
+TEST(Events, AWrenchAppearsAndDisappears) {
+  // 10 N along -x at the TCP from 0.5 s to 1.0 s (free space, holding the start pose).
+  const std::string hold =
+      "name: w\nduration: 1.5\ntrajectory: {kind: hold}\ncontroller: {observer_kind: p}\n";
+  const RunResult r =
+      RunScenario(Load(hold + "events:\n  - {t: 0.5, wrench: [-10, 0, 0, 0, 0, 0]}\n"
+                              "  - {t: 1.0, wrench: [0, 0, 0, 0, 0, 0]}\n"));
+  ASSERT_EQ(r.status, RunStatus::kCompleted) << r.message;
+  EXPECT_NEAR(r.metrics.max_contact_force, 10.0, 1e-9);  // |F_ext| on the TCP
+  // The impedance yields about F / K = 10 N / 800 N/m = 12.5 mm while it acts.
+  EXPECT_GT(r.metrics.max_position_error, 0.008);
+  EXPECT_LT(r.metrics.max_position_error, 0.02);
+  EXPECT_LT(r.metrics.final_position_error, 0.002);  // gone: back at the pose
+  for (const EventOutcome& e : r.events) EXPECT_TRUE(e.applied);
+  ExpectContains(CheckError(hold + "events:\n  - {t: 0.5, wrench: [1, 2, 3]}\n"),
+                 "events[0].wrench: needs 6 values");
+}
+
 }  // namespace
 }  // namespace orbitank

@@ -33,6 +33,7 @@ struct EventConfig {
   TankRequest tank = TankRequest::kKeep;
   std::optional<double> nullspace_stiffness;  ///< [Nm/rad]
   std::optional<double> nullspace_damping;    ///< [Nm s/rad]
+  std::vector<double> wrench;  ///< empty = keep; 6 values [N, Nm]: the TCP wrench from t on
 
   template <class A>
   void Visit(A& a) {
@@ -46,18 +47,29 @@ struct EventConfig {
     a("tank", tank, "", "keep, on or off: the energy tank (32)-(35) from this tick");
     a("nullspace_stiffness", nullspace_stiffness, "Nm/rad", "new K_n of (14), ramped; null = keep");
     a("nullspace_damping", nullspace_damping, "Nm s/rad", "new D_n of (14), ramped; null = keep");
+    a("wrench", wrench, "N, Nm",
+      "external wrench at the TCP [fx fy fz tx ty tz] (world) from t until the next event with "
+      "a wrench; zeros remove it; empty = keep");
   }
   /// t set, finite and >= 0; stiffness / damping ratio empty or 6 finite values (> 0; ratio <= 5);
   /// null-space gains >= 0; 0 < ramp_time <= 60 s; at least one change.
   void Validate(const ParamPath& at, const ParamContext& ctx = {}) const;
-  /// What the controller is asked to do (a keep field stays unset).
+  /// What the controller is asked to do (a keep field stays unset; the wrench is the plant's).
   ControllerChange ToChange() const;
   /// One line for logs and summary.json, e.g. "stiffness [1600 ...] over 0.2 s; mode position".
   std::string Describe() const;
 };
 
+/// The TCP wrench the events script, as (start, duration, wrench) pulses: each wrench event's
+/// wrench holds until the next one's (the last: to the end, duration < 0).
+struct EventWrench {
+  double start = 0.0, duration = -1.0;
+  Vector6 wrench = Vector6::Zero();
+};
+std::vector<EventWrench> EventWrenches(const std::vector<EventConfig>& events);
+
 /// The events against each other and the run: every t within the duration; two events that
-/// change the same quantity (gains, null-space gains, mode, tank) are at least the earlier
+/// change the same quantity (gains, null-space gains, mode, tank, wrench) are at least the earlier
 /// one's ramp (mode: mode_blend_time) apart, so no ramp is cut short. mode_blend_time < 0: not
 /// known (another controller), checked as 0.
 void ValidateEventTimes(const std::vector<EventConfig>& events, double duration,
