@@ -42,6 +42,19 @@ void HoldMotorTorque(const PlantModel& m, const Command& cmd, PlantData* d) {
   d->state.u = d->u;
 }
 
+void ApplyActuatorFaults(const PlantModel& m, PlantData* d) {
+  if (d->faults.empty()) return;
+  d->faults.ApplyActuators(d->state.t, d->u, &d->locked);
+  d->state.u = d->u;  // what the motor applies
+  PlantState& s = d->state;
+  for (int j = 0; j < m.n; ++j) {
+    if (!d->locked[static_cast<std::size_t>(j)] || s.dtheta[j] == 0.0) continue;
+    d->ledger.friction_dissipation += 0.5 * m.B[j] * s.dtheta[j] * s.dtheta[j];
+    s.dtheta[j] = 0.0;
+    s.slip[j] = 0.0;
+  }
+}
+
 void HoldBaseTorque(const PlantModel& m, PlantData* d) {
   d->tau_B.setZero();
   if (m.floating && d->attitude.enabled()) {
@@ -54,6 +67,13 @@ double MotorStage(const PlantModel& m, PlantData* d) {
   const MotorFriction& friction = m.friction;
   double power_friction = 0.0;
   for (int j = 0; j < m.n; ++j) {
+    if (d->locked[static_cast<std::size_t>(j)]) {
+      // Brake engaged: it reacts whatever the motor and the spring apply (theta_dd = 0).
+      d->tauf_s[j] = d->u[j] - d->tau_s[j];
+      d->zdot_s[j] = 0.0;
+      d->ddth_s[j] = 0.0;
+      continue;
+    }
     const double w = d->stage.dtheta[j];
     double tf = 0.0, zd = 0.0;
     switch (friction.law(j)) {
@@ -92,7 +112,9 @@ double MotorStage(const PlantModel& m, PlantData* d) {
 void BreakAway(const PlantModel& m, double h, PlantData* d) {
   PlantState& s = d->state;
   for (int j = 0; j < m.n; ++j) {
-    if (!m.friction.hybrid(j) || s.slip[j] != 0.0) continue;
+    if (!m.friction.hybrid(j) || s.slip[j] != 0.0 || d->locked[static_cast<std::size_t>(j)]) {
+      continue;
+    }
     const double tau_j = m.joint.Torque(j, s.theta[j], s.q[m.jq + j], s.dtheta[j], s.v[m.jv + j]);
     const double load = d->u[j] - tau_j;
     if (std::abs(load) > m.friction.params(j).stiction) {
@@ -112,7 +134,9 @@ void BreakAway(const PlantModel& m, double h, PlantData* d) {
 void StickOrSlip(const PlantModel& m, PlantData* d) {
   PlantState& s = d->state;
   for (int j = 0; j < m.n; ++j) {
-    if (!m.friction.hybrid(j) || s.slip[j] == 0.0) continue;
+    if (!m.friction.hybrid(j) || s.slip[j] == 0.0 || d->locked[static_cast<std::size_t>(j)]) {
+      continue;
+    }
     const double w = s.dtheta[j];
     if (w * s.slip[j] > 0.0) continue;
     // The load if the motor were held (dtheta = 0).

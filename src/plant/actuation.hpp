@@ -14,6 +14,10 @@ namespace orbitank::plant {
 bool AcceptCommand(const PlantModel& m, const Command& cmd, PlantData* d);
 /// Saturates and rate-limits cmd.u into d->u and d->state.u; sets the info flags.
 void HoldMotorTorque(const PlantModel& m, const Command& cmd, PlantData* d);
+/// Injected actuator faults on the held torque (limp, torque limit, scale) and the motor brake
+/// of a locked drive: its motor stops (the kinetic energy removed is booked as friction
+/// dissipation) and stays at rest while the fault lasts.
+void ApplyActuatorFaults(const PlantModel& m, PlantData* d);
 /// Evaluates the base attitude control at the current state into d->tau_B (zero when off).
 void HoldBaseTorque(const PlantModel& m, PlantData* d);
 

@@ -1,7 +1,9 @@
 // The plant simulator: the public Plant runs the stages on a PlantModel / PlantData pair, in the
 // spirit of MuJoCo's mj_step. One control tick (docs/plant.md, "Stages"):
 //   Sense      sensor_stage.cpp    ideal readings -> noise, quantization, delay
+//              fault_stage.cpp     injected sensor faults
 //   Step       actuation.cpp       check, saturate, rate-limit and hold u; hold tau_B
+//              fault_stage.cpp     injected actuator faults (limp, limits, brake)
 //              per substep:
 //                actuation.cpp     stick/slip break-away
 //                integration.cpp   RK4 (RKMK) of forward.cpp's eqs. (1)-(3) + free bodies
@@ -9,6 +11,8 @@
 //                check_state.cpp   finite, speed and deflection limits (rollback on failure)
 //              outputs.cpp         kinematics, torques, wrenches, stored energies
 #include "orbitank/plant/plant.hpp"
+
+#include <algorithm>
 
 #include "actuation.hpp"
 #include "check_state.hpp"
@@ -118,10 +122,21 @@ void Plant::Reset(const PlantState& s) {
   // Fill the sensor delay line with the initial reading.
   plant::IdealMeasurement(m, &d);
   d.sensors.Reset(d.ideal);
+  d.faults.Reset();
+  std::fill(d.locked.begin(), d.locked.end(), std::uint8_t{0});
   d.sensed_tick = -1;
   d.backup = st;
   d.backup_ledger = d.ledger;
 }
+
+void Plant::SetFaults(const std::vector<Fault>& faults) {
+  data_->faults = plant::FaultInjector(faults, model_->n, model_->ft_frame >= 0);
+  std::fill(data_->locked.begin(), data_->locked.end(), std::uint8_t{0});
+  data_->sensed_tick = -1;  // the next Sense takes a new sample with the faults
+}
+
+const std::vector<Fault>& Plant::faults() const { return data_->faults.faults(); }
+FaultMask Plant::active_faults() const { return data_->faults.active(); }
 
 void Plant::Sense(Measurement* meas) { plant::Sense(*model_, data_.get(), meas); }
 
@@ -132,6 +147,7 @@ PlantStatus Plant::Step(const Command& cmd) {
   if (!plant::AcceptCommand(m, cmd, &d)) return PlantStatus::kBadCommand;
   d.info = PlantStepInfo{};
   plant::HoldMotorTorque(m, cmd, &d);
+  plant::ApplyActuatorFaults(m, &d);
   plant::HoldBaseTorque(m, &d);
   d.backup = d.state;
   d.backup_ledger = d.ledger;

@@ -25,6 +25,7 @@ PlantData::PlantData(const PlantModel& m)
   tau_f.setZero(n);
   bodies.assign(m.bodies.size(), BodyState{});
   u.setZero(n);
+  locked.assign(static_cast<std::size_t>(n), 0);
   SizeStage(m, &origin);
   SizeStage(m, &stage);
   slip.setZero(n);

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "base_attitude_control.hpp"
+#include "fault_stage.hpp"
 #include "free_body.hpp"
 #include "integrator.hpp"
 #include "orbitank/interface/measurement.hpp"
@@ -47,6 +48,7 @@ struct PlantData {
 
   // --- held inputs of the control period -----------------------------------------------------
   VectorX u;                        ///< applied motor torque (n)
+  std::vector<std::uint8_t> locked;  ///< per joint: the motor brake is engaged (fault)
   Vector3 tau_B = Vector3::Zero();  ///< base attitude control torque, base axes
   BaseAttitudeControl attitude;
 
@@ -77,6 +79,9 @@ struct PlantData {
   Measurement last_sample;
   std::int64_t tick = 0;
   std::int64_t sensed_tick = -1;
+
+  // --- injected faults (fault_stage.hpp) -----------------------------------------------------
+  FaultInjector faults;
 };
 
 // The free bodies' states in a PlantState (which names the only one today: the target).

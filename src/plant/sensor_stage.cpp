@@ -55,6 +55,7 @@ void Sense(const PlantModel& m, PlantData* d, Measurement* out) {
   if (d->sensed_tick != d->tick) {  // one new sample per control tick
     IdealMeasurement(m, d);
     d->sensors.Sample(d->ideal, &d->last_sample);
+    d->faults.ApplySensors(&d->last_sample);  // injected sensor faults (fault_stage.hpp)
     d->sensed_tick = d->tick;
   }
   *out = d->last_sample;  // same sizes: Eigen assigns in place, no allocation

@@ -1,6 +1,7 @@
 #pragma once
 // Sensor stage: the ideal readings at the current state (ground truth), then the sensor model
-// (sensors.hpp: noise, quantization, delay), one new sample per control tick.
+// (sensors.hpp: noise, quantization, delay), then the injected sensor faults (fault_stage.hpp),
+// one new sample per control tick.
 #include "orbitank/interface/measurement.hpp"
 #include "plant_data.hpp"
 #include "plant_model.hpp"

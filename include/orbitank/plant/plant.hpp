@@ -13,12 +13,14 @@
 #include <cstdint>
 #include <memory>
 #include <string_view>
+#include <vector>
 
 #include "orbitank/common/eigen_types.hpp"
 #include "orbitank/interface/controller.hpp"
 #include "orbitank/interface/measurement.hpp"
 #include "orbitank/model/data.hpp"
 #include "orbitank/plant/energy_ledger.hpp"
+#include "orbitank/plant/fault_injection.hpp"
 #include "orbitank/plant/plant_options.hpp"
 #include "orbitank/plant/plant_state.hpp"
 #include "orbitank/robot/robot.hpp"
@@ -69,6 +71,13 @@ class Plant {
   /// Restarts the simulation from s (validated: sizes; throws ConfigError when wrong).
   /// Zeroes the energy ledger, clears the sensor delay line and any failure.
   void Reset(const PlantState& s);
+
+  /// Injected faults (docs/scenarios.md#faults), replacing any earlier ones; configuration time:
+  /// validates (ConfigError naming faults[i]) and allocates. Their random draws restart at Reset.
+  void SetFaults(const std::vector<Fault>& faults);
+  const std::vector<Fault>& faults() const;
+  /// The faults active in the last Sense / Step (bit i: faults()[i]).
+  FaultMask active_faults() const;
 
   /// Fills m with the sensor readings at the current time (noise, quantization, delay as
   /// configured). Resizes m only if its size is wrong. Real-time safe.
