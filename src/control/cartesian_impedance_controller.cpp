@@ -42,6 +42,7 @@ CartesianImpedanceController::CartesianImpedanceController(const Model& model, i
   q_ = model.Neutral();
   v_.setZero(model.nv);
   tau_n_.setZero(n_);
+  masked_.setConstant(n_, false);  // before the first task model
   ORBITANK_THROW_UNLESS(q_reference.size() == model.nq, "Cartesian impedance: reference pose has ",
                         q_reference.size(), " coordinates, expected ", model.nq);
   UpdateKinematics(q_reference, v_);
@@ -66,6 +67,14 @@ void CartesianImpedanceController::UpdateKinematics(ConstRefVectorX q, ConstRefV
 bool CartesianImpedanceController::UpdateTaskModel() {
   Crba(model_, data_, q_);
   law_->TaskModel(model_, data_, J_full_, b_theta_, M_, J_);  // (22)/(27) or (30)/(36)
+  for (int j = 0; j < n_; ++j) {
+    if (!masked_[j]) continue;  // a joint held at rest: the task model of the others
+    const double m_jj = M_(j, j);
+    M_.row(j).setZero();
+    M_.col(j).setZero();
+    M_(j, j) = m_jj;
+    J_.col(j).setZero();
+  }
   if (!M_.allFinite() || !J_.allFinite()) return false;
   llt_.compute(M_);
   if (llt_.info() != Eigen::Success) return false;
@@ -186,6 +195,9 @@ std::uint32_t CartesianImpedanceController::Compute(const CartesianReference& re
   nullspace_.Compute(q_joints, dq, tau_n_);
   tau_d.noalias() = J_.transpose() * F;
   tau_d.noalias() += N_ * tau_n_;
+  for (int j = 0; j < n_; ++j) {
+    if (masked_[j]) tau_d[j] = 0.0;
+  }
   return status;
 }
 

@@ -75,7 +75,12 @@ ControlCascade::ControlCascade(const Robot& robot, const CascadeParams& params)
                 robot_.model.effort_limit.size() == n_ ? robot_.model.effort_limit
                                                        : VectorX::Constant(n_, 100.0),
                 params.position),
-      gravity_(robot_.model) {
+      gravity_(robot_.model),
+      supervisor_(n_, robot_.model.q_lower, robot_.model.q_upper,
+                  2.0 * (robot_.model.effort_limit.size() == n_ ? robot_.model.effort_limit
+                                                                : VectorX::Constant(n_, 1e9)),
+                  DriveVector(robot_, &JointDrive::motor_inertia), Stiction(robot_) / 1.2,
+                  params.supervisor) {
   params.Validate(ParamPath("control cascade"), {n_});
   const int frame = ResolveFrame(robot_, params.tcp_frame);
   K_inv_ = DriveVector(robot_, &JointDrive::stiffness).cwiseInverse();
@@ -109,6 +114,8 @@ ControlCascade::ControlCascade(const Robot& robot, const CascadeParams& params)
     v->setZero(n_);
   }
   saturated_.setConstant(n_, false);
+  integrator_hold_.setConstant(n_, false);
+  ik_active_.setConstant(n_, true);
   diag_.mode = mode_;
 }
 
@@ -141,7 +148,21 @@ void ControlCascade::ComputeLinkEstimate(const Measurement& m) {
   v_full_.segment(model.joint_v_offset(), n_) = dq_hat_;
 }
 
-void ControlCascade::Activate(const Measurement& m) {
+void ControlCascade::Activate(const Measurement& raw) {
+  active_ = true;
+  supervisor_.Reset();
+  fail_generation_ = 0;
+  impedance_->SetJointMask(supervisor_.failed());
+  ik_active_ = !supervisor_.failed();
+  ik_->SetActiveJoints(ik_active_);
+  if (!supervisor_.Check(raw, 0.0)) {
+    need_reactivate_ = true;
+    return;
+  }
+  ActivateFrom(supervisor_.clean());
+}
+
+void ControlCascade::ActivateFrom(const Measurement& m) {
   active_ = true;
   if (!MeasurementFinite(m)) {
     need_reactivate_ = true;
@@ -286,7 +307,9 @@ std::uint32_t ControlCascade::SafeHold(const Measurement& m, double dt, Command*
   need_reactivate_ = true;
   diag_.t = m.t;
   diag_.u = u_;
-  diag_.status = kControlBadInput | (saturated_.any() ? kControlSaturated : 0u);
+  diag_.status = kControlBadInput | supervisor_.status_bits() |
+                 (saturated_.any() ? kControlSaturated : 0u);
+  diag_.supervisor = supervisor_.state();
   diag_.model_updated = false;
   return diag_.status;
 }
@@ -294,7 +317,7 @@ std::uint32_t ControlCascade::SafeHold(const Measurement& m, double dt, Command*
 bool ControlCascade::Reactivate(const Measurement& m) {
   if (!need_reactivate_) return true;
   const ControlMode keep = mode_;
-  Activate(m);
+  ActivateFrom(m);
   mode_ = prev_mode_ = keep;
   if (need_reactivate_) return false;
   first_tick_ = false;  // keep the rate limit across the recovery
@@ -305,6 +328,7 @@ bool ControlCascade::UpdateModelTerms(const Measurement& m, double dt) {
   if (!impedance_->UpdateModel()) return false;
   gravity_.Update(q_full_);
   if (mode_ == ControlMode::kPosition && cartesian_target_) {
+    if (supervisor_.failed_count() > 0) ik_->SetInactivePositions(q_hat_);  // failed: measured
     ik_->Step(m.X_WB, cart_ref_.X_WD, cart_ref_.V_D, dt * params_.model_update_period, m.V_B);
     ik_age_ = 0;
   }
@@ -333,7 +357,8 @@ double ControlCascade::PositionWeight(double dt) {
 std::uint32_t ControlCascade::OuterLoop(double w_pos, double dt) {
   std::uint32_t status = kControlOk;
   if (w_pos > 0.0) {
-    position_.Compute(q_d_, dq_d_, tau_ff_, q_hat_, dq_hat_, dt, saturated_, tau_d_pos_);
+    integrator_hold_ = saturated_ || supervisor_.failed();  // no wind-up on a failed joint
+    position_.Compute(q_d_, dq_d_, tau_ff_, q_hat_, dq_hat_, dt, integrator_hold_, tau_d_pos_);
   } else {
     tau_d_pos_.setZero();
   }
@@ -346,6 +371,7 @@ std::uint32_t ControlCascade::OuterLoop(double w_pos, double dt) {
   }
   tau_d_ = w_pos * tau_d_pos_ + (1.0 - w_pos) * tau_d_imp_;
   tau_d_ = tau_d_.cwiseMax(-tau_d_max_).cwiseMin(tau_d_max_);
+  MaskFailed(tau_d_);
   return status;
 }
 
@@ -356,6 +382,7 @@ bool ControlCascade::InnerLoop(const Measurement& m, double w_pos, double dt) {
   torque_.Compute(tau_d_, m.tau, tau_f_hat, u_);
   position_.MotorDamping(m.dtheta, kd_term_);
   u_ += w_pos * kd_term_;
+  MaskFailed(u_);  // a failed motor is not driven (the rate limit ramps it to 0)
   if (!u_.allFinite()) return false;
   Saturate(dt, u_);
   u_c_ = u_ - tau_f_hat;  // what the nominal motor model sees (applied command minus estimate)
@@ -363,13 +390,19 @@ bool ControlCascade::InnerLoop(const Measurement& m, double w_pos, double dt) {
   return true;
 }
 
-std::uint32_t ControlCascade::Update(const Measurement& m, double dt, Command* cmd) {
+std::uint32_t ControlCascade::Update(const Measurement& raw, double dt, Command* cmd) {
   if (!(std::isfinite(dt) && dt > 0.0)) dt = 2.5e-4;
-  if (!active_) Activate(m);
+  if (!active_) Activate(raw);
+  if (!supervisor_.Check(raw, dt) || supervisor_.state() == SupervisorState::kSafeHold) {
+    return SafeHold(raw, dt, cmd);
+  }
+  const Measurement& m = supervisor_.clean();  // bridged where implausible
   if (!MeasurementFinite(m) || !Reactivate(m)) return SafeHold(m, dt, cmd);
   ComputeLinkEstimate(m);
   impedance_->UpdateKinematics(q_full_, v_full_);
-  const bool model_tick = (tick_ % params_.model_update_period) == 0;
+  const bool reconfigure = supervisor_.drives().generation() != fail_generation_;
+  if (reconfigure) Reconfigure();
+  const bool model_tick = reconfigure || (tick_ % params_.model_update_period) == 0;
   ++tick_;
   if (model_tick && !UpdateModelTerms(m, dt)) return SafeHold(m, dt, cmd);
   torque_.UpdateTorqueRate(m.tau, m.dtau, dt);
@@ -380,6 +413,8 @@ std::uint32_t ControlCascade::Update(const Measurement& m, double dt, Command* c
   if (!tau_d_.allFinite()) return SafeHold(m, dt, cmd);
   if (!InnerLoop(m, w_pos, dt)) return SafeHold(m, dt, cmd);
   if (saturated_.any()) status |= kControlSaturated;
+  supervisor_.ObserveDrives(u_, friction_.estimate(), dt);
+  status |= supervisor_.status_bits();
   Emit(cmd);
   diag_.status = status;
   FillDiagnostics(m, w_pos, model_tick, w_pos < 1.0);
@@ -393,6 +428,11 @@ void ControlCascade::FillDiagnostics(const Measurement& m, double w_pos, bool mo
   const CartesianImpedanceController& imp = *impedance_;
   d.t = m.t;
   d.mode = mode_;
+  d.supervisor = supervisor_.state();
+  d.failed_joints = 0;
+  for (int j = 0; j < n_ && j < 32; ++j) {
+    if (supervisor_.failed()[j]) d.failed_joints |= 1u << j;
+  }
   d.mode_blend = SmoothStep(blend_);
   d.model_updated = model_tick;
   d.X_WT = s.X_WT;

@@ -108,6 +108,7 @@ void CascadeParams::Validate(const ParamPath& at, const ParamContext& ctx) const
   friction.Validate(at, ctx);
   at.CheckAtLeast("mode_blend_time", mode_blend_time, 0.0);
   at.CheckAtLeast("hold_damping", hold_damping, 0.0);
+  supervisor.Validate(at / "supervisor", ctx);
   for (const auto& [key, v] : {std::pair{"max_motor_torque", &max_motor_torque},
                                std::pair{"max_torque_rate", &max_torque_rate},
                                std::pair{"max_link_torque", &max_link_torque}}) {

@@ -137,6 +137,11 @@ class CartesianImpedanceController {
   }
   /// Energy tank on/off online (energy_tank_port.hpp). Allocation-free.
   void SetTankEnabled(bool on) { tank_.SetEnabled(on); }
+  /// Joints left out of the task (failed drives, docs/controllers.md#supervisor): their column
+  /// of J and their row and column of M are removed (M keeps its diagonal entry), so Lambda, N
+  /// and tau_d are those of the remaining joints; tau_d is 0 on them. Takes effect at the next
+  /// UpdateModel. Allocation-free.
+  void SetJointMask(const Eigen::Array<bool, Eigen::Dynamic, 1>& masked) { masked_ = masked; }
   const CartesianImpedanceState& state() const { return state_; }
   const ImpedanceGainScheduler& gains() const { return gains_; }
   const EnergyTank& tank() const { return tank_.tank(); }
@@ -181,6 +186,7 @@ class CartesianImpedanceController {
   // Scratch.
   VectorX q_, v_, tau_n_;
   Matrix6X scratch_;
+  Eigen::Array<bool, Eigen::Dynamic, 1> masked_;  // joints left out of the task
 };
 
 }  // namespace orbitank

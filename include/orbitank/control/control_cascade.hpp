@@ -16,9 +16,14 @@
 // in between; 1: every tick). Mode switches blend tau_d and the K_D term with a C^1 ramp over
 // mode_blend_time, and the position integrator is preloaded (bumpless), so u does not jump.
 //
-// Safety: a non-finite measurement (or model value) -> "hold with damping": u = -hold_damping *
-// theta_dot (non-finite entries read as 0), saturated, status kControlBadInput; internal states
-// are frozen and re-initialized from the first valid measurement afterwards. Output is always
+// Safety (docs/controllers.md#supervisor): every reading passes the FaultSupervisor first, which
+// bridges implausible, stale or non-finite samples by their prediction (status
+// kControlSensorFault, kControlBadInput for non-finite ones), detects locked and limp drives and
+// latches a safe hold when bridging lasts too long. A failed drive leaves the Jacobian, the
+// null space and the IK (Reconfigure, cascade_reconfigure.cpp); its motor torque ramps to 0.
+// Safe hold (latched, or a non-finite model value) -> "hold with damping": u = -hold_damping *
+// theta_dot (non-finite entries read as 0), saturated, status kControlBadInput / kControlSafeHold;
+// internal states are frozen and re-initialized from the first valid measurement afterwards. Output is always
 // finite and within |u| <= max_motor_torque, |du/dt| <= max_torque_rate (the robot's drive
 // limits unless overridden). All parameters are validated in the constructor (ConfigError).
 // Update allocates nothing, also on model-update ticks.
@@ -29,6 +34,7 @@
 
 #include "orbitank/common/eigen_types.hpp"
 #include "orbitank/control/cartesian_impedance_controller.hpp"
+#include "orbitank/control/fault_supervisor.hpp"
 #include "orbitank/control/friction_observer.hpp"
 #include "orbitank/control/gravity_compensation.hpp"
 #include "orbitank/control/inverse_kinematics.hpp"
@@ -71,6 +77,7 @@ struct CascadeParams {
   VectorX max_torque_rate;        ///< |du/dt| limits [Nm/s]; empty: robot drives
   VectorX max_link_torque;        ///< |tau_d| limits; empty: model effort limits
   std::string tcp_frame;          ///< empty: model.tcp_frame
+  SupervisorParams supervisor;    ///< plausibility checks, failure detection (docs/controllers.md)
 
   /// The keys of `controller:` in a scenario (type cascade), flat as in docs/scenarios.md.
   void Visit(ParamVisitor& v) {
@@ -86,6 +93,7 @@ struct CascadeParams {
       "deflection_corrected (theta - K^-1 tau) or motor (theta)");
     v("mode_blend_time", mode_blend_time, "s", "blend time of a mode switch");
     v("hold_damping", hold_damping, "Nm s/rad", "safe-hold damping on bad measurements");
+    v("supervisor", supervisor, "", "fault supervisor: plausibility, bridging, failed drives");
   }
   /// Every nested struct, the model divider in [1, 1000], times and gains >= 0, optional
   /// per-joint limits sized.
@@ -128,6 +136,9 @@ struct CascadeDiagnostics {
   // Passivity check (39).
   double V1_kinetic = 0.0, V1_potential = 0.0, V1 = 0.0;  ///< V1 = kinetic + potential + T
   double power_applied = 0.0;                             ///< e_dot^T F_c
+  // Supervisor.
+  SupervisorState supervisor = SupervisorState::kNominal;
+  std::uint32_t failed_joints = 0;  ///< bit j: drive j failed (the cascade runs without it)
 };
 
 class ControlCascade : public Controller, public Telemetry {
@@ -156,6 +167,10 @@ class ControlCascade : public Controller, public Telemetry {
   /// gains ramp (impedance_gains.hpp), the tank switches, the mode blends (SetMode).
   std::string ChangeProblem(const ControllerChange& change) const override;
   void ApplyChange(const ControllerChange& change) override;
+  /// A drive declared failed (0-based joint; e.g. by a scenario event): from the next Update the
+  /// cascade runs without it, as after a detected failure. Real-time safe.
+  void DeclareJointFailure(int joint, JointFailure kind);
+  const FaultSupervisor& supervisor() const { return supervisor_; }
 
   /// Telemetry (cascade_telemetry.cpp): the storage of (38) / (31), the port, and the log
   /// channels of the last Update.
@@ -176,6 +191,12 @@ class ControlCascade : public Controller, public Telemetry {
 
  private:
   bool MeasurementFinite(const Measurement& m) const;
+  /// Activate on a supervised reading (keeps the supervisor's failures and state).
+  void ActivateFrom(const Measurement& m);
+  /// The failed drives leave the task model, the null space and the IK (bumpless).
+  void Reconfigure();
+  /// Zeroes the failed drives' entries of v.
+  void MaskFailed(RefVectorX v) const;
   /// Hold with damping (safe reaction); returns the status.
   std::uint32_t SafeHold(const Measurement& m, double dt, Command* cmd);
   /// Re-activation after a safe hold; false while it is not possible.
@@ -208,6 +229,8 @@ class ControlCascade : public Controller, public Telemetry {
   std::unique_ptr<InverseKinematics> ik_;
   std::unique_ptr<CartesianImpedanceController> impedance_;
   GravityCompensation gravity_;  // g(q_hat) of the model (zero in orbit)
+  FaultSupervisor supervisor_;
+  int fail_generation_ = 0;  // the supervisor's failure count the task model was built for
   CascadeDiagnostics diag_;
 
   ControlMode mode_ = ControlMode::kImpedance, prev_mode_ = ControlMode::kImpedance;
@@ -221,7 +244,8 @@ class ControlCascade : public Controller, public Telemetry {
   // Scratch / state.
   VectorX q_full_, v_full_, q_hat_, dq_hat_, tau_d_pos_, tau_d_imp_, tau_d_, u_, u_c_, u_prev_,
       kd_term_, u_max_, du_max_, tau_d_max_, posture_;
-  Eigen::Array<bool, Eigen::Dynamic, 1> saturated_;
+  Eigen::Array<bool, Eigen::Dynamic, 1> saturated_, integrator_hold_;
+  JointMask ik_active_;  // the IK's active joints: the drives that have not failed
 };
 
 }  // namespace orbitank

@@ -21,6 +21,11 @@ enum ControlStatus : std::uint32_t {
   kControlTankEmpty = 1u << 3,  ///< energy tank at its lower bound, non-passive terms off
   kControlTankDeficit =
       1u << 4,  ///< the tank could not pay a booked outflow (T hit 0): passivity not guaranteed
+  kControlSensorFault =
+      1u << 5,  ///< implausible or stale reading: bridged by its prediction (or F/T reported)
+  kControlJointFailed = 1u << 6,  ///< a drive failed: the controller runs without it
+  kControlSafeHold = 1u << 7,     ///< latched safe hold (hold with damping until re-activated)
+  kControlDriveWeak = 1u << 8,    ///< a drive delivers less torque than commanded (still used)
 };
 
 class Controller {
