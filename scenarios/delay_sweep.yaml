@@ -8,6 +8,9 @@
 name: delay_sweep
 description: "point-to-point task with 0-8 ticks of measurement delay, impedance and position mode"
 extends: point_to_point
+# The sweep measures the control law's own delay margin: the fault supervisor, which would
+# bridge the oscillating readings and hold the diverging arm, is off (docs/controllers.md#supervisor).
+controller: {supervisor: {enabled: false}}
 variants:
   impedance_0:
     controller: {mode: impedance, observer_kind: p}

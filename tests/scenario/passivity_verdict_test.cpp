@@ -130,8 +130,10 @@ TEST(Verdict, DelayedRunWithADeficitFailsWithTheReason) {
   fs::remove_all(dir);
   RunOptions opt;
   opt.out_dir = dir.string();
+  // The unprotected law beyond its delay margin (the fault supervisor would hold the arm).
   const Scenario s = Builtin("point_to_point", "impedance",
-                             {"sensors.delay_ticks=8", "thresholds.max_position_error=~",
+                             {"sensors.delay_ticks=8", "controller.supervisor.enabled=false",
+                              "thresholds.max_position_error=~",
                               "thresholds.min_tank_energy=~", "thresholds.min_passivity_margin=~"});
   const RunResult r = RunScenario(s, opt);
   ASSERT_EQ(r.status, RunStatus::kCompleted) << r.message;
