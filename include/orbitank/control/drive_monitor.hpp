@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Drive failure detection (docs/controllers.md#supervisor) from the measurements alone, with a
 // momentum residual per motor (De Luca's generalized-momentum observer on the motor side of (1)):

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The cascade's fault supervisor (docs/controllers.md#supervisor): plausibility checks on every
 // reading, bridging of bad samples, detection of failed drives, and the state machine

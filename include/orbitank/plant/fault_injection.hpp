@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Injected faults (docs/scenarios.md#faults): a sensor channel or a drive misbehaves in a time
 // window. The plant applies them in its own stage (src/plant/fault_stage.cpp): sensor faults
