@@ -10,6 +10,11 @@ namespace orbitank {
 
 namespace {
 
+// |q_d_dot| below this [rad/s] on every joint: the reference is at rest.
+constexpr double kReferenceAtRest = 1e-6;
+// max |q_d - q_hat| [rad] below which the observer's standstill hold may act (0.08 mm at 0.8 m).
+constexpr double kHoldError = 1e-4;
+
 int ResolveFrame(const Robot& robot, const std::string& name) {
   if (name.empty()) {
     ORBITANK_THROW_UNLESS(robot.model.tcp_frame >= 0, "control cascade: robot '", robot.name,
@@ -32,7 +37,7 @@ VectorX Stiction(const Robot& r) {
   VectorX v(static_cast<int>(r.drives.size()));
   for (std::size_t j = 0; j < r.drives.size(); ++j) {
     v[static_cast<int>(j)] =
-        1.2 * std::max(r.drives[j].friction.stiction, r.drives[j].friction.coulomb);
+        1.5 * std::max(r.drives[j].friction.stiction, r.drives[j].friction.coulomb);
   }
   return v;
 }
@@ -63,6 +68,18 @@ VectorX Or(const VectorX& a, const VectorX& fallback, int n, const char* what) {
   return v;
 }
 
+// 1/K of the link estimate q_hat = theta - K^-1 tau; 0 on a joint without torque feedback
+// (k_T = k_S = 0): the outer loops then see it through the motor angle only, since fed back through
+// theta - K^-1 tau that mode (the wrist's 510 Hz) is pumped by their link damping
+// (docs/interpretation.md, "Delay").
+VectorX LinkEstimateKInv(const Robot& r, const JointTorqueControllerParams& torque) {
+  VectorX k_inv = DriveVector(r, &JointDrive::stiffness).cwiseInverse();
+  for (int j = 0; j < k_inv.size() && j < torque.k_T.size() && j < torque.k_S.size(); ++j) {
+    if (torque.k_T[j] == 0.0 && torque.k_S[j] == 0.0) k_inv[j] = 0.0;
+  }
+  return k_inv;
+}
+
 }  // namespace
 
 ControlCascade::ControlCascade(const Robot& robot, const CascadeParams& params)
@@ -74,7 +91,7 @@ ControlCascade::ControlCascade(const Robot& robot, const CascadeParams& params)
       position_(n_,
                 robot_.model.effort_limit.size() == n_ ? robot_.model.effort_limit
                                                        : VectorX::Constant(n_, 100.0),
-                params.position),
+                LinkEstimateKInv(robot_, params.torque), params.torque.k_T, params.position),
       gravity_(robot_.model),
       supervisor_(n_, robot_.model.q_lower, robot_.model.q_upper,
                   2.0 * (robot_.model.effort_limit.size() == n_ ? robot_.model.effort_limit
@@ -83,13 +100,7 @@ ControlCascade::ControlCascade(const Robot& robot, const CascadeParams& params)
                   params.supervisor) {
   params.Validate(ParamPath("control cascade"), {n_});
   const int frame = ResolveFrame(robot_, params.tcp_frame);
-  K_inv_ = DriveVector(robot_, &JointDrive::stiffness).cwiseInverse();
-  // A joint without torque feedback (k_T = k_S = 0) leaves its elastic mode to itself; the outer
-  // loops then see it through the motor angle only: fed back through theta - K^-1 tau, that mode
-  // (the wrist's 510 Hz) is pumped by their link damping (docs/interpretation.md, "Delay").
-  for (int j = 0; j < n_; ++j) {
-    if (params.torque.k_T[j] == 0.0 && params.torque.k_S[j] == 0.0) K_inv_[j] = 0.0;
-  }
+  K_inv_ = LinkEstimateKInv(robot_, params.torque);
   b_theta_ = DriveVector(robot_, &JointDrive::motor_inertia)
                  .cwiseQuotient((VectorX::Ones(n_) + params.torque.k_T));  // (I + K_T)^-1 B, (13)
   u_max_ = Or(params.max_motor_torque, DriveVector(robot_, &JointDrive::max_motor_torque), n_,
@@ -108,15 +119,18 @@ ControlCascade::ControlCascade(const Robot& robot, const CascadeParams& params)
   const Model& model = robot_.model;
   q_full_ = model.Neutral();
   v_full_.setZero(model.nv);
-  for (VectorX* v : {&q_hat_, &dq_hat_, &tau_d_pos_, &tau_d_imp_, &tau_d_, &u_, &u_c_, &u_prev_,
-                     &kd_term_, &q_d_, &dq_d_, &tau_ff_, &posture_, &diag_.q_hat, &diag_.dq_hat,
-                     &diag_.q_ref, &diag_.tau_d, &diag_.u, &diag_.tau_f_hat}) {
+  for (VectorX* v :
+       {&q_hat_,      &dq_hat_,      &theta_,      &dtheta_,     &ddq_d_,  &dq_ik_prev_,
+        &tau_ff_pos_, &tau_d_pos_,   &tau_d_imp_,  &tau_d_,      &u_,      &u_c_,
+        &u_prev_,     &kd_term_,     &q_d_,        &dq_d_,       &tau_ff_, &posture_,
+        &diag_.q_hat, &diag_.dq_hat, &diag_.q_ref, &diag_.tau_d, &diag_.u, &diag_.tau_f_hat}) {
     v->setZero(n_);
   }
   saturated_.setConstant(n_, false);
   integrator_hold_.setConstant(n_, false);
   ik_active_.setConstant(n_, true);
   diag_.mode = mode_;
+  RequireStablePositionDesign();
 }
 
 ControlCascade::~ControlCascade() = default;
@@ -138,6 +152,8 @@ void ControlCascade::ComputeLinkEstimate(const Measurement& m) {
     q_hat_ = m.theta;
     dq_hat_ = m.dtheta;
   }
+  theta_ = m.theta;
+  dtheta_ = m.dtheta;
   const Model& model = robot_.model;
   if (model.floating()) {
     q_full_.head<3>() = m.X_WB.translation();
@@ -176,7 +192,7 @@ void ControlCascade::ActivateFrom(const Measurement& m) {
     return;
   }
   need_reactivate_ = false;
-  position_.Design(impedance_->task_inertia().diagonal());
+  DesignPosition();  // at the actual configuration; a joint that fails keeps its home gains
   position_.Reset();
   if (!joint_ref_set_) {
     q_d_ = q_hat_;
@@ -207,13 +223,16 @@ void ControlCascade::EnterPosition() {
   if (cartesian_target_) {
     ik_->Reset(q_hat_);
     q_d_ = q_hat_;
-    dq_d_.setZero();
+    dq_d_ = dq_hat_;  // during a motion: take it over at its current rate (bumpless)
   } else if (!joint_ref_set_) {
     q_d_ = q_hat_;
     dq_d_.setZero();
   }
+  have_dq_ik_prev_ = false;
+  ddq_d_.setZero();
+  tau_ff_pos_ = tau_ff_;
   // Bumpless: the integrator takes over the torque applied right now.
-  position_.Preload(tau_d_, q_d_, dq_d_, q_hat_, dq_hat_, tau_ff_);
+  position_.Preload(tau_d_, q_d_, dq_d_, theta_, dtheta_, tau_ff_pos_);
 }
 
 void ControlCascade::EnterImpedance() {
@@ -239,7 +258,10 @@ void ControlCascade::SetMode(ControlMode mode) {
 void ControlCascade::SetCartesianReference(const CartesianReference& ref) {
   cart_ref_ = ref;
   cart_ref_set_ = true;
-  if (!cartesian_target_ && mode_ == ControlMode::kPosition && active_) ik_->Reset(q_hat_);
+  if (!cartesian_target_ && mode_ == ControlMode::kPosition && active_) {
+    ik_->Reset(q_hat_);
+    have_dq_ik_prev_ = false;
+  }
   cartesian_target_ = true;
 }
 
@@ -328,9 +350,15 @@ bool ControlCascade::UpdateModelTerms(const Measurement& m, double dt) {
   if (!impedance_->UpdateModel()) return false;
   gravity_.Update(q_full_);
   if (mode_ == ControlMode::kPosition && cartesian_target_) {
+    const double dt_ik = dt * params_.model_update_period;
     if (supervisor_.failed_count() > 0) ik_->SetInactivePositions(q_hat_);  // failed: measured
-    ik_->Step(m.X_WB, cart_ref_.X_WD, cart_ref_.V_D, dt * params_.model_update_period, m.V_B);
+    ik_->Step(m.X_WB, cart_ref_.X_WD, cart_ref_.V_D, dt_ik, m.V_B);
     ik_age_ = 0;
+    // Inertial feed-forward of the IK's joint acceleration (difference over one IK step).
+    if (have_dq_ik_prev_) ddq_d_ = (ik_->dq_ref() - dq_ik_prev_) / dt_ik;
+    dq_ik_prev_ = ik_->dq_ref();
+    have_dq_ik_prev_ = true;
+    tau_ff_pos_.noalias() = impedance_->task_inertia() * ddq_d_;
   }
   return true;
 }
@@ -358,7 +386,9 @@ std::uint32_t ControlCascade::OuterLoop(double w_pos, double dt) {
   std::uint32_t status = kControlOk;
   if (w_pos > 0.0) {
     integrator_hold_ = saturated_ || supervisor_.failed();  // no wind-up on a failed joint
-    position_.Compute(q_d_, dq_d_, tau_ff_, q_hat_, dq_hat_, dt, integrator_hold_, tau_d_pos_);
+    const VectorX& ff = cartesian_target_ ? tau_ff_pos_ : tau_ff_;
+    position_.Compute(q_d_, dq_d_, ff, q_hat_, theta_, dtheta_, dt, integrator_hold_,
+                      friction_.still(), tau_d_pos_);
   } else {
     tau_d_pos_.setZero();
   }
@@ -378,6 +408,13 @@ std::uint32_t ControlCascade::OuterLoop(double w_pos, double dt) {
 bool ControlCascade::InnerLoop(const Measurement& m, double w_pos, double dt) {
   // Joint level: (11) + friction observer, and -K_D theta_dot in position mode
   // (interpretation.md#table-1).
+  // Standstill hold of the observer (and the integrator): position mode with the reference at
+  // rest (during a commanded motion the observer must help the motor break away).
+  // Only near the goal (every joint within kHoldError): farther off the observer must help the
+  // motors break away to get there.
+  friction_.SetStandstillHold(mode_ == ControlMode::kPosition && w_pos >= 1.0 &&
+                              dq_d_.cwiseAbs().maxCoeff() < kReferenceAtRest &&
+                              (q_d_ - q_hat_).cwiseAbs().maxCoeff() < kHoldError);
   const VectorX& tau_f_hat = friction_.Estimate(m.theta, m.dtheta);
   torque_.Compute(tau_d_, m.tau, tau_f_hat, u_);
   position_.MotorDamping(m.dtheta, kd_term_);

@@ -23,6 +23,9 @@ void FrictionObserverParams::Validate(const ParamPath& at, const ParamContext& c
   at.Check(std::isfinite(frequency_hz) && frequency_hz > 0.0 && frequency_hz < limit,
            "observer_frequency_hz", "must be in (0, rate_hz/4), got ", frequency_hz);
   at.CheckPositive("observer_damping_ratio", zeta_o);
+  at.CheckAtLeast("observer_standstill_velocity", standstill_velocity, 0.0);
+  at.CheckAtLeast("observer_standstill_effort", standstill_effort, 0.0);
+  at.CheckPositive("observer_leak_time", leak_time);
   at.CheckPerJoint("max_estimate", max_estimate, ctx, true);
   for (double v : max_estimate) at.Check(v >= 0.0, "max_estimate", "must be >= 0, got ", v);
   at.CheckPerJoint("motor_inertia", motor_inertia, ctx, true);
@@ -33,10 +36,9 @@ void JointPositionControllerParams::Validate(const ParamPath& at, const ParamCon
   at.CheckPerJoint("k_d", k_D, ctx);
   at.CheckPositive("position_bandwidth_hz", bandwidth_hz);
   at.CheckPositive("position_damping_ratio", zeta_p);
-  at.CheckAtLeast("integrator_corner", omega_i, 0.0);
-  for (const auto& [key, gains, name] : {std::tuple{"k_p", &K_P, "K_P"}, std::tuple{"k_i", &K_I, "K_I"},
-                                         std::tuple{"d_p", &D_P, "D_P"},
-                                         std::tuple{"integral_limit", &integral_limit, "limit"}}) {
+  for (const auto& [key, gains, name] :
+       {std::tuple{"k_p", &K_P, "K_P"}, std::tuple{"k_i", &K_I, "K_I"},
+        std::tuple{"d_p", &D_P, "D_P"}, std::tuple{"integral_limit", &integral_limit, "limit"}}) {
     at.CheckPerJoint(key, *gains, ctx, true);
     for (double v : *gains) at.Check(v >= 0.0, key, "every ", name, " must be >= 0, got ", v);
   }

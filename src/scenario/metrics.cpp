@@ -12,6 +12,35 @@ double RotationAngle(const Quaternion& a, const Quaternion& b) {
 MetricsAccumulator::MetricsAccumulator(const MetricsConfig& cfg, const StepInfo& step)
     : cfg_(cfg), step_(step) {}
 
+void MetricsAccumulator::AddRipple(const VectorX& tau, double dt) {
+  constexpr double kCutoffHz = 20.0;
+  if (ripple_.rows() != tau.size()) {  // first sample (setup-time allocation)
+    ripple_.setZero(tau.size(), 5);
+    ripple_.col(0) = tau;
+    ripple_.col(1) = tau;
+    return;
+  }
+  if (hp_b0_ == 0.0) {  // bilinear 2nd-order Butterworth high-pass at the sample period
+    if (!(dt > 0.0) || kCutoffHz * dt >= 0.5) return;
+    const double K = std::tan(3.14159265358979323846 * kCutoffHz * dt), r2 = std::sqrt(2.0);
+    const double norm = 1.0 / (1.0 + r2 * K + K * K);
+    hp_b0_ = norm;
+    hp_a1_ = 2.0 * (K * K - 1.0) * norm;
+    hp_a2_ = (1.0 - r2 * K + K * K) * norm;
+  }
+  for (int j = 0; j < tau.size(); ++j) {
+    auto r = ripple_.row(j);
+    // y = b0 (x - 2 x1 + x2) - a1 y1 - a2 y2
+    const double y = hp_b0_ * (tau[j] - 2.0 * r[0] + r[1]) - hp_a1_ * r[2] - hp_a2_ * r[3];
+    r[1] = r[0];
+    r[0] = tau[j];
+    r[3] = r[2];
+    r[2] = y;
+    r[4] += y * y;
+  }
+  ++n_ripple_;
+}
+
 void MetricsAccumulator::Add(const MetricSample& s) {
   if (first_) {
     first_ = false;
@@ -51,8 +80,9 @@ void MetricsAccumulator::Add(const MetricSample& s) {
 
   // Tank and passivity margin: int_0^t e_dot^T F_ext dt - (V1(t) - V1(0)) (trapezoidal rule).
   if (s.has_tank) {
-    m_.min_tank_energy = std::isnan(m_.min_tank_energy) ? s.tank_energy
-                                                        : std::min(m_.min_tank_energy, s.tank_energy);
+    m_.min_tank_energy = std::isnan(m_.min_tank_energy)
+                             ? s.tank_energy
+                             : std::min(m_.min_tank_energy, s.tank_energy);
     m_.final_tank_energy = s.tank_energy;
   }
   const double dt = s.t - t_prev_;
@@ -75,7 +105,10 @@ void MetricsAccumulator::Add(const MetricSample& s) {
       u_prev_ = *s.u;
     }
   }
-  if (s.tau != nullptr) m_.max_link_torque = std::max(m_.max_link_torque, s.tau->cwiseAbs().maxCoeff());
+  if (s.tau != nullptr) {
+    m_.max_link_torque = std::max(m_.max_link_torque, s.tau->cwiseAbs().maxCoeff());
+    AddRipple(*s.tau, dt);
+  }
 
   // Base and environment.
   m_.base_attitude_drift = std::max(m_.base_attitude_drift, RotationAngle(q_base0_, s.q_base));
@@ -95,11 +128,15 @@ Metrics MetricsAccumulator::Result() const {
     r.rms_orientation_error = std::sqrt(sum_rot2_ / static_cast<double>(n_err_));
   }
   if (m_.ticks > 0) r.compute_time_mean = sum_compute_ / static_cast<double>(m_.ticks);
+  if (n_ripple_ > 0) {
+    r.max_torque_ripple = std::sqrt(ripple_.col(4).maxCoeff() / static_cast<double>(n_ripple_));
+  }
   if (seen_step_) {
     r.overshoot = std::max(0.0, step_peak_ - 1.0);
     // Settled if the response stayed in the band over the last part of the run.
-    r.settling_time = (last_outside_ < m_.simulated_time) ? std::max(0.0, last_outside_ - step_.t_step)
-                                                          : Metrics::kNaN;
+    r.settling_time = (last_outside_ < m_.simulated_time)
+                          ? std::max(0.0, last_outside_ - step_.t_step)
+                          : Metrics::kNaN;
     if (!std::isnan(t10_) && !std::isnan(t90_)) r.rise_time = t90_ - t10_;
   }
   return r;
@@ -122,6 +159,7 @@ std::vector<NamedMetric> MetricValues(const Metrics& m) {
       {"max_motor_torque", m.max_motor_torque},
       {"max_link_torque", m.max_link_torque},
       {"max_torque_jump", m.max_torque_jump},
+      {"max_torque_ripple", m.max_torque_ripple},
       {"base_attitude_drift", m.base_attitude_drift},
       {"base_position_drift", m.base_position_drift},
       {"max_contact_force", m.max_contact_force},
@@ -149,6 +187,7 @@ std::vector<Check> EvaluateThresholds(const ThresholdConfig& th, const Metrics& 
   lower("passivity_margin", th.min_passivity_margin, m.passivity_margin);
   upper("max_motor_torque", th.max_motor_torque, m.max_motor_torque);
   upper("max_torque_jump", th.max_torque_jump, m.max_torque_jump);
+  upper("max_torque_ripple", th.max_torque_ripple, m.max_torque_ripple);
   upper("base_attitude_drift", th.max_base_attitude_drift, m.base_attitude_drift);
   lower("base_attitude_drift", th.min_base_attitude_drift, m.base_attitude_drift);
   upper("max_contact_force", th.max_contact_force, m.max_contact_force);

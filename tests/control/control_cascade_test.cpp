@@ -70,7 +70,8 @@ double StepOvershoot(const Robot& robot, CartesianLaw law, int period, const Pla
 TEST(ControlCascade, CartesianStepOvershootMatchesZeta07FloatingBaseLaw36) {
   const double expected = std::exp(-kPi * 0.7 / std::sqrt(1 - 0.49));
   double err = 0.0;
-  const double os = StepOvershoot(LoadBuiltinRobot(), CartesianLaw::kFixedBaseP4_36, 3, NoFriction(), &err);
+  const double os =
+      StepOvershoot(LoadBuiltinRobot(), CartesianLaw::kFixedBaseP4_36, 3, NoFriction(), &err);
   EXPECT_NEAR(os, expected, 0.015);
   EXPECT_LT(err, 2e-4);
 }
@@ -78,7 +79,8 @@ TEST(ControlCascade, CartesianStepOvershootMatchesZeta07FloatingBaseLaw36) {
 TEST(ControlCascade, CartesianStepOvershootMatchesZeta07FloatingBaseLaw27) {
   const double expected = std::exp(-kPi * 0.7 / std::sqrt(1 - 0.49));
   double err = 0.0;
-  const double os = StepOvershoot(LoadBuiltinRobot(), CartesianLaw::kFloatingBase27, 3, NoFriction(), &err);
+  const double os =
+      StepOvershoot(LoadBuiltinRobot(), CartesianLaw::kFloatingBase27, 3, NoFriction(), &err);
   EXPECT_NEAR(os, expected, 0.015);
   EXPECT_LT(err, 2e-4);
 }
@@ -86,11 +88,11 @@ TEST(ControlCascade, CartesianStepOvershootMatchesZeta07FloatingBaseLaw27) {
 TEST(ControlCascade, CartesianStepWithFrictionAndObserverEveryTickModel) {
   const double expected = std::exp(-kPi * 0.7 / std::sqrt(1 - 0.49));
   double err = 0.0;
-  const double os = StepOvershoot(LoadBuiltinRobot(), CartesianLaw::kFixedBaseP4_36, 1, PlantOptions(), &err);
+  const double os =
+      StepOvershoot(LoadBuiltinRobot(), CartesianLaw::kFixedBaseP4_36, 1, PlantOptions(), &err);
   EXPECT_NEAR(os, expected, 0.015);
   EXPECT_LT(err, 1e-3);
 }
-
 
 TEST(ControlCascade, ConstantForceGivesStaticDisplacementKcInverseF) {
   const Robot robot = FixedBaseRobot();
@@ -110,7 +112,8 @@ TEST(ControlCascade, ConstantForceGivesStaticDisplacementKcInverseF) {
   F.head<3>() = w.wrench.head<3>();
   // Static balance F_c = -F_ext with F_c = -A^T K_c e_x (A = I + O(e)): e_x = K_c^-1 F.
   const Vector6 e_pred = d.K_c.ldlt().solve(F);
-  const Vector3 e_true = sim.plant.data().X_WF[robot.model.tcp_frame].translation() - X_d.translation();
+  const Vector3 e_true =
+      sim.plant.data().X_WF[robot.model.tcp_frame].translation() - X_d.translation();
   EXPECT_LT((e_true - e_pred.head<3>()).norm(), 0.02 * e_pred.head<3>().norm())
       << "true " << e_true.transpose() << " predicted " << e_pred.head<3>().transpose();
   EXPECT_LT((d.e_x.tail<3>() - e_pred.tail<3>()).norm(), 0.02 * e_pred.tail<3>().norm() + 1e-6);
@@ -135,13 +138,15 @@ double FastMotionTrackingError(CartesianLaw law, bool coriolis) {
   double worst = 0.0;
   for (int k = 0; k < static_cast<int>((Tm + 0.3) / dt); ++k) {
     const double x = std::min(1.0, k * dt / Tm), s = x * x * x * (10 - 15 * x + 6 * x * x),
-                 ds = 30 * x * x * (1 - x) * (1 - x) / Tm, dds = 60 * x * (1 - x) * (1 - 2 * x) / (Tm * Tm);
+                 ds = 30 * x * x * (1 - x) * (1 - x) / Tm,
+                 dds = 60 * x * (1 - x) * (1 - 2 * x) / (Tm * Tm);
     ref.X_WD.translation() = X0.translation() + L * s * dir;
     ref.V_D.head<3>() = L * ds * dir;
     ref.A_D.head<3>() = L * dds * dir;
     sim.ctrl.SetCartesianReference(ref);
     EXPECT_EQ(sim.Tick(), PlantStatus::kOk);
-    worst = std::max(worst, (sim.plant.data().X_WF[tcp].translation() - ref.X_WD.translation()).norm());
+    worst =
+        std::max(worst, (sim.plant.data().X_WF[tcp].translation() - ref.X_WD.translation()).norm());
   }
   return worst;
 }
@@ -223,7 +228,8 @@ TEST(ControlCascade, WalkingThroughAWorkspaceSingularityStaysBoundedAndFinite) {
   const Robot robot = FixedBaseRobot();
   Sim sim(robot, NoFriction(), CascadeParams());
   const Isometry3 X0 = sim.ctrl.diagnostics().X_WT;
-  const Vector3 out = Vector3(X0.translation().x(), X0.translation().y(), 0.0).normalized() + Vector3(0, 0, 0.3);
+  const Vector3 out =
+      Vector3(X0.translation().x(), X0.translation().y(), 0.0).normalized() + Vector3(0, 0, 0.3);
   bool saw_singular = false;
   double max_u = 0.0;
   CartesianReference ref;
@@ -239,7 +245,8 @@ TEST(ControlCascade, WalkingThroughAWorkspaceSingularityStaysBoundedAndFinite) {
       max_u = std::max(max_u, std::abs(sim.cmd.u[j]) / robot.drives[j].max_motor_torque);
     }
     ASSERT_TRUE(sim.ctrl.diagnostics().tau_d.allFinite());
-    ASSERT_LE(sim.ctrl.diagnostics().F_c.head<3>().norm(), CartesianImpedanceParams().max_force + 1e-9);
+    ASSERT_LE(sim.ctrl.diagnostics().F_c.head<3>().norm(),
+              CartesianImpedanceParams().max_force + 1e-9);
   }
   EXPECT_TRUE(saw_singular);
   EXPECT_LE(max_u, 1.0 + 1e-12);
@@ -277,8 +284,10 @@ TEST(ControlCascade, UnreachableReferenceComesToRestAtTheBoundaryWithoutRinging)
   for (const double L : {0.15, 0.3}) {
     double min_T = 0.0;
     const double speed = RestAtTheBoundaryAfterAnUnreachableReference(Vector3::UnitX(), L, &min_T);
-    std::printf("unreachable reference %.2f m along +x: max joint speed in the last second %.2e rad/s, "
-                "min T %.3f J\n", L, speed, min_T);
+    std::printf(
+        "unreachable reference %.2f m along +x: max joint speed in the last second %.2e rad/s, "
+        "min T %.3f J\n",
+        L, speed, min_T);
     EXPECT_LT(speed, 1e-3) << "L = " << L;
     EXPECT_GE(min_T, EnergyTankParams().epsilon - 1e-9) << "L = " << L;
   }
@@ -327,12 +336,83 @@ TEST(ControlCascade, PositionModeCartesianTargetThroughInverseKinematics) {
   CartesianReference ref;
   ref.X_WD = sim.ctrl.diagnostics().X_WT;
   ref.X_WD.translation() += Vector3(0.02, -0.01, 0.015);
-  ref.X_WD.linear() = Eigen::AngleAxisd(0.05, Vector3::UnitX()).toRotationMatrix() * ref.X_WD.linear();
+  ref.X_WD.linear() =
+      Eigen::AngleAxisd(0.05, Vector3::UnitX()).toRotationMatrix() * ref.X_WD.linear();
   sim.ctrl.SetCartesianReference(ref);
   for (int k = 0; k < 6 * 4000; ++k) ASSERT_EQ(sim.Tick(), PlantStatus::kOk);
   const CascadeDiagnostics& d = sim.ctrl.diagnostics();
   EXPECT_LT(d.position_error, 1e-3);
   EXPECT_LT(d.orientation_error, 2e-3);
+}
+
+// Bumpless switch during motion: the TCP reference moves at 2 cm/s; at mid-path the cascade
+// switches impedance -> position and later back. Around each switch the per-tick torque change
+// stays at the level of the motion itself and the TCP does not jump.
+TEST(ControlCascade, ModeSwitchDuringMotionIsBumpless) {
+  for (ControlMode first : {ControlMode::kImpedance, ControlMode::kPosition}) {
+    CascadeParams cp;
+    cp.initial_mode = first;
+    Sim sim(LoadBuiltinRobot(), PlantOptions(), cp);
+    const Isometry3 X0 = sim.ctrl.diagnostics().X_WT;
+    const int tcp = sim.plant.robot().model.tcp_frame;
+    const double dt = sim.plant.control_dt(), v = 0.02;
+    double du_motion = 0.0, du_switch = 0.0, dp_motion = 0.0, dp_switch = 0.0;
+    VectorX u_prev = sim.cmd.u;
+    Vector3 p_prev = sim.plant.data().X_WF[tcp].translation();
+    for (int k = 0; k < 3 * 4000; ++k) {
+      const double t = k * dt;
+      CartesianReference ref;
+      ref.X_WD = X0;
+      const double s = std::min(std::max(t - 0.2, 0.0), 2.5);  // 0.2 .. 2.7 s moving
+      ref.X_WD.translation().y() += v * s;
+      ref.V_D.setZero();
+      if (t > 0.2 && t < 2.7) ref.V_D[1] = v;
+      sim.ctrl.SetCartesianReference(ref);
+      if (k == 6000)
+        sim.ctrl.SetMode(first == ControlMode::kImpedance ? ControlMode::kPosition
+                                                          : ControlMode::kImpedance);
+      ASSERT_EQ(sim.Tick(), PlantStatus::kOk);
+      const double du = (sim.cmd.u - u_prev).cwiseAbs().maxCoeff();
+      const Vector3 p = sim.plant.data().X_WF[tcp].translation();
+      const double dp = (p - p_prev).norm();
+      if (t > 1.0 && t < 1.5) {
+        du_motion = std::max(du_motion, du);
+        dp_motion = std::max(dp_motion, dp);
+      }
+      if (t >= 1.5 && t < 1.8) {
+        du_switch = std::max(du_switch, du);
+        dp_switch = std::max(dp_switch, dp);
+      }
+      u_prev = sim.cmd.u;
+      p_prev = p;
+    }
+    std::printf(
+        "switch from %s: max |du| per tick %.4f Nm (motion %.4f), max TCP step %.3g m "
+        "(motion %.3g)\n",
+        first == ControlMode::kImpedance ? "impedance" : "position", du_switch, du_motion,
+        dp_switch, dp_motion);
+    // The position mode's own per-tick change in this motion is ~0.1 Nm; the impedance mode's
+    // 0.2 mNm. A jump would be the size of the torque (several Nm).
+    EXPECT_LE(du_switch, 0.5);
+    EXPECT_LE(dp_switch, 2.0 * dp_motion);
+    EXPECT_LT(sim.ctrl.diagnostics().position_error, 2e-3);
+  }
+}
+
+TEST(ControlCascade, RejectedPositionBandwidthNamesTheReason) {
+  CascadeParams cp;
+  cp.position.bandwidth_hz = 15.0;
+  try {
+    ControlCascade c(LoadBuiltinRobot(), cp);
+    FAIL() << "15 Hz accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("position_bandwidth_hz"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("unstable"), std::string::npos) << e.what();
+  }
+  for (double f : {1.0, 2.0, 3.0, 4.0, 5.0}) {
+    cp.position.bandwidth_hz = f;
+    EXPECT_NO_THROW(ControlCascade(LoadBuiltinRobot(), cp)) << f;
+  }
 }
 
 TEST(ControlCascade, RejectsInvalidConfiguration) {

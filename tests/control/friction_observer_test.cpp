@@ -99,6 +99,65 @@ TEST(FrictionObserver, EstimateIsSaturatedAndZeroWhenDisabled) {
   EXPECT_DOUBLE_EQ(off.Estimate(th, dth)[0], 0.0);
 }
 
+// A motor with stick/slip friction (stiction 12.5 Nm, Coulomb 10 Nm), at rest, and a controller
+// that asks 0.5 Nm of it (a small residual position error). The old observer integrated that
+// effort (the stuck motor does not follow the nominal one) up to the breakaway level, and the
+// motor crept on. Now the estimate stays 0, the motor stays where it is and |u - tau| is the
+// controller's 0.5 Nm.
+struct StandstillRun {
+  double max_abs_est_stuck = 0.0, final_est = 0.0, final_u_minus_tau = 0.0, creep = 0.0;
+};
+StandstillRun RunStandstill(FrictionObserverParams::Kind kind) {
+  const double B = 2.0, stiction = 12.5, coulomb = 10.0, T = 2.5e-4;
+  FrictionObserverParams p;
+  p.kind = kind;
+  FrictionObserver obs(VectorX::Constant(1, B), VectorX::Constant(1, 1.2 * stiction), p);
+  double theta = 0.0, dtheta = 0.0, theta_stop = 0.0;
+  bool stuck = true;
+  VectorX th = VectorX::Zero(1), dth = VectorX::Zero(1), tau = VectorX::Zero(1), uc(1);
+  obs.Reset(th, dth);
+  StandstillRun r;
+  for (int k = 0; k < 4 * 4000; ++k) {
+    th[0] = theta;
+    dth[0] = dtheta;
+    uc[0] = 0.5;  // effort u_c - tau (tau = 0)
+    const double est = obs.Estimate(th, dth)[0];
+    const double u = uc[0] + est;
+    // Stick/slip: stuck while |u| <= stiction, else Coulomb friction against the motion.
+    if (stuck && std::abs(u) > stiction) stuck = false;
+    if (!stuck) {
+      const double dir = dtheta != 0.0 ? (dtheta > 0.0 ? 1.0 : -1.0) : (u > 0.0 ? 1.0 : -1.0);
+      const double v_new = dtheta + T * (u - coulomb * dir) / B;
+      if (v_new * dir <= 0.0) {  // rate reversal: sticks
+        theta += 0.5 * T * dtheta;
+        dtheta = 0.0;
+        stuck = true;
+      } else {
+        theta += 0.5 * T * (dtheta + v_new);
+        dtheta = v_new;
+      }
+    }
+    {
+      r.max_abs_est_stuck = std::max(r.max_abs_est_stuck, std::abs(est));
+      r.creep = std::abs(theta - theta_stop);
+    }
+    r.final_est = est;
+    r.final_u_minus_tau = u;
+    obs.Propagate(uc, tau, T);
+  }
+  return r;
+}
+
+TEST(FrictionObserver, BoundedAtStandstillNoWindupToStiction) {
+  for (auto kind : {FrictionObserverParams::Kind::kPType, FrictionObserverParams::Kind::kPIType}) {
+    const StandstillRun r = RunStandstill(kind);
+    EXPECT_LT(r.max_abs_est_stuck, 1e-9);  // no ramp towards breakaway
+    EXPECT_EQ(r.creep, 0.0);               // so the motor does not creep
+    EXPECT_LT(std::abs(r.final_est), 1e-9);
+    EXPECT_NEAR(r.final_u_minus_tau, 0.5, 0.1);  // |u - tau| is the controller's effort
+  }
+}
+
 TEST(FrictionObserver, RejectsBadParameters) {
   VectorX B = VectorX::Ones(2), m = VectorX::Ones(2);
   FrictionObserverParams p;
@@ -109,6 +168,12 @@ TEST(FrictionObserver, RejectsBadParameters) {
   EXPECT_THROW(FrictionObserver(B, m, p), ConfigError);
   p = FrictionObserverParams();
   p.max_estimate = VectorX::Ones(3);
+  EXPECT_THROW(FrictionObserver(B, m, p), ConfigError);
+  p = FrictionObserverParams();
+  p.leak_time = 0.0;
+  EXPECT_THROW(FrictionObserver(B, m, p), ConfigError);
+  p = FrictionObserverParams();
+  p.standstill_velocity = -1.0;
   EXPECT_THROW(FrictionObserver(B, m, p), ConfigError);
 }
 

@@ -24,7 +24,9 @@ TEST(Metrics, SecondOrderStepResponse) {
   for (int k = 0; k <= 60000; ++k) {
     const double t = k * dt, tt = t - t_step;
     double y = 0.0;
-    if (tt >= 0) y = 1 - std::exp(-zeta * wn * tt) * (std::cos(wd * tt) + zeta / std::sqrt(1 - zeta * zeta) * std::sin(wd * tt));
+    if (tt >= 0)
+      y = 1 - std::exp(-zeta * wn * tt) *
+                  (std::cos(wd * tt) + zeta / std::sqrt(1 - zeta * zeta) * std::sin(wd * tt));
     if (tt >= 0 && std::abs(y - 1) > 0.02) last_out = tt;
     s.t = t;
     s.p_des = tt >= 0 ? step.p_to : step.p_from;
@@ -50,7 +52,8 @@ TEST(Metrics, PassivityMarginOfAMassSpring) {
       const double t = i * dt;
       const double F = 2.0 * std::sin(3.0 * t);
       s.t = t;
-      s.storage = 0.5 * mass * v * v + 0.5 * k * x * x + (t > 2.0 ? inject : 0.0);  // inject at t = 2
+      s.storage =
+          0.5 * mass * v * v + 0.5 * k * x * x + (t > 2.0 ? inject : 0.0);  // inject at t = 2
       s.port_power = v * F;
       acc.Add(s);
       // Symplectic Euler is not exactly energy-consistent: use small steps, tolerance below.
@@ -91,7 +94,8 @@ TEST(Metrics, ErrorsTorquesBaseAndChecks) {
   const int N = 2000;
   for (int i = 0; i < N; ++i) {
     s.t = 2.0 * i / N;
-    const double e = s.t < 1.0 ? 1.0 : 0.003 * std::sin(2 * M_PI * 5 * s.t);  // first second ignored
+    const double e =
+        s.t < 1.0 ? 1.0 : 0.003 * std::sin(2 * M_PI * 5 * s.t);  // first second ignored
     s.p = Vector3(e, 0, 0);
     s.q = Quaternion(Eigen::AngleAxisd(s.t < 1.0 ? 1.0 : 0.01, Vector3::UnitZ()));
     u << std::sin(s.t), -3.0 * s.t, 0.0;
@@ -138,6 +142,37 @@ TEST(Metrics, AddAllocatesNothing) {
     acc.Add(s);
   }
   EXPECT_EQ(counter.count(), 0u);
+}
+
+}  // namespace
+}  // namespace orbitank
+
+namespace orbitank {
+namespace {
+
+// The torque ripple metric: RMS of tau high-passed above 20 Hz, worst joint. A 55 Hz ripple of
+// amplitude 0.5 on a slow 2 Hz motion torque of 10 Nm: RMS 0.5/sqrt(2) (the 2nd-order
+// high-pass passes 55 Hz at |H| = 1/sqrt(1 + (20/55)^4) = 0.991, takes the 2 Hz motion down to
+// (2/20)^2 = 1 %, i.e. 0.07 Nm RMS of 10 Nm).
+double Ripple(double ripple_amplitude) {
+  MetricsAccumulator acc(MetricsConfig{}, StepInfo{});
+  MetricSample s;
+  VectorX u = VectorX::Zero(2), tau = VectorX::Zero(2);
+  s.u = &u;
+  s.tau = &tau;
+  for (int i = 0; i <= 4000 * 4; ++i) {
+    s.t = i / 4000.0;
+    tau << 10.0 * std::sin(2 * M_PI * 2 * s.t), ripple_amplitude * std::sin(2 * M_PI * 55 * s.t);
+    acc.Add(s);
+  }
+  return acc.Result().max_torque_ripple;
+}
+
+TEST(Metrics, TorqueRippleIsTheHighPassedRms) {
+  EXPECT_NEAR(Ripple(0.5), 0.991 * 0.5 / std::sqrt(2.0), 0.01);
+  const double motion_only = Ripple(0.0);
+  EXPECT_GT(motion_only, 0.05);  // leakage of the 2 Hz motion: about 1 % of 7.07 Nm
+  EXPECT_LT(motion_only, 0.1);
 }
 
 }  // namespace

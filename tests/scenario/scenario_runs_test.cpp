@@ -55,6 +55,7 @@ std::vector<std::pair<const char*, double>> PinnedValues(const RunResult& r) {
           {"max_motor_torque", m.max_motor_torque},
           {"max_link_torque", m.max_link_torque},
           {"max_torque_jump", m.max_torque_jump},
+          {"max_torque_ripple", m.max_torque_ripple},
           {"base_attitude_drift", m.base_attitude_drift},
           {"base_position_drift", m.base_position_drift},
           {"max_contact_force", m.max_contact_force},
@@ -101,11 +102,78 @@ TEST_P(BuiltinScenario, RunsAndMeetsItsThresholds) {
     EXPECT_TRUE(r.all_checks_pass()) << Describe(r);
     EXPECT_FALSE(r.checks.empty()) << s.full_name() << " has no thresholds";
     EXPECT_TRUE(std::isfinite(r.metrics.max_motor_torque));
+    // No torque oscillation above 0.05 Nm RMS (tau high-passed above 20 Hz; the 55 Hz ripple of
+    // joint 4 with the printed K_S was 0.35 Nm) in any run, except the runs built to show an
+    // instability (expect_unstable) and the known exceedances below, each with its
+    // measured value: steps and contacts excite the torque loops (transients, not a sustained
+    // oscillation), and position_heavy_soft has a sustained 23 Hz oscillation on joints 1-4
+    // that is still open (docs/controllers.md, "Known limitations").
+    static const std::map<std::string, double> known = {
+        {"robustness/position_heavy_soft", 3.5},
+        {"tank_depletion/large_tank", 1.7},
+        {"tank_depletion/small_tank", 1.7},
+        {"step_response/pi_observer", 0.3},
+        {"step_response/table1_printed", 0.3},
+        {"step_response/multi_rate", 0.3},
+        {"step_response/all_4khz", 0.3},
+        {"mass_ratio/law27_40kg", 0.3},  // the 5 cm step of step_response, 0.08-0.24 Nm
+        {"mass_ratio/law36_40kg", 0.3},
+        {"mass_ratio/law27_100kg", 0.3},
+        {"mass_ratio/law36_100kg", 0.3},
+        {"mass_ratio/law27_300kg", 0.3},
+        {"mass_ratio/law36_300kg", 0.3},
+        {"mass_ratio/law27_800kg", 0.3},
+        {"mass_ratio/law36_800kg", 0.3},
+        {"delay_sweep/position_4", 0.4},
+        {"interaction/wall_tank", 0.07},
+        {"interaction/wall_no_tank", 0.07},
+        {"events/stiffness_under_contact", 0.08},  // the wall contact of interaction/wall_*
+        {"position_paths/near_limit_position", 0.07},
+        {"position_paths/circle_position", 0.07}};
+    if (!s.thresholds.expect_unstable) {
+      const auto it = known.find(s.full_name());
+      EXPECT_LE(r.metrics.max_torque_ripple, it == known.end() ? 0.05 : it->second) << Describe(r);
+    }
   }
 }
 
 INSTANTIATE_TEST_SUITE_P(All, BuiltinScenario, ::testing::ValuesIn(BuiltinScenarioNames()),
                          [](const ::testing::TestParamInfo<std::string>& p) { return p.param; });
+
+// The high-accuracy mode (issue 11): point_to_point in position mode within 0.1 mm during the
+// motion and 0.01 mm at rest 1 s after it (the motion ends at 5.5 s), clearly more accurate
+// than the impedance mode; and stable over the accepted bandwidths 1-5 Hz (the former
+// link-side loop diverged at 5 Hz: 324 mm).
+TEST(PositionMode, PointToPointTenthOfAMillimetreMovingHundredthAtRest) {
+  const auto runs = LoadBuiltinScenario("point_to_point", {"duration=6.5"});
+  double imp = 0.0, pos = -1.0;
+  for (const Scenario& s : runs) {
+    const RunResult r = RunScenario(s);
+    ASSERT_EQ(r.status, RunStatus::kCompleted) << Describe(r);
+    if (s.variant == "impedance") imp = r.metrics.max_position_error;
+    if (s.variant != "position") continue;
+    pos = r.metrics.max_position_error;
+    EXPECT_LE(r.metrics.max_position_error, 1e-4) << Describe(r);
+    EXPECT_LE(r.metrics.final_position_error, 1e-5) << Describe(r);
+  }
+  ASSERT_GE(pos, 0.0);
+  EXPECT_LT(5.0 * pos, imp);
+}
+
+TEST(PositionMode, BandwidthsOneToFiveHertzAreStable) {
+  for (int f = 1; f <= 5; ++f) {
+    const auto runs = LoadBuiltinScenario(
+        "point_to_point",
+        {"duration=6.5", "controller.position_bandwidth_hz=" + std::to_string(f)});
+    for (const Scenario& s : runs) {
+      if (s.variant != "position") continue;
+      const RunResult r = RunScenario(s);
+      ASSERT_EQ(r.status, RunStatus::kCompleted) << Describe(r);
+      EXPECT_LT(r.metrics.max_position_error, 1e-3) << f << " Hz: " << Describe(r);
+      EXPECT_LT(r.metrics.max_torque_ripple, 0.05) << f << " Hz: " << Describe(r);
+    }
+  }
+}
 
 /// A short free-motion scenario for the mechanics tests.
 Scenario Short(const std::vector<std::string>& sets = {}) {

@@ -121,9 +121,9 @@ struct CascadeDiagnostics {
   // Impedance.
   Vector6 F_c = Vector6::Zero();
   Matrix6 K_c = Matrix6::Zero(), D_c = Matrix6::Zero(), K_c_const = Matrix6::Zero();
-  bool kconst_below_kc = true;    ///< K_c - K_c_const positive definite (eigenvalues: log side)
-  Vector6 K_w = Vector6::Zero();  ///< natural frequencies [rad/s]
-  double lambda_inv_min = 0.0;    ///< min eig(J M^-1 J^T) in use [1/kg or 1/(kg m^2)]
+  bool kconst_below_kc = true;       ///< K_c - K_c_const positive definite (eigenvalues: log side)
+  Vector6 K_w = Vector6::Zero();     ///< natural frequencies [rad/s]
+  double lambda_inv_min = 0.0;       ///< min eig(J M^-1 J^T) in use [1/kg or 1/(kg m^2)]
   double singularity_measure = 1.0;  ///< min eig of the normalized J M^-1 J^T (1 at home)
   // Tank.
   double tank_energy = 0.0;   ///< T [J]
@@ -217,6 +217,10 @@ class ControlCascade : public Controller, public Telemetry {
   void FillDiagnostics(const Measurement& m, double w_pos, bool model_tick, bool impedance_ran);
   void FillTankDiagnostics();
   void EnterPosition();
+  /// Places the position loop's poles at the current model; false if a joint failed.
+  bool DesignPosition();
+  /// At the home pose, in the constructor: throws ConfigError with the reason.
+  void RequireStablePositionDesign();
   void EnterImpedance();
 
   Robot robot_;
@@ -239,9 +243,11 @@ class ControlCascade : public Controller, public Telemetry {
   bool cart_ref_set_ = false, joint_ref_set_ = false, first_tick_ = true, posture_set_ = false;
   long tick_ = 0;
   int ik_age_ = 0;  // control ticks since the last IK step
+  bool have_dq_ik_prev_ = false;
   CartesianReference cart_ref_;
   VectorX q_d_, dq_d_, tau_ff_;
   // Scratch / state.
+  VectorX theta_, dtheta_, ddq_d_, dq_ik_prev_, tau_ff_pos_;  // motor state, IK feed-forward
   VectorX q_full_, v_full_, q_hat_, dq_hat_, tau_d_pos_, tau_d_imp_, tau_d_, u_, u_c_, u_prev_,
       kd_term_, u_max_, du_max_, tau_d_max_, posture_;
   Eigen::Array<bool, Eigen::Dynamic, 1> saturated_, integrator_hold_;

@@ -37,7 +37,7 @@ struct InverseKinematicsParams {
   double damping = 0.05;          ///< lambda_max: damping at a singularity
   double singular_region = 0.05;  ///< epsilon: singular values below it are damped
   double task_gain = 20.0;        ///< K_ik [1/s]
-  double posture_gain = 1.0;      ///< k_0 [1/s]
+  double posture_gain = 0.0;      ///< k_0 [1/s] (0: see docs/controllers.md, IK)
   double limit_margin = 0.1;      ///< band next to each limit (fraction of the range)
   double limit_gain = 10.0;       ///< k_lim [1/s]
   VectorX q_posture;              ///< null-space posture; empty: q_ref at Reset

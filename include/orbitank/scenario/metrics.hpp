@@ -59,12 +59,16 @@ struct Metrics {
   double max_link_torque = 0.0;        ///< max_i,t |tau_i| [Nm]
   double max_torque_jump = 0.0;        ///< max_i,k |u_i(k) - u_i(k-1)| [Nm], not within
                                        ///< metrics.jump_exclusion after a reference jump
-  double base_attitude_drift = 0.0;    ///< max rotation angle of the base from t=0 [rad]
-  double base_position_drift = 0.0;    ///< max base displacement [m]
-  double max_contact_force = 0.0;      ///< max |F_ext force| [N]
-  double compute_time_mean = 0.0;      ///< [s] per control step
-  double compute_time_max = 0.0;       ///< [s]
-  double simulated_time = 0.0;         ///< [s]
+  /// max_i RMS over the run of tau_i high-passed above 20 Hz (2nd-order Butterworth) [Nm]:
+  /// a sustained oscillation of a torque loop (the 55 Hz ripple of joint 4 with Table 1's
+  /// printed K_S was 0.35 Nm), not the motion itself.
+  double max_torque_ripple = 0.0;
+  double base_attitude_drift = 0.0;  ///< max rotation angle of the base from t=0 [rad]
+  double base_position_drift = 0.0;  ///< max base displacement [m]
+  double max_contact_force = 0.0;    ///< max |F_ext force| [N]
+  double compute_time_mean = 0.0;    ///< [s] per control step
+  double compute_time_max = 0.0;     ///< [s]
+  double simulated_time = 0.0;       ///< [s]
   long ticks = 0;
 };
 
@@ -102,6 +106,11 @@ class MetricsAccumulator {
   Quaternion q_base0_ = Quaternion::Identity();
   Vector3 p_base0_ = Vector3::Zero();
   VectorX u_prev_;
+  // torque ripple: high-pass state per joint (x[k-1], x[k-2], y[k-1], y[k-2]) and sum of y^2
+  Eigen::Matrix<double, Eigen::Dynamic, 5> ripple_;
+  double hp_b0_ = 0.0, hp_a1_ = 0.0, hp_a2_ = 0.0;
+  long n_ripple_ = 0;
+  void AddRipple(const VectorX& tau, double dt);
   // step response
   double step_peak_ = -std::numeric_limits<double>::infinity();
   double last_outside_ = 0.0;

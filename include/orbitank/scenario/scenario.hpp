@@ -308,6 +308,7 @@ struct ThresholdConfig {
   std::optional<double> min_passivity_margin;    ///< [J] (negative tolerance)
   std::optional<double> max_motor_torque;        ///< [Nm]
   std::optional<double> max_torque_jump;         ///< [Nm per control tick]
+  std::optional<double> max_torque_ripple;       ///< [Nm RMS above 20 Hz]
   std::optional<double> max_base_attitude_drift; ///< [rad]
   std::optional<double> min_base_attitude_drift; ///< [rad] (to show that the base moves)
   std::optional<double> max_contact_force;       ///< [N]
@@ -341,6 +342,7 @@ struct ThresholdConfig {
       "lower limit of min_t [int e_dot^T F_ext dt - (V1(t) - V1(0))]");
     a("max_motor_torque", max_motor_torque, "Nm", "max |u_i|");
     a("max_torque_jump", max_torque_jump, "Nm", "max |u_i(k) - u_i(k-1)| per control tick");
+    a("max_torque_ripple", max_torque_ripple, "Nm", "max_i RMS of tau_i high-passed above 20 Hz");
     a("max_base_attitude_drift", max_base_attitude_drift, "rad", "max base rotation angle");
     a("min_base_attitude_drift", min_base_attitude_drift, "rad", "base must rotate at least");
     a("max_contact_force", max_contact_force, "N", "max |F_ext| force");
