@@ -219,22 +219,6 @@ void ControlCascade::ActivateFrom(const Measurement& m) {
   diag_.status = kControlOk;
 }
 
-void ControlCascade::EnterPosition() {
-  if (cartesian_target_) {
-    ik_->Reset(q_hat_);
-    q_d_ = q_hat_;
-    dq_d_ = dq_hat_;  // during a motion: take it over at its current rate (bumpless)
-  } else if (!joint_ref_set_) {
-    q_d_ = q_hat_;
-    dq_d_.setZero();
-  }
-  have_dq_ik_prev_ = false;
-  ddq_d_.setZero();
-  tau_ff_pos_ = tau_ff_;
-  // Bumpless: the integrator takes over the torque applied right now.
-  position_.Preload(tau_d_, q_d_, dq_d_, theta_, dtheta_, tau_ff_pos_);
-}
-
 void ControlCascade::EnterImpedance() {
   // Activation of the impedance law at the current configuration (interpretation.md#table-2: gains
   // fixed at q0).
@@ -329,8 +313,8 @@ std::uint32_t ControlCascade::SafeHold(const Measurement& m, double dt, Command*
   need_reactivate_ = true;
   diag_.t = m.t;
   diag_.u = u_;
-  diag_.status = kControlBadInput | supervisor_.status_bits() |
-                 (saturated_.any() ? kControlSaturated : 0u);
+  diag_.status =
+      kControlBadInput | supervisor_.status_bits() | (saturated_.any() ? kControlSaturated : 0u);
   diag_.supervisor = supervisor_.state();
   diag_.model_updated = false;
   return diag_.status;
@@ -361,25 +345,6 @@ bool ControlCascade::UpdateModelTerms(const Measurement& m, double dt) {
     tau_ff_pos_.noalias() = impedance_->task_inertia() * ddq_d_;
   }
   return true;
-}
-
-void ControlCascade::InterpolateIkReference(double dt) {
-  // The IK's q_ref belongs to the end of its step (one model period ahead): between IK steps the
-  // joint reference runs along dq_ref, so it is neither ahead nor stepwise.
-  const double ahead = dt * (params_.model_update_period - ik_age_);
-  q_d_ = ik_->q_ref() - ahead * ik_->dq_ref();
-  dq_d_ = ik_->dq_ref();
-  ++ik_age_;
-}
-
-double ControlCascade::PositionWeight(double dt) {
-  if (blend_ < 1.0) {
-    blend_ =
-        params_.mode_blend_time > 0.0 ? std::min(1.0, blend_ + dt / params_.mode_blend_time) : 1.0;
-  }
-  const double s = SmoothStep(blend_);
-  const bool blending = blend_ < 1.0 || s < 1.0;
-  return (mode_ == ControlMode::kPosition) ? s : (blending ? 1.0 - s : 0.0);
 }
 
 std::uint32_t ControlCascade::OuterLoop(double w_pos, double dt) {

@@ -1,10 +1,12 @@
 // ControlCascade, position mode: the pole placement of the joint position controller on each
 // joint's two-mass model at the current model (state_feedback_design.hpp), and its check at the
-// robot's home pose (docs/controllers.md, "Joint position controller").
+// robot's home pose (docs/controllers.md, "Joint position controller"); entering the mode, its
+// blend weight and the IK reference between IK steps.
 #include <algorithm>
 
 #include "orbitank/common/error.hpp"
 #include "orbitank/control/control_cascade.hpp"
+#include "orbitank/control/smooth_step.hpp"
 
 namespace orbitank {
 
@@ -38,6 +40,41 @@ bool ControlCascade::DesignPosition() {
     ok = position_.DesignJoint(j, joint) && ok;
   }
   return ok;
+}
+
+void ControlCascade::EnterPosition() {
+  if (cartesian_target_) {
+    ik_->Reset(q_hat_);
+    q_d_ = q_hat_;
+    dq_d_ = dq_hat_;  // during a motion: take it over at its current rate (bumpless)
+  } else if (!joint_ref_set_) {
+    q_d_ = q_hat_;
+    dq_d_.setZero();
+  }
+  have_dq_ik_prev_ = false;
+  ddq_d_.setZero();
+  tau_ff_pos_ = tau_ff_;
+  // Bumpless: the integrator takes over the torque applied right now.
+  position_.Preload(tau_d_, q_d_, dq_d_, theta_, dtheta_, tau_ff_pos_);
+}
+
+void ControlCascade::InterpolateIkReference(double dt) {
+  // The IK's q_ref belongs to the end of its step (one model period ahead): between IK steps the
+  // joint reference runs along dq_ref, so it is neither ahead nor stepwise.
+  const double ahead = dt * (params_.model_update_period - ik_age_);
+  q_d_ = ik_->q_ref() - ahead * ik_->dq_ref();
+  dq_d_ = ik_->dq_ref();
+  ++ik_age_;
+}
+
+double ControlCascade::PositionWeight(double dt) {
+  if (blend_ < 1.0) {
+    blend_ =
+        params_.mode_blend_time > 0.0 ? std::min(1.0, blend_ + dt / params_.mode_blend_time) : 1.0;
+  }
+  const double s = SmoothStep(blend_);
+  const bool blending = blend_ < 1.0 || s < 1.0;
+  return (mode_ == ControlMode::kPosition) ? s : (blending ? 1.0 - s : 0.0);
 }
 
 }  // namespace orbitank
