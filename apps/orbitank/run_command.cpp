@@ -196,6 +196,8 @@ RunCommand::RunCommand(CLI::App& app) {
   cmd_->add_option("-j,--jobs", jobs_, "runs at the same time (default: every core)")
       ->check(CLI::PositiveNumber);
   cmd_->add_flag("--no-plots", no_plots_, "skip the gnuplot PNGs");
+  cmd_->add_flag("--full-log", full_log_,
+                 "log every control tick (default: output.log_rate_hz, 100 Hz)");
   cmd_->add_flag("-q,--quiet", quiet_, "no progress output");
 }
 
@@ -207,8 +209,10 @@ int RunCommand::Run(const std::string& command) {
     std::cerr << "error: " << e.what() << "\n";
     return kExitBadInput;
   }
-  if (no_plots_)
-    for (auto& s : scenarios) s.output.plots = false;
+  for (auto& s : scenarios) {
+    if (no_plots_) s.output.plots = false;
+    if (full_log_) s.output.log_rate_hz = s.controller.rate_hz;
+  }
   std::error_code ec;
   fs::create_directories(out_, ec);
   if (ec) {

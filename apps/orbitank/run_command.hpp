@@ -21,7 +21,7 @@ class RunCommand {
   CLI::App* cmd_;
   std::vector<std::string> scenarios_, sets_;
   std::string out_ = "out";
-  bool no_plots_ = false, quiet_ = false;
+  bool no_plots_ = false, full_log_ = false, quiet_ = false;
   int jobs_ = 0;  ///< 0: every core
 };
 

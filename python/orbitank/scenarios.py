@@ -14,7 +14,8 @@ from . import _orbitank
 @dataclass
 class ScenarioResult:
     """One run: what ``orbitank run`` writes, in memory. ``metrics`` at full precision (the
-    summary's JSON has 9 digits), ``timeseries`` the CSV's columns (docs/scenarios.md)."""
+    summary's JSON has 9 digits), ``timeseries`` the CSV's columns (docs/scenarios.md) and
+    ``units`` the unit of each column (timeseries_units.csv)."""
     name: str
     status: str
     message: str
@@ -24,6 +25,7 @@ class ScenarioResult:
     checks: list = field(default_factory=list)
     summary: dict = field(default_factory=dict)
     timeseries: dict = field(default_factory=dict)
+    units: dict = field(default_factory=dict)
     warnings: list = field(default_factory=list)
     out_dir: str = ""
     wall_time: float = 0.0
@@ -41,6 +43,16 @@ def read_timeseries(csv_path):
     return {name: np.ascontiguousarray(data[:, i]) for i, name in enumerate(header)}
 
 
+def read_units(csv_path):
+    """{column: unit} from the units sidecar next to a run's timeseries.csv ({} if absent)."""
+    path = os.path.join(os.path.dirname(csv_path), "timeseries_units.csv")
+    if not os.path.exists(path):
+        return {}
+    with open(path) as f:
+        rows = [line.rstrip("\n").split(",", 1) for line in f.readlines()[1:]]
+    return {name: unit for name, unit in rows}
+
+
 def _result(raw, keep_dir):
     r = ScenarioResult(name=raw["name"], status=raw["status"], message=raw["message"],
                        passed=raw["passed"], verdict=raw["verdict"])
@@ -49,6 +61,7 @@ def _result(raw, keep_dir):
     r.metrics, r.checks, r.warnings = raw["metrics"], raw["checks"], list(raw["warnings"])
     r.summary = json.loads(raw["summary_json"])
     r.timeseries = read_timeseries(raw["csv_path"])
+    r.units = read_units(raw["csv_path"])
     r.wall_time = raw["wall_time"]
     r.out_dir = raw["out_dir"] if keep_dir else ""
     return r

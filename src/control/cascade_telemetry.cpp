@@ -5,6 +5,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "orbitank/control/control_cascade.hpp"
+#include "orbitank/model/joint_units.hpp"
 
 namespace orbitank {
 
@@ -12,6 +13,9 @@ namespace {
 
 const std::vector<std::string> kPose = {"x", "y", "z", "rx", "ry", "rz"};
 const std::vector<std::string> kWrench = {"fx", "fy", "fz", "tx", "ty", "tz"};
+const std::vector<std::string> kPoseUnits = {"m", "m", "m", "rad", "rad", "rad"};
+const std::vector<std::string> kTwistUnits = {"m/s", "m/s", "m/s", "rad/s", "rad/s", "rad/s"};
+const std::vector<std::string> kWrenchUnits = {"N", "N", "N", "Nm", "Nm", "Nm"};
 
 void Put(double** p, double v) { *(*p)++ = v; }
 
@@ -26,18 +30,27 @@ void Put(double** p, const Eigen::MatrixBase<Derived>& v, int size) {
 
 std::vector<TelemetryChannel> ControlCascade::Channels() const {
   using G = TelemetryGroup;
-  std::vector<TelemetryChannel> c = {{"ctrl_e", 6, kPose, G::kTaskError},
-                                     {"ctrl_edot", 6, kPose, G::kTaskError},
-                                     {"tau_d", n_, {}, G::kJointTorque},
-                                     {"tau_f_hat", n_, {}, G::kJointTorque}};
-  for (const char* tank : {"tank_T", "tank_inflow", "tank_outflow", "tank_gamma", "tank_sigma",
-                           "tank_E_in", "tank_E_out", "tank_deficit"})
-    c.push_back({tank, 1, {}, G::kTank});
-  c.push_back({"F_c", 6, kWrench, G::kTaskWrench});
-  c.push_back({"V1_kinetic", 1, {}, G::kStorage});
-  c.push_back({"V1_potential", 1, {}, G::kStorage});
+  const auto effort = JointUnits(robot_.model, JointQuantity::kEffort);
+  std::vector<TelemetryChannel> c = {{"ctrl_e", 6, kPose, G::kTaskError, kPoseUnits},
+                                     {"ctrl_edot", 6, kPose, G::kTaskError, kTwistUnits},
+                                     {"tau_d", n_, {}, G::kJointTorque, effort},
+                                     {"tau_f_hat", n_, {}, G::kJointTorque, effort}};
+  for (const auto& [tank, unit] :
+       std::vector<std::pair<const char*, const char*>>{{"tank_T", "J"},
+                                                        {"tank_inflow", "W"},
+                                                        {"tank_outflow", "W"},
+                                                        {"tank_gamma", "1"},
+                                                        {"tank_sigma", "1"},
+                                                        {"tank_E_in", "J"},
+                                                        {"tank_E_out", "J"},
+                                                        {"tank_deficit", "J"}})
+    c.push_back({tank, 1, {}, G::kTank, {unit}});
+  c.push_back({"F_c", 6, kWrench, G::kTaskWrench, kWrenchUnits});
+  c.push_back({"V1_kinetic", 1, {}, G::kStorage, {"J"}});
+  c.push_back({"V1_potential", 1, {}, G::kStorage, {"J"}});
+  // Eigenvalues of the 6x6 K_c, whose blocks are in N/m, N/rad and Nm/rad.
   for (const char* k : {"Kc_eig_min", "Kc_eig_max", "Kc_minus_Kconst_min_eig"})
-    c.push_back({k, 1, {}, G::kStiffness});
+    c.push_back({k, 1, {}, G::kStiffness, {"N/m or Nm/rad"}});
   return c;
 }
 

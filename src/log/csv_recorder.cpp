@@ -10,29 +10,53 @@ namespace orbitank {
 
 CsvRecorder::~CsvRecorder() { Close(); }
 
-int CsvRecorder::AddColumn(const std::string& name) {
+namespace {
+
+const std::string& UnitOf(const CsvRecorder::Units& units, std::size_t i, const std::string& name) {
+  static const std::string kNone;
+  ORBITANK_THROW_UNLESS(units.size() <= 1 || i < units.size(), "CsvRecorder: columns '", name,
+                        "' have ", units.size(), " units for more columns");
+  return units.empty() ? kNone : units.size() == 1 ? units[0] : units[i];
+}
+
+}  // namespace
+
+int CsvRecorder::AddColumn(const std::string& name, const std::string& unit) {
   ORBITANK_THROW_UNLESS(file_ == nullptr, "CsvRecorder: column '", name, "' added after Open()");
   names_.push_back(name);
+  units_.push_back(unit);
   values_.push_back(0.0);
   return static_cast<int>(names_.size()) - 1;
 }
 
-int CsvRecorder::AddColumns(const std::string& name, int count, int first_index) {
+int CsvRecorder::AddColumns(const std::string& name, int count, int first_index,
+                            const Units& units) {
   const int first = static_cast<int>(names_.size());
-  for (int i = 0; i < count; ++i) AddColumn(name + "_" + std::to_string(first_index + i));
+  for (int i = 0; i < count; ++i)
+    AddColumn(name + "_" + std::to_string(first_index + i),
+              UnitOf(units, static_cast<std::size_t>(i), name));
   return first;
 }
 
-int CsvRecorder::AddColumns(const std::string& name, const std::vector<std::string>& suffixes) {
+int CsvRecorder::AddColumns(const std::string& name, const std::vector<std::string>& suffixes,
+                            const Units& units) {
   const int first = static_cast<int>(names_.size());
-  for (const auto& s : suffixes) AddColumn(name + "_" + s);
+  for (std::size_t i = 0; i < suffixes.size(); ++i)
+    AddColumn(name + "_" + suffixes[i], UnitOf(units, i, name));
   return first;
+}
+
+std::string CsvRecorder::UnitsCsv() const {
+  std::string out = "column,unit\n";
+  for (std::size_t i = 0; i < names_.size(); ++i) out += names_[i] + "," + units_[i] + "\n";
+  return out;
 }
 
 void CsvRecorder::Open(const std::string& path) {
   Close();
   file_ = std::fopen(path.c_str(), "w");
-  ORBITANK_THROW_UNLESS(file_ != nullptr, path, ": cannot create the CSV log: ", std::strerror(errno));
+  ORBITANK_THROW_UNLESS(file_ != nullptr, path,
+                        ": cannot create the CSV log: ", std::strerror(errno));
   path_ = path;
   std::string header;
   for (std::size_t i = 0; i < names_.size(); ++i) header += (i ? "," : "") + names_[i];

@@ -120,7 +120,6 @@ std::string TimeExpr(const std::string& expr) { return Col("t", 1.0) + ":(" + ex
 
 std::string Column(const std::string& name) { return "column(\"" + name + "\")"; }
 
-
 void AddSeries(PlotSpec* plot, const std::string& csv, const std::string& prefix,
                const std::vector<std::string>& suffixes, double scale,
                const std::string& title_prefix) {
@@ -145,11 +144,24 @@ std::string RenderPlots(const std::string& dir, const std::string& script_name,
   return warn;
 }
 
+namespace {
+
+/// A log of at most 2 kPlotRows rows is plotted as it is (the default 100 Hz log of a run up to
+/// 14 s): a decimated copy would not be smaller by much.
+bool NeedsPlotCopy(const RunResult& r) { return r.csv_rows >= 2 * kPlotRows; }
+
+}  // namespace
+
 std::string PlotDataPath(const RunResult& r) {
-  return (fs::path(r.out_dir) / "plot_data.csv").string();
+  return NeedsPlotCopy(r) ? (fs::path(r.out_dir) / "plot_data.csv").string() : r.csv_path;
 }
 
 bool WritePlotData(const RunResult& r) {
+  if (!NeedsPlotCopy(r)) {  // an earlier, longer run's copy in the same folder goes
+    std::error_code ec;
+    fs::remove(fs::path(r.out_dir) / "plot_data.csv", ec);
+    return true;
+  }
   std::ifstream in(r.csv_path);
   std::ofstream out(PlotDataPath(r));
   if (!in || !out) return false;

@@ -50,9 +50,9 @@ void AddSeries(PlotSpec* plot, const std::string& csv, const std::string& prefix
 std::string RenderPlots(const std::string& dir, const std::string& script_name,
                         const std::vector<PlotSpec>& plots, std::vector<std::string>* pngs);
 
-/// The decimated copy of a run's log the plots read (next to its CSV).
+/// What the plots read: the log itself, or for a long log its decimated copy plot_data.csv.
 std::string PlotDataPath(const RunResult& r);
-/// Writes it; false if the log cannot be read or the copy written.
+/// Writes the copy where one is needed; false if the log cannot be read or the copy written.
 bool WritePlotData(const RunResult& r);
 
 }  // namespace orbitank::report

@@ -2,12 +2,16 @@
 
 #include <cmath>
 
+#include "orbitank/model/joint_units.hpp"
+
 namespace orbitank {
 
 namespace {
 
 const std::vector<std::string> kXyz = {"x", "y", "z"}, kXyzw = {"x", "y", "z", "w"},
                                kWrench = {"fx", "fy", "fz", "tx", "ty", "tz"};
+const CsvRecorder::Units kM = {"m"}, kRad = {"rad"}, kOne = {"1"},
+                         kWrenchUnits = {"N", "N", "N", "Nm", "Nm", "Nm"};
 
 Vector3 RotationVector(const Quaternion& q) {
   Eigen::AngleAxisd aa(q.normalized());
@@ -21,55 +25,58 @@ Vector3 RotationVector(const Quaternion& q) {
 
 }  // namespace
 
-RunLog::RunLog(int njoints, const Telemetry* telemetry, const Isometry3& X_tcp0,
+RunLog::RunLog(const Model& model, const Telemetry* telemetry, const Isometry3& X_tcp0,
                const Quaternion& q_base0)
-    : telemetry_(telemetry), n_(njoints), X_tcp0_(X_tcp0), q_base0_(q_base0) {
+    : telemetry_(telemetry), n_(model.njoints), X_tcp0_(X_tcp0), q_base0_(q_base0) {
   if (telemetry_ != nullptr) channels_ = telemetry_->Channels();
   int total = 0;
   for (const auto& c : channels_) total += c.size;
   values_.assign(static_cast<std::size_t>(total), 0.0);
   const int n = n_;
-  c_t_ = csv_.AddColumn("t");
-  c_pd_ = csv_.AddColumns("p_des", kXyz);
-  c_qd_ = csv_.AddColumns("quat_des", kXyzw);
-  c_pdr_ = csv_.AddColumns("p_des_rel", kXyz);
-  c_pr_ = csv_.AddColumns("p_rel", kXyz);
-  c_p_ = csv_.AddColumns("p", kXyz);
-  c_q_ = csv_.AddColumns("quat", kXyzw);
-  c_ep_ = csv_.AddColumns("e_p", kXyz);
-  c_er_ = csv_.AddColumns("e_rot", kXyz);
-  c_epn_ = csv_.AddColumn("e_p_norm");
-  c_ern_ = csv_.AddColumn("e_rot_angle");
+  const auto pos = JointUnits(model, JointQuantity::kPosition);
+  const auto vel = JointUnits(model, JointQuantity::kVelocity);
+  const auto eff = JointUnits(model, JointQuantity::kEffort);
+  c_t_ = csv_.AddColumn("t", "s");
+  c_pd_ = csv_.AddColumns("p_des", kXyz, kM);
+  c_qd_ = csv_.AddColumns("quat_des", kXyzw, kOne);
+  c_pdr_ = csv_.AddColumns("p_des_rel", kXyz, kM);
+  c_pr_ = csv_.AddColumns("p_rel", kXyz, kM);
+  c_p_ = csv_.AddColumns("p", kXyz, kM);
+  c_q_ = csv_.AddColumns("quat", kXyzw, kOne);
+  c_ep_ = csv_.AddColumns("e_p", kXyz, kM);
+  c_er_ = csv_.AddColumns("e_rot", kXyz, kRad);
+  c_epn_ = csv_.AddColumn("e_p_norm", "m");
+  c_ern_ = csv_.AddColumn("e_rot_angle", "rad");
   AddChannels(TelemetryGroup::kTaskError);
-  c_qj_ = csv_.AddColumns("q", n);
-  c_dq_ = csv_.AddColumns("dq", n);
-  c_th_ = csv_.AddColumns("theta", n);
-  c_dth_ = csv_.AddColumns("dtheta", n);
-  c_tau_ = csv_.AddColumns("tau", n);
-  c_u_ = csv_.AddColumns("u", n);
+  c_qj_ = csv_.AddColumns("q", n, 1, pos);
+  c_dq_ = csv_.AddColumns("dq", n, 1, vel);
+  c_th_ = csv_.AddColumns("theta", n, 1, pos);
+  c_dth_ = csv_.AddColumns("dtheta", n, 1, vel);
+  c_tau_ = csv_.AddColumns("tau", n, 1, eff);
+  c_u_ = csv_.AddColumns("u", n, 1, eff);
   AddChannels(TelemetryGroup::kJointTorque);
-  c_tf_ = csv_.AddColumns("tau_f", n);
+  c_tf_ = csv_.AddColumns("tau_f", n, 1, eff);
   AddChannels(TelemetryGroup::kTank);
-  c_F_ = csv_.AddColumns("F_ext", kWrench);
+  c_F_ = csv_.AddColumns("F_ext", kWrench, kWrenchUnits);
   AddChannels(TelemetryGroup::kTaskWrench);
-  c_bp_ = csv_.AddColumns("base_p", kXyz);
-  c_bq_ = csv_.AddColumns("base_quat", kXyzw);
-  c_br_ = csv_.AddColumns("base_rot", kXyz);
-  c_bra_ = csv_.AddColumn("base_rot_angle");
+  c_bp_ = csv_.AddColumns("base_p", kXyz, kM);
+  c_bq_ = csv_.AddColumns("base_quat", kXyzw, kOne);
+  c_br_ = csv_.AddColumns("base_rot", kXyz, kRad);
+  c_bra_ = csv_.AddColumn("base_rot_angle", "rad");
   AddChannels(TelemetryGroup::kStorage);
-  c_V_ = csv_.AddColumn("storage");
-  c_W_ = csv_.AddColumn("port_work");
-  c_pm_ = csv_.AddColumn("passivity_margin");
-  c_tm_ = csv_.AddColumn("true_energy_margin");
+  c_V_ = csv_.AddColumn("storage", "J");
+  c_W_ = csv_.AddColumn("port_work", "J");
+  c_pm_ = csv_.AddColumn("passivity_margin", "J");
+  c_tm_ = csv_.AddColumn("true_energy_margin", "J");
   AddChannels(TelemetryGroup::kStiffness);
-  c_Etot_ = csv_.AddColumn("E_plant");
-  c_Eact_ = csv_.AddColumn("E_actuator_work");
-  c_Efr_ = csv_.AddColumn("E_friction");
-  c_Eext_ = csv_.AddColumn("E_external_work");
-  c_Eres_ = csv_.AddColumn("E_balance_residual");
-  c_st_ = csv_.AddColumn("control_status");
-  c_ev_ = csv_.AddColumn("event");  // events applied so far: decimation cannot hide one
-  c_ct_ = csv_.AddColumn("compute_us");
+  c_Etot_ = csv_.AddColumn("E_plant", "J");
+  c_Eact_ = csv_.AddColumn("E_actuator_work", "J");
+  c_Efr_ = csv_.AddColumn("E_friction", "J");
+  c_Eext_ = csv_.AddColumn("E_external_work", "J");
+  c_Eres_ = csv_.AddColumn("E_balance_residual", "J");
+  c_st_ = csv_.AddColumn("control_status", "bits");  // ControlStatus flags as an integer
+  c_ev_ = csv_.AddColumn("event", "count");  // events applied so far: decimation cannot hide one
+  c_ct_ = csv_.AddColumn("compute_us", "us");
   AddChannels(TelemetryGroup::kOther);
 }
 
@@ -77,9 +84,9 @@ void RunLog::AddChannels(TelemetryGroup group) {
   int offset = 0;
   for (const auto& c : channels_) {
     if (c.group == group) {
-      const int column = !c.suffixes.empty() ? csv_.AddColumns(c.name, c.suffixes)
-                         : c.size == 1       ? csv_.AddColumn(c.name)
-                                             : csv_.AddColumns(c.name, c.size);
+      const int column = !c.suffixes.empty() ? csv_.AddColumns(c.name, c.suffixes, c.units)
+                         : c.size == 1 ? csv_.AddColumn(c.name, c.units.empty() ? "" : c.units[0])
+                                       : csv_.AddColumns(c.name, c.size, 1, c.units);
       slots_.push_back({column, offset, c.size});
     }
     offset += c.size;

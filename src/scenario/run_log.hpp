@@ -27,13 +27,15 @@ struct RunTick {
 
 class RunLog {
  public:
-  /// Columns for a robot of njoints joints and the channels of telemetry (may be null).
+  /// Columns for the model's joints and the channels of telemetry (may be null).
   /// X_tcp0: the TCP's start pose (relative positions), q_base0: the base's start attitude.
-  RunLog(int njoints, const Telemetry* telemetry, const Isometry3& X_tcp0,
+  RunLog(const Model& model, const Telemetry* telemetry, const Isometry3& X_tcp0,
          const Quaternion& q_base0);
 
   /// Creates the CSV and writes the header (ConfigError if it cannot be created).
   void Open(const std::string& path) { csv_.Open(path); }
+  /// The units sidecar: "column,unit" for every column (CsvRecorder::UnitsCsv).
+  std::string UnitsCsv() const { return csv_.UnitsCsv(); }
   bool is_open() const { return csv_.is_open(); }
   /// One row. Allocation-free.
   void Write(const RunTick& tick, const Plant& plant, const MetricsAccumulator& metrics);

@@ -89,10 +89,14 @@ class RunLoop {
     plant_.Sense(&meas_);
     controller_.Activate(meas_);
     const Quaternion q_base0(plant_.data().X_WB[0].rotation());
-    log_ = std::make_unique<RunLog>(n, telemetry_, setup.X_tcp0, q_base0);
+    log_ = std::make_unique<RunLog>(setup.robot.model, telemetry_, setup.X_tcp0, q_base0);
   }
 
-  void OpenLog(const std::string& path) { log_->Open(path); }
+  /// The CSV and its units sidecar (timeseries_units.csv next to it).
+  void OpenLog(const std::string& path) {
+    log_->Open(path);
+    WriteText((fs::path(path).parent_path() / "timeseries_units.csv").string(), log_->UnitsCsv());
+  }
   void Run(const RunOptions& options, Clock::time_point wall0);
   /// Closes the log; the metrics and the passivity margins of the run into the result.
   void Finish();

@@ -79,11 +79,21 @@ wait $pid 2>/dev/null
 [[ ! -e stale/summary.json ]] || fail "SIGKILL left the old report's summary.json"
 
 # --- a refused write fails the run (file-size limit as a full disk) ----------------------------
-(ulimit -f 100; exec "$cli" run point_to_point/impedance -o full "${short[@]}") >full.log 2>&1
+# (every tick logged: a log larger than the limit)
+(ulimit -f 100; exec "$cli" run point_to_point/impedance -o full --full-log "${short[@]}") >full.log 2>&1
 rc=$?
 ((rc == 3)) || { fail "file-size limit: exit $rc, expected 3"; head -5 full.log; }
 grep -q "cannot write" full.log || fail "file-size limit: no 'cannot write' message"
 ! grep -q "PASS" full.log || fail "file-size limit: a run reported PASS"
+
+# --- the compact default log (100 Hz) and --full-log (every 4 kHz tick), each with its units ----
+"$cli" run point_to_point/impedance -o rate "${short[@]}" >/dev/null 2>&1
+"$cli" run point_to_point/impedance -o rate_full --full-log "${short[@]}" >/dev/null 2>&1
+d=point_to_point/impedance
+(($(wc -l <rate/$d/timeseries.csv) == 32)) || fail "default log: not 31 rows + header for 0.3 s"
+(($(wc -l <rate_full/$d/timeseries.csv) == 1202)) || fail "--full-log: not 1201 rows + header"
+(($(wc -l <rate/$d/timeseries_units.csv) == $(head -1 rate/$d/timeseries.csv | tr ',' '\n' | wc -l) + 1)) ||
+  fail "timeseries_units.csv does not list every column"
 
 # --- --jobs: the same summaries and the same output order as one job ---------------------------
 runs=(step_response/multi_rate step_response/all_4khz point_to_point/impedance tank_depletion)

@@ -78,6 +78,10 @@ def test_run_result_time_series_and_summary():
         assert col.dtype == np.float64 and col.shape == (n,), name
     assert {"t", "p_x", "e_p_norm", "u_1", "tank_T"} <= set(ts)
     assert np.max(ts["e_p_norm"][ts["t"] >= 0]) <= r.metrics["max_position_error"] * (1 + 1e-8)
+    assert list(r.units) == list(ts)  # every column, in order, with its unit
+    assert (r.units["t"], r.units["e_p_norm"], r.units["u_1"], r.units["tank_T"]) == \
+        ("s", "m", "Nm", "J")
+    assert all(r.units.values()), [k for k, u in r.units.items() if not u]
     try:
         import pandas
     except ImportError:

@@ -56,7 +56,8 @@ std::size_t Count(const std::string& text, const std::string& what) {
 }
 
 TEST(ReplayData, DecimatesTo200HzKeepingTheEnds) {
-  const RunResult r = ShortRun((fs::temp_directory_path() / "orbitank_replay_test" / "a").string());
+  const RunResult r = ShortRun((fs::temp_directory_path() / "orbitank_replay_test" / "a").string(),
+                               {"output.log_rate_hz=1000"});
   ASSERT_EQ(r.status, RunStatus::kCompleted) << r.message;
   ASSERT_EQ(r.csv_rows, 301);  // 0.3 s at 1 kHz
   const std::string js = ReplayDataScript(r, BuildRobot(r.scenario), Urdf());

@@ -198,8 +198,8 @@ TEST(Runner, WritesCsvSummaryAndResolvedScenario) {
   const RunResult r = RunScenario(Short(), opt);
   ASSERT_EQ(r.status, RunStatus::kCompleted) << r.message;
   const auto lines = Lines(r.csv_path);
-  // 0.6 s at 1 kHz: rows at t = 0, 0.001, ..., 0.6 plus the header.
-  ASSERT_EQ(lines.size(), 602u);
+  // 0.6 s at the default 100 Hz: rows at t = 0, 0.01, ..., 0.6 plus the header.
+  ASSERT_EQ(lines.size(), 62u);
   EXPECT_EQ(static_cast<long>(lines.size()) - 1, r.csv_rows);
   const auto count = [](const std::string& l) { return std::count(l.begin(), l.end(), ',') + 1; };
   for (const auto& l : lines) ASSERT_EQ(count(l), count(lines[0]));
@@ -236,6 +236,39 @@ TEST(Runner, CsvHeaderIsPinned) {
   EXPECT_EQ(Lines(r.csv_path).front(), pinned.front());
 }
 
+// The units sidecar names every column of the log, in order, each with a unit; the full-rate log
+// (every 4 kHz tick) has the same metrics as the default 100 Hz one.
+TEST(Runner, UnitsSidecarAndFullRateLog) {
+  const fs::path dir = fs::temp_directory_path() / "orbitank_runner_test" / "units";
+  fs::remove_all(dir);
+  RunOptions opt;
+  opt.out_dir = (dir / "default").string();
+  const RunResult r = RunScenario(Short(), opt);
+  const auto header = Lines(r.csv_path).front();
+  const auto units = Lines((dir / "default" / "timeseries_units.csv").string());
+  ASSERT_GT(units.size(), 100u);
+  EXPECT_EQ(units.front(), "column,unit");
+  std::string names;
+  for (std::size_t i = 1; i < units.size(); ++i) {
+    const auto comma = units[i].find(',');
+    ASSERT_NE(comma, std::string::npos) << units[i];
+    EXPECT_LT(comma + 1, units[i].size()) << "no unit for " << units[i];
+    if (i > 1) names += ',';
+    names.append(units[i], 0, comma);
+  }
+  EXPECT_EQ(names, header);
+  for (const char* u : {"t,s", "e_p_x,m", "dq_3,rad/s", "tau_7,Nm", "F_ext_tz,Nm", "tank_T,J",
+                        "tank_inflow,W", "ctrl_e_rx,rad", "ctrl_edot_y,m/s", "compute_us,us"})
+    EXPECT_NE(std::find(units.begin(), units.end(), u), units.end()) << u;
+
+  opt.out_dir = (dir / "full").string();
+  const RunResult full = RunScenario(Short({"output.log_rate_hz=4000"}), opt);
+  EXPECT_EQ(Lines(full.csv_path).size(), 2402u);  // 0.6 s at 4 kHz + the header
+  EXPECT_EQ(full.metrics.max_position_error, r.metrics.max_position_error);
+  EXPECT_EQ(full.metrics.passivity_margin, r.metrics.passivity_margin);
+  EXPECT_EQ(full.metrics.max_torque_ripple, r.metrics.max_torque_ripple);
+}
+
 TEST(Runner, InterruptLeavesAValidTruncatedCsv) {
   const fs::path dir = fs::temp_directory_path() / "orbitank_runner_test" / "interrupt";
   fs::remove_all(dir);
@@ -246,7 +279,8 @@ TEST(Runner, InterruptLeavesAValidTruncatedCsv) {
   opt.progress = [&](const RunProgress& p) {
     if (p.t >= 0.25) stop.store(true);
   };
-  const RunResult r = RunScenario(Short({"duration=5"}), opt);
+  // Every tick logged: the interruption falls between many complete rows.
+  const RunResult r = RunScenario(Short({"duration=5", "output.log_rate_hz=4000"}), opt);
   EXPECT_EQ(r.status, RunStatus::kInterrupted);
   EXPECT_NE(r.message.find("interrupted"), std::string::npos);
   EXPECT_LT(r.metrics.simulated_time, 1.0);

@@ -29,6 +29,9 @@ struct TelemetryChannel {
   int size = 1;
   std::vector<std::string> suffixes;  ///< empty, or size entries
   TelemetryGroup group = TelemetryGroup::kOther;
+  /// SI unit of the columns for the log's sidecar ("1" if dimensionless): one for all, or size
+  /// entries.
+  std::vector<std::string> units;
 };
 
 /// The standard quantities of the last Update.

@@ -3,7 +3,9 @@
 // A CSV time-series writer with named columns, for simulation logs. Columns are declared before
 // Open(); afterwards Set() + WriteRow() neither allocate nor throw. Every row is written whole
 // (one fwrite of a complete line), so a run stopped at any point (Ctrl-C, divergence) leaves a
-// valid, truncated CSV; Close() (also called by the destructor) flushes it.
+// valid, truncated CSV; Close() (also called by the destructor) flushes it. Each column may carry
+// its unit; UnitsCsv() lists them for the log's sidecar (timeseries_units.csv), so the CSV itself
+// keeps plain names that pandas, MATLAB and PlotJuggler read as they are.
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -19,11 +21,16 @@ class CsvRecorder {
   CsvRecorder(const CsvRecorder&) = delete;
   CsvRecorder& operator=(const CsvRecorder&) = delete;
 
-  /// Declares one column; returns its index. Only before Open().
-  int AddColumn(const std::string& name);
+  /// Units of a block of columns: none, one for all, or one per column.
+  using Units = std::vector<std::string>;
+
+  /// Declares one column (with its unit, e.g. "m", "Nm", "1"); returns its index. Only before
+  /// Open().
+  int AddColumn(const std::string& name, const std::string& unit = "");
   /// Declares count columns "<name>_<first_index + i>" (or the given suffixes); returns the first.
-  int AddColumns(const std::string& name, int count, int first_index = 1);
-  int AddColumns(const std::string& name, const std::vector<std::string>& suffixes);
+  int AddColumns(const std::string& name, int count, int first_index = 1, const Units& units = {});
+  int AddColumns(const std::string& name, const std::vector<std::string>& suffixes,
+                 const Units& units = {});
 
   /// Creates the file and writes the header; throws ConfigError if it cannot be created.
   void Open(const std::string& path);
@@ -45,12 +52,15 @@ class CsvRecorder {
   /// file then lacks rows and may end in a cut line. Checked by the runner after Close().
   const std::string& write_error() const { return write_error_; }
   const std::vector<std::string>& columns() const { return names_; }
+  const std::vector<std::string>& units() const { return units_; }
+  /// "column,unit" and one line per column (an undeclared unit is empty).
+  std::string UnitsCsv() const;
   const std::string& path() const { return path_; }
 
  private:
   void Fail();  ///< records the first write error
 
-  std::vector<std::string> names_;
+  std::vector<std::string> names_, units_;
   std::vector<double> values_;
   std::vector<char> line_;
   std::FILE* file_ = nullptr;

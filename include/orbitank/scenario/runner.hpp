@@ -6,6 +6,7 @@
 // metrics (metrics.hpp) from the plant's ground truth and the controller's telemetry
 // (interface/telemetry.hpp). Writes into out_dir:
 //   timeseries.csv   the log (decimated to output.log_rate_hz)
+//   timeseries_units.csv  the unit of each of its columns ("column,unit")
 //   summary.json     metrics, threshold checks, status (run_summary.hpp)
 //   scenario.yaml    the fully resolved scenario (rerun it to repeat the run exactly)
 // The loop stops cleanly on divergence (plant failure, non-finite or runaway state) or when

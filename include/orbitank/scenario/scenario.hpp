@@ -385,12 +385,16 @@ struct MetricsConfig {
 };
 
 struct OutputConfig {
-  double log_rate_hz = 1000.0;   ///< CSV rate (decimated from the control rate)
+  /// CSV rate, decimated from the control rate. 100 Hz keeps the default output compact (the
+  /// metrics are computed at the control rate whatever it is); `orbitank run --full-log` logs
+  /// every tick.
+  double log_rate_hz = 100.0;
   bool plots = true;             ///< gnuplot PNGs
 
   template <class A>
   void Visit(A& a) {
-    a("log_rate_hz", log_rate_hz, "Hz", "CSV sample rate (divides the control rate)");
+    a("log_rate_hz", log_rate_hz, "Hz",
+      "CSV sample rate (divides the control rate; metrics use every tick)");
     a("plots", plots, "", "write PNG plots with gnuplot (skipped with a warning if missing)");
   }
   void Validate(const ParamPath& at, const ParamContext& ctx = {}) const;
