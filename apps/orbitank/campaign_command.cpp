@@ -1,10 +1,10 @@
 #include "campaign_command.hpp"
+#include "interrupt.hpp"
 
 #include <unistd.h>
 
 #include <atomic>
 #include <chrono>
-#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -20,13 +20,6 @@
 namespace orbitank::cli {
 
 namespace {
-
-std::atomic<bool> g_stop{false};
-
-extern "C" void OnCampaignSigint(int) {
-  g_stop.store(true);
-  std::signal(SIGINT, SIG_DFL);  // a second Ctrl-C ends the process at once
-}
 
 /// runs done / total, runs per second, ETA, failures: a bar on a terminal, else a line every 10 s.
 class ProgressPrinter {
@@ -115,7 +108,8 @@ int CampaignCommand::Size() const {
 int CampaignCommand::Merge() {
   CampaignOutcome out = MergeCampaigns(merge_dirs_, out_);
   const CampaignSpec spec = LoadCampaignSpec(out_ + "/spec.yaml");
-  RerunKeptRuns(spec, out_, jobs_, &g_stop, &out);
+  InstallInterruptHandlers();
+  RerunKeptRuns(spec, out_, jobs_, &InterruptFlag(), &out);
   for (const auto& w : WriteCampaignPage(spec, out, out_, !no_plots_))
     std::cout << "warning: " << w << "\n";
   PrintSummary(out.summary, out_);
@@ -153,10 +147,10 @@ int CampaignCommand::RunSpec() {
   opt.shard = ParseShard(shard_);
   opt.retry_failed = retry_;
   opt.mpi = mpi != nullptr;
-  opt.interrupt = &g_stop;
+  opt.interrupt = &InterruptFlag();  // SIGINT and SIGTERM (a batch scheduler's stop) alike
   ProgressPrinter printer(quiet_ || !writer);
   opt.progress = [&](const CampaignProgress& p) { printer(p); };
-  std::signal(SIGINT, OnCampaignSigint);
+  InstallInterruptHandlers();
   if (writer && !quiet_)
     std::cerr << "orbitank campaign " << spec.name << ": " << spec.total_runs() << " runs"
               << (opt.shard.count > 1 ? " (shard " + shard_ + ")" : "") << ", output in "
@@ -169,7 +163,8 @@ int CampaignCommand::RunSpec() {
   PrintSummary(out.summary, opt.out_dir);
   if (out.interrupted) {
     std::cout << "Interrupted: the run log is valid; rerun the same command to continue.\n";
-    return 130;
+    const int code = InterruptExitCode();  // 130 SIGINT, 143 SIGTERM
+    return code != 0 ? code : 130;
   }
   return 0;
 }

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The campaign command end to end: a campaign killed (SIGKILL, then Ctrl-C) and rerun completes
+# The campaign command end to end: a campaign killed (SIGKILL, Ctrl-C, SIGTERM) and rerun completes
 # with the summary of an uninterrupted one; with MPI, `mpirun -np 2` gives the rows and summary
 # of --jobs 1.  Usage: campaign_cli_test.sh ORBITANK SPEC WORKDIR [mpi]
 set -euo pipefail
@@ -40,6 +40,22 @@ rc=0; wait "$pid" || rc=$?
 [[ $rc == 130 || $rc == 0 ]] || { echo "Ctrl-C: exit code $rc"; exit 1; }
 "$bin" campaign "$spec" "${slow[@]}" -j 1 -o "$work/int"
 same "$work/ref" "$work/int"
+
+# SIGTERM (a batch scheduler's stop): the same, with exit code 143.
+"$bin" campaign "$spec" "${slow[@]}" -j 1 -o "$work/term" &
+pid=$!
+for _ in $(seq 1 600); do
+  [[ -f "$work/term/runs.jsonl" ]] && (( $(wc -l < "$work/term/runs.jsonl") >= 1 )) && break
+  sleep 0.05
+done
+kill -TERM "$pid"
+rc=0; wait "$pid" || rc=$?
+[[ $rc == 143 || $rc == 0 ]] || { echo "SIGTERM: exit code $rc"; exit 1; }
+if [[ $rc == 143 ]]; then
+  [[ -f "$work/term/runs.csv" ]] || { echo "SIGTERM: no runs.csv written"; exit 1; }
+fi
+"$bin" campaign "$spec" "${slow[@]}" -j 1 -o "$work/term"
+same "$work/ref" "$work/term"
 
 if [[ "$mpi" == mpi ]]; then
   export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
