@@ -1,5 +1,6 @@
 #include "orbitank/report/report.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <map>
 
@@ -25,6 +26,10 @@ report::ReportLayout Layout(const std::vector<RunResult>& runs,
   for (const auto& name : layout.order) {
     const auto& g = groups[name];
     if (g.size() < 2 || g.front()->out_dir.empty()) continue;
+    // --no-plots (output.plots: false) skips the overlays too.
+    if (std::any_of(g.begin(), g.end(),
+                    [](const RunResult* r) { return !r->scenario.output.plots; }))
+      continue;
     std::string w;
     const std::string dir = fs::path(g.front()->out_dir).parent_path().string();
     layout.compare[name] = WriteComparisonPlots(g, dir, &w);

@@ -99,6 +99,7 @@ d=point_to_point/impedance
 runs=(step_response/multi_rate step_response/all_4khz point_to_point/impedance tank_depletion)
 "$cli" run "${runs[@]}" -o j1 --jobs 1 --no-plots --set duration=0.3 --set thresholds.allow_unexecutable_motion=true >j1.log 2>j1.err
 rc1=$?
+! ls j1/step_response/compare_*.png >/dev/null 2>&1 || fail "--no-plots drew the variant overlays"
 "$cli" run "${runs[@]}" -o j2 --jobs 3 --no-plots --set duration=0.3 --set thresholds.allow_unexecutable_motion=true >j2.log 2>j2.err
 rc2=$?
 ((rc1 == rc2)) || fail "--jobs 1 exited $rc1, --jobs 3 $rc2"
