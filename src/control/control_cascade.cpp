@@ -338,9 +338,11 @@ bool ControlCascade::UpdateModelTerms(const Measurement& m, double dt) {
     if (supervisor_.failed_count() > 0) ik_->SetInactivePositions(q_hat_);  // failed: measured
     ik_->Step(m.X_WB, cart_ref_.X_WD, cart_ref_.V_D, dt_ik, m.V_B);
     ik_age_ = 0;
-    // Inertial feed-forward of the IK's joint acceleration (difference over one IK step).
-    if (have_dq_ik_prev_) ddq_d_ = (ik_->dq_ref() - dq_ik_prev_) / dt_ik;
-    dq_ik_prev_ = ik_->dq_ref();
+    // Inertial feed-forward of the reference's joint acceleration: the difference over one IK
+    // step of the IK's open-loop rate (that of dq_ref would differentiate the navigation noise in
+    // its pose-error feedback: 20 Nm of white torque command at 0.1 mm noise).
+    if (have_dq_ik_prev_) ddq_d_ = (ik_->dq_feedforward() - dq_ik_prev_) / dt_ik;
+    dq_ik_prev_ = ik_->dq_feedforward();
     have_dq_ik_prev_ = true;
     tau_ff_pos_.noalias() = impedance_->task_inertia() * ddq_d_;
   }
@@ -377,8 +379,13 @@ bool ControlCascade::InnerLoop(const Measurement& m, double w_pos, double dt) {
   // rest (during a commanded motion the observer must help the motor break away).
   // Only near the goal (every joint within kHoldError): farther off the observer must help the
   // motors break away to get there.
+  // With a Cartesian target "at rest" is the target's twist: the IK's dq_ref also carries its
+  // pose-error feedback on the (noisy) navigation reading, never exactly 0, so the hold never
+  // engaged and the PI observer hunted against stiction (robustness/position_heavy_soft).
+  const double ref_rate =
+      cartesian_target_ ? cart_ref_.V_D.cwiseAbs().maxCoeff() : dq_d_.cwiseAbs().maxCoeff();
   friction_.SetStandstillHold(mode_ == ControlMode::kPosition && w_pos >= 1.0 &&
-                              dq_d_.cwiseAbs().maxCoeff() < kReferenceAtRest &&
+                              ref_rate < kReferenceAtRest &&
                               (q_d_ - q_hat_).cwiseAbs().maxCoeff() < kHoldError);
   const VectorX& tau_f_hat = friction_.Estimate(m.theta, m.dtheta);
   torque_.Compute(tau_d_, m.tau, tau_f_hat, u_);

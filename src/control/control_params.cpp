@@ -52,6 +52,7 @@ void InverseKinematicsParams::Validate(const ParamPath& at, const ParamContext& 
   at.Check(std::isfinite(limit_margin) && limit_margin >= 0.0 && limit_margin < 0.5,
            "ik_limit_margin", "must be in [0, 0.5), got ", limit_margin);
   at.CheckAtLeast("ik_limit_gain", limit_gain, 0.0);
+  at.CheckAtLeast("ik_navigation_time", navigation_time, 0.0);
   at.CheckPerJoint("q_posture", q_posture, ctx, true);
   at.CheckPerJoint("max_joint_rate", max_joint_rate, ctx, true);
   for (double v : max_joint_rate) at.Check(v > 0.0, "max_joint_rate", "must be > 0, got ", v);

@@ -31,6 +31,7 @@ InverseKinematics::InverseKinematics(const Model& model, ConstRefVectorX default
   q_full_ = model.Neutral();
   q_ref_.setZero(n);
   dq_ref_.setZero(n);
+  dq_ff_.setZero(n);
   dq0_.setZero(n);
   scratch_.setZero(n);
   q_posture_ = params.q_posture.size() ? params.q_posture : VectorX::Zero(n);
@@ -60,7 +61,9 @@ void InverseKinematics::Reset(ConstRefVectorX q_ref) {
     if (active_[j]) q_ref_[j] = std::max(q_lo_[j], std::min(q_hi_[j], q_ref[j]));
   }
   dq_ref_.setZero();
+  dq_ff_.setZero();
   clamped_.setConstant(false);
+  have_nav_ = false;  // the next Step starts from the reading
   if (params_.q_posture.size() == 0) q_posture_ = q_ref_;
 }
 
@@ -113,22 +116,41 @@ void InverseKinematics::Solve(const Vector6& tw) {
   dq_ref_ *= s;
 }
 
+void InverseKinematics::FilterNavigation(const Isometry3& X_WB, const Vector6& V_B, double dt) {
+  if (!have_nav_ || !(params_.navigation_time > 0.0) || !X_WB_.matrix().allFinite()) {
+    X_WB_ = X_WB;
+    have_nav_ = true;
+    return;
+  }
+  // Predict with the body twist (X_WB' = X_WB exp(V_B dt), docs/notation.md), then correct.
+  X_WB_.translation() += dt * (X_WB_.linear() * V_B.head<3>());
+  const Vector3 w = dt * V_B.tail<3>();
+  const double angle = w.norm();
+  if (angle > 0.0) X_WB_.linear() = X_WB_.linear() * Eigen::AngleAxisd(angle, w / angle).matrix();
+  const double a = 1.0 - std::exp(-dt / params_.navigation_time);
+  X_WB_.translation() += a * (X_WB.translation() - X_WB_.translation());
+  const Quaternion q_pred(X_WB_.linear()), q_meas(X_WB.linear());
+  X_WB_.linear() = q_pred.normalized().slerp(a, q_meas.normalized()).toRotationMatrix();
+}
+
 const VectorX& InverseKinematics::Step(const Isometry3& X_WB, const Isometry3& X_WD,
                                        const Vector6& V_D, double dt, const Vector6& V_B) {
   const int n = model_.njoints;
   const int qo = model_.joint_q_offset();
   if (!(dt > 0.0 && std::isfinite(dt))) return q_ref_;
   if (model_.floating()) {
-    q_full_.head<3>() = X_WB.translation();
-    q_full_.segment<4>(3) = Quaternion(X_WB.linear()).normalized().coeffs();  // x y z w
+    FilterNavigation(X_WB, V_B, dt);
+    q_full_.head<3>() = X_WB_.translation();
+    q_full_.segment<4>(3) = Quaternion(X_WB_.linear()).normalized().coeffs();  // x y z w
   }
   q_full_.segment(qo, n) = q_ref_;
   ForwardKinematics(model_, data_, q_full_);
   FrameJacobian(model_, data_, model_.tcp_frame, ReferenceFrame::kWorld, J_full_);
   const PoseError err = ComputePoseError(data_.X_WF[model_.tcp_frame], X_WD);
   task_error_ = err.e;
-  Vector6 tw = V_D - params_.task_gain * err.e;
-  if (model_.floating()) tw.noalias() -= J_full_.leftCols<6>() * V_B;  // base reaction
+  Vector6 tw_ff = V_D;
+  if (model_.floating()) tw_ff.noalias() -= J_full_.leftCols<6>() * V_B;  // base reaction
+  const Vector6 tw = tw_ff - params_.task_gain * err.e;
   clamped_.setConstant(false);
   use_ = active_;
   // Solve; a joint that would pass its hard limit lands on it and the others take over its part
@@ -161,6 +183,9 @@ const VectorX& InverseKinematics::Step(const Isometry3& X_WB, const Isometry3& X
     }
     if (active_[j]) q_ref_[j] = std::clamp(q_ref_[j] + dt * dq_ref_[j], q_lo_[j], q_hi_[j]);
   }
+  // The open-loop part alone (no pose-error feedback, no null-space terms): its rate of change is
+  // the joint acceleration the reference asks for, free of the navigation noise in e_x.
+  pinv_.Solve(J_, tw_ff, dq_ff_);
   return q_ref_;
 }
 

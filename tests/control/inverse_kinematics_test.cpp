@@ -3,6 +3,7 @@
 #include "orbitank/control/inverse_kinematics.hpp"
 
 #include <cmath>
+#include <random>
 
 #include <gtest/gtest.h>
 
@@ -161,6 +162,76 @@ TEST(InverseKinematics, InactiveJointsLeaveTheSolution) {
   }
   EXPECT_LT(f.ErrorTo(goal).e.norm(), 1e-9);  // six joints still reach a 6-D goal
   EXPECT_THROW(f.ik.SetActiveJoints(JointMask::Constant(3, true)), ConfigError);
+}
+
+// Navigation noise (0.1 mm white on the base position reading, as in robustness/*) must not
+// reach the joint loop's rate and acceleration references: with the raw reading the pose-error
+// feedback K_ik e_x turned it into dq_ref noise (and its difference into 20 Nm of acceleration
+// feed-forward, robustness/position_heavy_soft: 2.95 Nm torque ripple).
+double DqRefNoise(double navigation_time, double* max_ff) {
+  InverseKinematicsParams p;
+  p.navigation_time = navigation_time;
+  IkFixture f(p);
+  std::mt19937 rng(7);
+  std::normal_distribution<double> noise(0.0, 1e-4);
+  double sum = 0.0;
+  int n = 0;
+  *max_ff = 0.0;
+  for (int k = 0; k < 4000; ++k) {
+    Isometry3 X_WB = f.X_WB;
+    X_WB.translation() += Vector3(noise(rng), noise(rng), noise(rng));
+    f.ik.Step(X_WB, f.X_WD, Vector6::Zero(), kDt);
+    *max_ff = std::max(*max_ff, f.ik.dq_feedforward().cwiseAbs().maxCoeff());
+    if (k < 1000) continue;  // settled
+    sum += f.ik.dq_ref().squaredNorm();
+    ++n;
+  }
+  return std::sqrt(sum / n);
+}
+
+TEST(InverseKinematics, NavigationNoiseStaysOutOfTheRateReferences) {
+  double ff_raw = 0.0, ff = 0.0;
+  const double raw = DqRefNoise(0.0, &ff_raw), filtered = DqRefNoise(0.05, &ff);
+  EXPECT_GT(raw, 1e-3);  // K_ik sigma / reach: the raw reading's effect is visible
+  EXPECT_LT(filtered, raw / 8.0);
+  // The open-loop rate (what the acceleration feed-forward differentiates) sees no pose error.
+  EXPECT_EQ(ff_raw, 0.0);
+  EXPECT_EQ(ff, 0.0);
+}
+
+// Worst TCP pose error (at the true base pose) while the base moves and the readings are exact.
+double MovingBaseError(double navigation_time) {
+  InverseKinematicsParams p;
+  p.navigation_time = navigation_time;
+  IkFixture f(p);
+  Vector6 V_B;
+  V_B << 0.01, -0.005, 0.002, 0.0, 0.0, 0.02;  // body twist: 1 cm/s, 1.1 deg/s yaw
+  Isometry3 X_WB = f.X_WB;
+  VectorX qf = f.robot.model.Neutral();
+  const int n = f.robot.model.njoints, qo = f.robot.model.joint_q_offset();
+  double worst = 0.0;
+  for (int k = 0; k < 4000; ++k) {
+    // Exact readings of a base moving with V_B: X_WB' = X_WB exp(V_B dt).
+    X_WB.translation() += kDt * (X_WB.linear() * V_B.head<3>());
+    X_WB.linear() = X_WB.linear() * Eigen::AngleAxisd(kDt * 0.02, Vector3::UnitZ()).matrix();
+    f.ik.Step(X_WB, f.X_WD, Vector6::Zero(), kDt, V_B);
+    if (k < 1000) continue;
+    qf.head<3>() = X_WB.translation();
+    qf.segment<4>(3) = Quaternion(X_WB.linear()).coeffs();
+    qf.segment(qo, n) = f.ik.q_ref();
+    ForwardKinematics(f.robot.model, f.data, qf);
+    worst =
+        std::max(worst, ComputePoseError(f.data.X_WF[f.robot.model.tcp_frame], f.X_WD).e.norm());
+  }
+  return worst;
+}
+
+TEST(InverseKinematics, FilteredNavigationFollowsAMovingBaseWithoutLag) {
+  // The prediction with the twist carries the pose between readings: the same error as with the
+  // raw reading (a first-order filter without it would lag 0.05 s x 1 cm/s = 0.5 mm).
+  const double raw = MovingBaseError(0.0), filtered = MovingBaseError(0.05);
+  EXPECT_LT(raw, 5e-5);
+  EXPECT_LT(filtered, raw * 1.05 + 1e-7) << raw;
 }
 
 TEST(InverseKinematics, RejectsBadParameters) {

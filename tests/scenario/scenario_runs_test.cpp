@@ -106,10 +106,11 @@ TEST_P(BuiltinScenario, RunsAndMeetsItsThresholds) {
     // joint 4 with the printed K_S was 0.35 Nm) in any run, except the runs built to show an
     // instability (expect_unstable) and the known exceedances below, each with its
     // measured value: steps and contacts excite the torque loops (transients, not a sustained
-    // oscillation), and position_heavy_soft has a sustained 23 Hz oscillation on joints 1-4
-    // that is still open (docs/controllers.md, "Known limitations").
+    // oscillation), and position_heavy_soft (0.055 Nm, was 2.95 Nm before the IK's navigation
+    // filter) has the PI observer hunting at ~25 Hz against stiction in its first second at rest
+    // (docs/controllers.md, "Known limitations").
     static const std::map<std::string, double> known = {
-        {"robustness/position_heavy_soft", 3.5},
+        {"robustness/position_heavy_soft", 0.06},
         {"tank_depletion/large_tank", 1.7},
         {"tank_depletion/small_tank", 1.7},
         {"step_response/pi_observer", 0.3},
@@ -128,8 +129,7 @@ TEST_P(BuiltinScenario, RunsAndMeetsItsThresholds) {
         {"interaction/wall_tank", 0.07},
         {"interaction/wall_no_tank", 0.07},
         {"events/stiffness_under_contact", 0.08},  // the wall contact of interaction/wall_*
-        {"position_paths/near_limit_position", 0.07},
-        {"position_paths/circle_position", 0.07}};
+        {"position_paths/near_limit_position", 0.07}};
     if (!s.thresholds.expect_unstable) {
       const auto it = known.find(s.full_name());
       EXPECT_LE(r.metrics.max_torque_ripple, it == known.end() ? 0.05 : it->second) << Describe(r);

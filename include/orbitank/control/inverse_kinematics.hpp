@@ -21,6 +21,11 @@
 // this step (the others re-solve it) and reported by limit_clamped().
 // Active joints: an inactive joint (SetActiveJoints, e.g. a failed drive) leaves the Jacobian,
 // the null space and the solution; it stays at its SetInactivePositions value.
+// Navigation: the base pose the IK uses is the reading X_WB predicted with the measured twist V_b
+// and pulled to the reading with navigation_time (a complementary filter): the pose-error
+// feedback K_ik e_x on the raw reading would pass the navigation noise to dq_ref, i.e. to the
+// joint loop's velocity reference (0.1 mm noise: 0.14 Nm of torque ripple in
+// robustness/position_heavy_soft; docs/controllers.md, "Inverse kinematics").
 // Runs once per model tick, allocation-free.
 #include "orbitank/common/eigen_types.hpp"
 #include "orbitank/common/param_visitor.hpp"
@@ -40,7 +45,10 @@ struct InverseKinematicsParams {
   double posture_gain = 0.0;      ///< k_0 [1/s] (0: see docs/controllers.md, IK)
   double limit_margin = 0.1;      ///< band next to each limit (fraction of the range)
   double limit_gain = 10.0;       ///< k_lim [1/s]
-  VectorX q_posture;              ///< null-space posture; empty: q_ref at Reset
+  /// Time constant [s] with which the IK's base pose follows the navigation reading (predicted
+  /// with the measured base twist in between); 0 = the raw reading.
+  double navigation_time = 0.05;
+  VectorX q_posture;  ///< null-space posture; empty: q_ref at Reset
   /// |dq| limit per joint [rad/s]; empty: the robot's software velocity limits.
   VectorX max_joint_rate;
 
@@ -51,9 +59,11 @@ struct InverseKinematicsParams {
     v("ik_posture_gain", posture_gain, "1/s", "IK null-space posture gain");
     v("ik_limit_margin", limit_margin, "", "IK joint-limit band (fraction of the range)");
     v("ik_limit_gain", limit_gain, "1/s", "IK null-space joint-limit push-back gain");
+    v("ik_navigation_time", navigation_time, "s",
+      "IK base pose: time constant of its correction to the navigation reading (0 = raw)");
   }
-  /// damping, singular_region, task_gain > 0; posture/limit gains >= 0; margin in [0, 0.5);
-  /// optional per-joint lists sized.
+  /// damping, singular_region, task_gain > 0; posture/limit gains, navigation_time >= 0;
+  /// margin in [0, 0.5); optional per-joint lists sized.
   void Validate(const ParamPath& at, const ParamContext& ctx = {}) const;
 };
 
@@ -80,6 +90,9 @@ class InverseKinematics {
 
   const VectorX& q_ref() const { return q_ref_; }
   const VectorX& dq_ref() const { return dq_ref_; }
+  /// The feed-forward part J^+ (V_D - J_b V_b) of the last dq_ref (no pose-error feedback, no
+  /// null-space motion): its difference over one step is the reference's joint acceleration.
+  const VectorX& dq_feedforward() const { return dq_ff_; }
   /// Pose error of the reference configuration at the last Step.
   const Vector6& task_error() const { return task_error_; }
   /// Joints held at a hard limit in the last Step (empty set = none).
@@ -94,16 +107,20 @@ class InverseKinematics {
   void Solve(const Vector6& tw);
   /// Null-space motion dq_0: posture + joint-limit push-back.
   void NullspaceMotion();
+  /// The base pose for this step: the filtered navigation reading (see the header comment).
+  void FilterNavigation(const Isometry3& X_WB, const Vector6& V_B, double dt);
   bool HasLimits() const;
 
   const Model& model_;
   InverseKinematicsParams params_;
   Data data_;
   DampedPseudoInverse pinv_;
-  VectorX q_full_, q_ref_, dq_ref_, dq0_, scratch_, q_posture_, max_rate_, q_lo_, q_hi_;
+  VectorX q_full_, q_ref_, dq_ref_, dq_ff_, dq0_, scratch_, q_posture_, max_rate_, q_lo_, q_hi_;
   Matrix6X J_full_, J_;
   JointMask active_, clamped_, use_;
   Vector6 task_error_ = Vector6::Zero();
+  Isometry3 X_WB_ = Isometry3::Identity();  // filtered base pose
+  bool have_nav_ = false;
 };
 
 }  // namespace orbitank
