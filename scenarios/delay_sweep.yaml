@@ -15,23 +15,28 @@ variants:
   impedance_0:
     controller: {mode: impedance, observer_kind: p}
     sensors: {delay_ticks: 0}
-    thresholds: {max_position_error: 0.002, min_tank_energy: 0.1, min_passivity_margin: -0.05}
+    thresholds: {max_position_error: 0.002, min_tank_energy: 0.1, min_passivity_margin: -0.05,
+                 min_true_energy_margin: -0.006}  # measured -0.0054 J
   impedance_1:
     controller: {mode: impedance, observer_kind: p}
     sensors: {delay_ticks: 1}
-    thresholds: {max_position_error: 0.002, min_tank_energy: 0.1, min_passivity_margin: -0.05}
+    thresholds: {max_position_error: 0.002, min_tank_energy: 0.1, min_passivity_margin: -0.05,
+                 min_true_energy_margin: -0.006}  # measured -0.0054 J
   impedance_2:
     controller: {mode: impedance, observer_kind: p}
     sensors: {delay_ticks: 2}
-    thresholds: {max_position_error: 0.002, min_tank_energy: 0.1, min_passivity_margin: -0.05}
+    thresholds: {max_position_error: 0.002, min_tank_energy: 0.1, min_passivity_margin: -0.05,
+                 min_true_energy_margin: -0.006}  # measured -0.0054 J
   impedance_3:
     controller: {mode: impedance, observer_kind: p}
     sensors: {delay_ticks: 3}
-    thresholds: {max_position_error: 0.002, min_tank_energy: 0.1, min_passivity_margin: -0.05}
+    thresholds: {max_position_error: 0.002, min_tank_energy: 0.1, min_passivity_margin: -0.05,
+                 min_true_energy_margin: -0.006}  # measured -0.0054 J
   impedance_4:
     controller: {mode: impedance, observer_kind: p}
     sensors: {delay_ticks: 4}
-    thresholds: {max_position_error: 0.002, min_tank_energy: 0.1, min_passivity_margin: -0.05}
+    thresholds: {max_position_error: 0.002, min_tank_energy: 0.1, min_passivity_margin: -0.05,
+                 min_true_energy_margin: -0.006}  # measured -0.0054 J
   impedance_5:
     controller: {mode: impedance, observer_kind: p}
     sensors: {delay_ticks: 5}

@@ -29,5 +29,6 @@ variants:
       max_contact_force: 40.0
       min_tank_energy: 0.1
       min_passivity_margin: -0.05
+      min_true_energy_margin: -0.58  # measured -0.52 J: base reaction in contact (P.4)
       max_event_torque_jump: 0.25  # Nm per tick; the same change as a step: 25
       max_event_tcp_jump: 0.001    # the TCP error does not grow at the change

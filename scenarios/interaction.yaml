@@ -30,14 +30,17 @@ thresholds:
   max_contact_force: 40.0
 variants:
   wall_tank:
-    thresholds: {min_tank_energy: 0.1, min_passivity_margin: -0.05}
+    # true energy measured -0.30 J: pressing the wall, law (36)'s spring pushes the bus (base
+    # reaction, P.4: -0.012 J with it as a port)
+    thresholds: {min_tank_energy: 0.1, min_passivity_margin: -0.05, min_true_energy_margin: -0.33}
   wall_no_tank:
     controller: {tank: {enabled: false}}
   target_tank:
     contacts:
       - {kind: floating_target, offset: [0.0, 0.0, -0.03], normal: [0.0, 0.0, 1.0], stiffness: 3000,
          damping: 30, target_mass: 20, target_inertia: 0.5, target_radius: 0.2}
-    thresholds: {min_tank_energy: 0.1, min_passivity_margin: -0.05, min_contact_force: 1.0}
+    thresholds: {min_tank_energy: 0.1, min_passivity_margin: -0.05, min_contact_force: 1.0,
+                 min_true_energy_margin: -0.010}  # measured -0.009 J
   target_no_tank:
     controller: {tank: {enabled: false}}
     contacts:

@@ -15,28 +15,38 @@ thresholds:
   max_settling_time: 2.5    # 2 % band
   max_overshoot: 0.10
   max_singular_ticks: 0
+# True-energy limits from the measured margins (docs/results.md, "true-energy"); law (36)'s
+# residual is the base reaction that P.4 neglects (a named port, shown in the report).
 variants:
   law27_40kg:
     model: {base_mass: 40}
     controller: {law: full}
+    thresholds: {min_true_energy_margin: -0.021}  # measured -0.018 J
   law36_40kg:
     model: {base_mass: 40}
     controller: {law: p4}
+    thresholds: {min_true_energy_margin: -0.25}  # measured -0.227 J
   law27_100kg:
     model: {base_mass: 100}
     controller: {law: full}
+    thresholds: {min_true_energy_margin: -0.0095}  # measured -0.0084 J
   law36_100kg:
     model: {base_mass: 100}
     controller: {law: p4}
+    thresholds: {min_true_energy_margin: -0.145}  # measured -0.129 J
   law27_300kg:
     model: {base_mass: 300}
     controller: {law: full}
+    thresholds: {min_true_energy_margin: -0.0085}  # measured -0.0076 J
   law36_300kg:
     model: {base_mass: 300}
     controller: {law: p4}
+    thresholds: {min_true_energy_margin: -0.057}  # measured -0.051 J
   law27_800kg:
     model: {base_mass: 800}
     controller: {law: full}
+    thresholds: {min_true_energy_margin: -0.0085}  # measured -0.0073 J
   law36_800kg:
     model: {base_mass: 800}
     controller: {law: p4}
+    thresholds: {min_true_energy_margin: -0.021}  # measured -0.019 J

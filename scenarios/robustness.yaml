@@ -19,12 +19,14 @@ variants:
   heavy_soft:
     controller: {mode: impedance}
     perturbation: {link_mass_scale: 1.2, stiffness_scale: 0.8, motor_inertia_scale: 1.2, friction_scale: 1.2}
+    thresholds: {min_true_energy_margin: -0.012}  # measured -0.0105 J
   light_stiff:
     controller: {mode: impedance}
     perturbation: {link_mass_scale: 0.8, stiffness_scale: 1.2, motor_inertia_scale: 0.8, friction_scale: 0.8}
   random_20:
     controller: {mode: impedance}
     perturbation: {random_range: 0.2}
+    thresholds: {min_true_energy_margin: -0.0066}  # measured -0.0059 J
   position_heavy_soft:
     controller: {mode: position, observer_kind: pi}
     perturbation: {link_mass_scale: 1.2, stiffness_scale: 0.8, motor_inertia_scale: 1.2, friction_scale: 1.2}

@@ -22,6 +22,9 @@ thresholds:
   max_settling_time: 1.5    # 2 % band, about 4 / (zeta omega_n) with omega_n ~ 4-6 rad/s
   min_tank_energy: 0.1      # epsilon
   min_passivity_margin: -0.05
+  # true energy, measured -0.019 J: base reaction (P.4, 0.020 J over the worst interval
+  # [0.21, 0.40] s) and torque loop (0.008 J) (docs/results.md, "true-energy")
+  min_true_energy_margin: -0.021
 variants:
   multi_rate: {}
   all_4khz:
@@ -33,10 +36,12 @@ variants:
     controller:
       k_t: [1.590, 4.966, 4.461, 2.495, 2.709, 1.940, 1.521]
       k_s: [0.0068798, 0.0182072, 0.0083539, 0.0016764, 0.0221534, 0.0060800, 0.0053030]
+    thresholds: {min_true_energy_margin: -0.025}  # measured -0.022 J
   # Shows a failure mode, so only the tank bound is checked: the PI observer's integrator and the
   # stick-slip friction form a limit cycle (+-4 mm, ~1.5 s period); the response never settles
   # and the passivity margin of (39) drifts negative (energy injected by the hunting loop).
   pi_observer:
     description: "as multi_rate, with the PI-type friction observer: limit cycle with stick-slip friction"
     controller: {observer_kind: pi}
-    thresholds: {max_settling_time: ~, min_overshoot: ~, max_overshoot: ~, min_passivity_margin: ~}
+    thresholds: {max_settling_time: ~, min_overshoot: ~, max_overshoot: ~, min_passivity_margin: ~,
+                 min_true_energy_margin: -0.040}  # measured -0.035 J (hunting observer)

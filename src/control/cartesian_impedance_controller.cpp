@@ -42,6 +42,7 @@ CartesianImpedanceController::CartesianImpedanceController(const Model& model, i
   q_ = model.Neutral();
   v_.setZero(model.nv);
   tau_n_.setZero(n_);
+  deflection_rate_.setZero(n_);
   masked_.setConstant(n_, false);  // before the first task model
   ORBITANK_THROW_UNLESS(q_reference.size() == model.nq, "Cartesian impedance: reference pose has ",
                         q_reference.size(), " coordinates, expected ", model.nq);
@@ -178,7 +179,11 @@ std::uint32_t CartesianImpedanceController::Compute(const CartesianReference& re
   const Vector6 F_damp = -g.D_c * s.e_dot;                          // -D_c e_dot
   const Vector6 F_ff = FeedForward(ref);
   const double U = 0.5 * e.dot(K_const * e);
-  const TankPortSample port{s.X_WT, ref.X_WD, ref.V_D, s.e_dot, U};
+  // The torque J^T F acts on the motors (11): the tank books the law's work at the motor rate,
+  // J (q_hat_dot + deflection rate) - V_D (interpretation.md#tank-port-rate).
+  Vector6 e_port = s.e_dot;
+  e_port.noalias() += J_ * deflection_rate_;
+  const TankPortSample port{s.X_WT, ref.X_WD, ref.V_D, s.e_dot, U, e_port};
   const double gamma = tank_.Gamma(port, s.F_var, dt, &status);  // valve (1 without tank)
   Vector6 F = F_ff + F_damp + F_spring + gamma * s.F_var;
   const Vector6 scale = OutputScale(F);

@@ -120,10 +120,11 @@ ControlCascade::ControlCascade(const Robot& robot, const CascadeParams& params)
   q_full_ = model.Neutral();
   v_full_.setZero(model.nv);
   for (VectorX* v :
-       {&q_hat_,      &dq_hat_,      &theta_,      &dtheta_,     &ddq_d_,  &dq_ik_prev_,
-        &tau_ff_pos_, &tau_d_pos_,   &tau_d_imp_,  &tau_d_,      &u_,      &u_c_,
-        &u_prev_,     &kd_term_,     &q_d_,        &dq_d_,       &tau_ff_, &posture_,
-        &diag_.q_hat, &diag_.dq_hat, &diag_.q_ref, &diag_.tau_d, &diag_.u, &diag_.tau_f_hat}) {
+       {&q_hat_,         &dq_hat_,     &deflection_rate_, &theta_,      &dtheta_,     &ddq_d_,
+        &dq_ik_prev_,    &tau_ff_pos_, &tau_d_pos_,       &tau_d_imp_,  &tau_d_,      &u_,
+        &u_c_,           &u_prev_,     &kd_term_,         &q_d_,        &dq_d_,       &tau_ff_,
+        &posture_,       &diag_.q_hat, &diag_.dq_hat,     &diag_.q_ref, &diag_.tau_d, &diag_.u,
+        &diag_.tau_f_hat}) {
     v->setZero(n_);
   }
   saturated_.setConstant(n_, false);
@@ -154,6 +155,7 @@ void ControlCascade::ComputeLinkEstimate(const Measurement& m) {
   }
   theta_ = m.theta;
   dtheta_ = m.dtheta;
+  deflection_rate_ = dtheta_ - dq_hat_;
   const Model& model = robot_.model;
   if (model.floating()) {
     q_full_.head<3>() = m.X_WB.translation();
@@ -360,6 +362,7 @@ std::uint32_t ControlCascade::OuterLoop(double w_pos, double dt) {
     tau_d_pos_.setZero();
   }
   if (w_pos < 1.0) {
+    impedance_->SetDeflectionRate(deflection_rate_);  // the tank books at the motor rate
     status |= impedance_->Compute(cart_ref_, q_hat_, dq_hat_, dt, tau_d_imp_);
     // g(q_hat) outside N (gravity_compensation.hpp); the position loop's integrator holds it.
     if (gravity_.active()) tau_d_imp_ += gravity_.torque();

@@ -41,7 +41,7 @@ bool EnergyTankPort::ReferenceJumped(const TankPortSample& x, double dt) const {
 void EnergyTankPort::Book(const TankPortSample& x, double dt, std::uint32_t* status) {
   // Work of the held forces with noise-robust displacements (tank_booking.hpp).
   const TankBooking booked = BookHeldForces(F_damp_prev_, F_var_prev_, F_const_prev_, e_dot_prev_,
-                                            x.e_dot, x.U - U_prev_, dt);
+                                            x.port, x.U - U_prev_, dt);
   p_diss_ = booked.p_diss;
   p_out_ = booked.p_out;
   if (lambda_updated_) {
@@ -60,7 +60,7 @@ double EnergyTankPort::Gamma(const TankPortSample& x, const Vector6& F_var, doub
                              std::uint32_t* status) {
   const bool reference_jump = have_prev_ && ReferenceJumped(x, dt);
   if (have_prev_ && !reference_jump && enabled()) Book(x, dt, status);
-  const double gamma = tank_.Gamma(x.e_dot.dot(F_var), dt, p_other_prev_);  // (35)
+  const double gamma = tank_.Gamma(x.port.dot(F_var), dt, p_other_prev_);  // (35)
   if (enabled()) {
     tank_.set_last_gamma(gamma);
     if (gamma < 1.0) *status |= kControlTankEmpty;
@@ -75,7 +75,7 @@ void EnergyTankPort::Report(const TankPortSample& x, const Vector6& F_damp, cons
   F_var_prev_ = scale.cwiseProduct(gamma * F_var);
   F_const_prev_ = scale.cwiseProduct(F_const);
   U_prev_ = x.U;
-  e_dot_prev_ = x.e_dot;
+  e_dot_prev_ = x.port;
   Xd_prev_ = x.X_WD;
   Vd_prev_ = x.V_D;
   have_prev_ = true;

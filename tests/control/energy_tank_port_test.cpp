@@ -18,8 +18,10 @@ struct Tick {
   Isometry3 X_WD = Isometry3::Identity();
   Vector6 V_D = Vector6::Zero();
   Vector6 e_dot = Vector6::Zero();
+  Vector6 port = Vector6::Zero();  // the twist error at the motor rate, if motor_rate
+  bool motor_rate = false;         // else the motors move with the links
   double U = 0.0;
-  TankPortSample sample() const { return {X_WT, X_WD, V_D, e_dot, U}; }
+  TankPortSample sample() const { return {X_WT, X_WD, V_D, e_dot, U, motor_rate ? port : e_dot}; }
 };
 
 Tick At(const Vector3& p, double k_const) {
@@ -64,6 +66,27 @@ TEST(EnergyTankPort, BooksTheWorkOfTheHeldForcesOverTheMeasuredDisplacement) {
   EXPECT_EQ(status, 0u);
 }
 
+// The law's torque J^T F acts on the motors, which move faster than the link estimate while the
+// joint springs wind up (docs/interpretation.md#tank-port-rate): the damping is credited with
+// the work it does at the motor rate, not with e_dot^T D e_dot of the link-side twist.
+TEST(EnergyTankPort, BooksTheDampingAtTheMotorRateNotAtTheLinkRate) {
+  EnergyTankPort port{EnergyTankParams()};
+  port.Reset(Matrix6::Identity());
+  Tick t0 = At(Vector3::Zero(), 0.0);
+  t0.e_dot.head<3>() = Vector3(-0.1, 0.0, 0.0);
+  t0.port = t0.e_dot;
+  t0.motor_rate = true;
+  std::uint32_t status = 0;
+  port.Gamma(t0.sample(), Vector6::Zero(), kDt, &status);
+  const Vector6 F_damp = Wrench(20.0, 0.0, 0.0);  // -D e_dot with D = 200
+  port.Report(t0.sample(), F_damp, Vector6::Zero(), Vector6::Zero(), 1.0, Vector6::Ones());
+  Tick t1 = t0;
+  t1.port.head<3>() = Vector3(-0.04, 0.0, 0.0);  // the spring deflection takes 0.06 m/s
+  port.Gamma(t1.sample(), Vector6::Zero(), kDt, &status);
+  EXPECT_NEAR(port.p_diss(), 20.0 * 0.04, 1e-12);  // not 20 * 0.1 = 2 W
+  EXPECT_NEAR(port.tank().energy() - EnergyTankParams().initial_energy, kDt * 0.8, 1e-12);
+}
+
 TEST(EnergyTankPort, AReferenceJumpIsNotChargedToTheTank) {
   EnergyTankPort port{EnergyTankParams()};
   port.Reset(Matrix6::Identity());
@@ -104,8 +127,7 @@ TEST(EnergyTankPort, ATaskInertiaUpdateIsBookedAsHalfEdLambdaDotEd) {
   t.e_dot << 0.1, -0.2, 0.05, 0.3, 0.0, -0.1;
   std::uint32_t status = 0;
   port.Gamma(t.sample(), Vector6::Zero(), kDt, &status);
-  port.Report(t.sample(), Vector6::Zero(), Vector6::Zero(), Vector6::Zero(), 1.0,
-              Vector6::Ones());
+  port.Report(t.sample(), Vector6::Zero(), Vector6::Zero(), Vector6::Zero(), 1.0, Vector6::Ones());
   Matrix6 L1 = L0;
   L1(0, 0) = 3.0;
   L1(1, 2) = L1(2, 1) = 0.5;
@@ -114,8 +136,7 @@ TEST(EnergyTankPort, ATaskInertiaUpdateIsBookedAsHalfEdLambdaDotEd) {
   const double expected = 0.5 * t.e_dot.dot((L1 - L0) * t.e_dot) / kDt;
   EXPECT_NEAR(port.p_out(), expected, 1e-12 * std::abs(expected));
   // Booked once: the next tick without an update books nothing.
-  port.Report(t.sample(), Vector6::Zero(), Vector6::Zero(), Vector6::Zero(), 1.0,
-              Vector6::Ones());
+  port.Report(t.sample(), Vector6::Zero(), Vector6::Zero(), Vector6::Zero(), 1.0, Vector6::Ones());
   port.Gamma(t.sample(), Vector6::Zero(), kDt, &status);
   EXPECT_EQ(port.p_out(), 0.0);
 }

@@ -122,9 +122,10 @@ TEST(Verdict, DeficitJointLimitAndNaNFailUnlessAllowed) {
   ASSERT_NE(Find(checks, "non_finite_ticks"), nullptr);
 }
 
-// Issue 10, item 4: a 2-tick delay (before the torque-loop defaults were retuned; 8 ticks now) drove the tank to 0 with a deficit while the status said
-// "completed". With the position thresholds off (as a user exploring delays would), the run
-// passed; now it fails for the deficit, T < epsilon and the joint limit, and the counts say why.
+// Issue 10, item 4: a 2-tick delay (before the torque-loop defaults were retuned; 8 ticks now)
+// drove the tank to 0 with a deficit while the status said "completed". With the position
+// thresholds off (as a user exploring delays would), the run passed; now it fails for the deficit,
+// T < epsilon and the joint limit, and the counts say why.
 TEST(Verdict, DelayedRunWithADeficitFailsWithTheReason) {
   const fs::path dir = fs::temp_directory_path() / "orbitank_verdict_test" / "delay";
   fs::remove_all(dir);
@@ -133,8 +134,8 @@ TEST(Verdict, DelayedRunWithADeficitFailsWithTheReason) {
   // The unprotected law beyond its delay margin (the fault supervisor would hold the arm).
   const Scenario s = Builtin("point_to_point", "impedance",
                              {"sensors.delay_ticks=8", "controller.supervisor.enabled=false",
-                              "thresholds.max_position_error=~",
-                              "thresholds.min_tank_energy=~", "thresholds.min_passivity_margin=~"});
+                              "thresholds.max_position_error=~", "thresholds.min_tank_energy=~",
+                              "thresholds.min_passivity_margin=~"});
   const RunResult r = RunScenario(s, opt);
   ASSERT_EQ(r.status, RunStatus::kCompleted) << r.message;
   EXPECT_GT(r.status_counts.tank_deficit, 0);
@@ -180,8 +181,8 @@ TEST(Verdict, ExpectedInstabilityIsShownOrTheRunFails) {
   opt.out_dir = dir.string();
   const std::vector<std::string> claim = {
       "thresholds.max_position_error=~", "thresholds.min_tank_energy=~",
-      "thresholds.min_passivity_margin=~", "thresholds.expect_unstable=true",
-      "thresholds.min_position_error=0.01"};
+      "thresholds.min_passivity_margin=~", "thresholds.min_true_energy_margin=~",
+      "thresholds.expect_unstable=true", "thresholds.min_position_error=0.01"};
   std::vector<std::string> delayed = claim;
   delayed.push_back("sensors.delay_ticks=8");
   const RunResult bad = RunScenario(Builtin("point_to_point", "impedance", delayed), opt);
@@ -221,18 +222,17 @@ TEST(MotionCheck, MotionThatEndsAfterTheRunIsRejected) {
         << e.what();
   }
   // Allowed explicitly: it runs, and the summary says why it could not do the motion.
-  const Scenario a =
-      Builtin("point_to_point", "impedance",
-              {"trajectory.position=[0, 0, 0.9]", "thresholds.allow_unexecutable_motion=true",
-               "duration=0.2"});
+  const Scenario a = Builtin("point_to_point", "impedance",
+                             {"trajectory.position=[0, 0, 0.9]",
+                              "thresholds.allow_unexecutable_motion=true", "duration=0.2"});
   const RunResult r = RunScenario(a);
   EXPECT_NE(r.motion_problem.find("after duration"), std::string::npos) << r.motion_problem;
   EXPECT_NE(SummaryJson(r).find("\"motion_problem\": \"the motion ends at"), std::string::npos);
 }
 
 TEST(MotionCheck, TargetOutsideTheWorkspaceIsRejectedEvenWithTimeToSpare) {
-  const Scenario s = Builtin("point_to_point", "impedance",
-                             {"trajectory.position=[0, 0, 2.5]", "duration=9000"});
+  const Scenario s =
+      Builtin("point_to_point", "impedance", {"trajectory.position=[0, 0, 2.5]", "duration=9000"});
   const Robot robot = BuildRobot(s);
   const std::string why = MotionProblem(s, robot, PlanTrajectory(s, robot));
   EXPECT_NE(why.find("outside the reachable workspace"), std::string::npos) << why;
@@ -271,10 +271,9 @@ TEST(TrueEnergyBook, ControllerStoragesBalanceThePlantsEnergy) {
 // Constant K and D, no tank: the loop cannot generate energy. The gravity compensation of the
 // fixed base lifts the arm in the null space after the step (+0.18 J of gravity potential).
 TEST(TrueEnergyBook, FixedBaseConstantStiffnessStepIsPassive) {
-  const RunResult r = RunScenario(
-      Builtin("step_response", "multi_rate",
-              {"model.base=fixed", "controller.stiffness_mode=constant",
-               "controller.tank.enabled=false", "duration=2.5"}));
+  const RunResult r = RunScenario(Builtin("step_response", "multi_rate",
+                                          {"model.base=fixed", "controller.stiffness_mode=constant",
+                                           "controller.tank.enabled=false", "duration=2.5"}));
   ASSERT_EQ(r.status, RunStatus::kCompleted) << r.message;
   EXPECT_GT(r.passivity.ctrl_interval, -0.005);
   EXPECT_GT(r.passivity.true_energy, -0.005);  // was -0.173 J
@@ -287,6 +286,72 @@ TEST(TrueEnergyBook, OrbitStepAgreesWithTheControllersBook) {
   ASSERT_EQ(r.status, RunStatus::kCompleted) << r.message;
   EXPECT_GT(r.passivity.true_energy, -0.03);  // was -0.28 J
   EXPECT_NEAR(r.passivity.true_energy, r.passivity.ctrl_interval, 0.01);
+}
+
+// The tank's credit against physics: a loop whose damping dissipates 0.01 J per second, and a
+// tank that books it once (honest) or twice (energy that never left the plant). The verdict of a
+// tank run (no limit of its own: issue 10's -0.005 J) must fail the second.
+double TrueMarginWithRefill(double refill_factor) {
+  PassivityBook b;
+  PassivitySample s;
+  s.impedance = true;
+  s.tank_energy = 2.0;
+  s.plant_energy = 1.0;
+  for (int k = 0; k <= 100; ++k) {
+    s.t = 0.01 * k;
+    s.plant_energy = 1.0 - 0.01 * s.t;                 // dissipated by the damping
+    s.tank_energy = 2.0 + refill_factor * 0.01 * s.t;  // booked into the tank
+    b.Add(s);
+  }
+  return b.Result().true_energy;
+}
+
+TEST(Verdict, ATankCreditedWithEnergyThePlantDidNotDissipateFails) {
+  const Scenario s = Builtin("tank_depletion", "small_tank");
+  ASSERT_FALSE(s.thresholds.min_true_energy_margin.has_value());  // the default limit applies
+  for (const double factor : {1.0, 2.0}) {
+    PassivityMargins p;
+    p.true_energy = TrueMarginWithRefill(factor);
+    p.ctrl_interval = 0.0;
+    std::vector<Check> checks;
+    AppendVerdictChecks(s, p, StatusCounts(), Metrics(), &checks);
+    const Check* c = Find(checks, "true_energy_margin");
+    ASSERT_NE(c, nullptr);
+    EXPECT_DOUBLE_EQ(c->limit, kTrueEnergyMarginTarget);
+    if (factor == 1.0) {
+      EXPECT_NEAR(p.true_energy, 0.0, 1e-12);
+      EXPECT_TRUE(c->pass);
+    } else {
+      EXPECT_NEAR(p.true_energy, -0.01, 1e-12);  // the doubled credit
+      EXPECT_FALSE(c->pass) << "a tank that books twice the dissipation must fail";
+    }
+  }
+}
+
+// A run meant to show a violation (tank_worth/no_tank) passes only if it shows it.
+TEST(Verdict, ACounterexampleMustShowItsViolation) {
+  const Scenario s = Builtin("tank_worth", "no_tank");
+  ASSERT_TRUE(s.thresholds.max_true_energy_margin.has_value());
+  for (const double margin : {-0.18, -0.004}) {
+    PassivityMargins p;
+    p.true_energy = margin;
+    std::vector<Check> checks;
+    AppendVerdictChecks(s, p, StatusCounts(), Metrics(), &checks);
+    const Check* c = Find(checks, "true_energy_violation");
+    ASSERT_NE(c, nullptr);
+    EXPECT_EQ(c->pass, margin < -0.1) << margin;
+    EXPECT_EQ(Find(checks, "true_energy_margin"), nullptr);  // no tank: no default limit
+  }
+}
+
+// The law's torque does its work on the motors; booked at the link rate, the tank was credited
+// with the work the law does on the joint springs while they wind up: -0.066 J of the true book
+// in the 8 cm step with 55 Nm joint torques (docs/interpretation.md#tank-port-rate).
+TEST(TrueEnergyBook, TankDepletionStepStaysPassiveAgainstTheTrueEnergy) {
+  const RunResult r = RunScenario(Builtin("tank_depletion", "small_tank", {"duration=2.0"}));
+  ASSERT_EQ(r.status, RunStatus::kCompleted) << r.message;
+  EXPECT_GE(r.passivity.true_energy, kTrueEnergyMarginTarget);  // was -0.066 J
+  EXPECT_GT(r.metrics.min_tank_energy, 0.099);                  // the tank still pays
 }
 
 }  // namespace

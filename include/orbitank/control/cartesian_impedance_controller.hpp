@@ -137,6 +137,10 @@ class CartesianImpedanceController {
   }
   /// Energy tank on/off online (energy_tank_port.hpp). Allocation-free.
   void SetTankEnabled(bool on) { tank_.SetEnabled(on); }
+  /// Rate of the joint deflection, theta_dot - q_hat_dot (n), before Compute: the law's torque
+  /// does its work on the motors, so the tank books it at the motor rate (default 0: the link
+  /// rate; docs/interpretation.md#tank-port-rate). Allocation-free.
+  void SetDeflectionRate(ConstRefVectorX rate) { deflection_rate_ = rate; }
   /// Joints left out of the task (failed drives, docs/controllers.md#supervisor): their column
   /// of J and their row and column of M are removed (M keeps its diagonal entry), so Lambda, N
   /// and tau_d are those of the remaining joints; tau_d is 0 on them. Takes effect at the next
@@ -184,7 +188,7 @@ class CartesianImpedanceController {
   Matrix6 Lambda_ = Matrix6::Identity(), Lambda_sqrt_ = Matrix6::Identity();
   Vector6 Phi_ = Vector6::Zero();  // -Lambda x_dd0, held
   // Scratch.
-  VectorX q_, v_, tau_n_;
+  VectorX q_, v_, tau_n_, deflection_rate_;
   Matrix6X scratch_;
   Eigen::Array<bool, Eigen::Dynamic, 1> masked_;  // joints left out of the task
 };

@@ -23,9 +23,9 @@
 // null space and the IK (Reconfigure, cascade_reconfigure.cpp); its motor torque ramps to 0.
 // Safe hold (latched, or a non-finite model value) -> "hold with damping": u = -hold_damping *
 // theta_dot (non-finite entries read as 0), saturated, status kControlBadInput / kControlSafeHold;
-// internal states are frozen and re-initialized from the first valid measurement afterwards. Output is always
-// finite and within |u| <= max_motor_torque, |du/dt| <= max_torque_rate (the robot's drive
-// limits unless overridden). All parameters are validated in the constructor (ConfigError).
+// internal states are frozen and re-initialized from the first valid measurement afterwards. Output
+// is always finite and within |u| <= max_motor_torque, |du/dt| <= max_torque_rate (the robot's
+// drive limits unless overridden). All parameters are validated in the constructor (ConfigError).
 // Update allocates nothing, also on model-update ticks.
 #include <cstdint>
 #include <memory>
@@ -248,8 +248,8 @@ class ControlCascade : public Controller, public Telemetry {
   VectorX q_d_, dq_d_, tau_ff_;
   // Scratch / state.
   VectorX theta_, dtheta_, ddq_d_, dq_ik_prev_, tau_ff_pos_;  // motor state, IK feed-forward
-  VectorX q_full_, v_full_, q_hat_, dq_hat_, tau_d_pos_, tau_d_imp_, tau_d_, u_, u_c_, u_prev_,
-      kd_term_, u_max_, du_max_, tau_d_max_, posture_;
+  VectorX q_full_, v_full_, q_hat_, dq_hat_, deflection_rate_, tau_d_pos_, tau_d_imp_, tau_d_, u_,
+      u_c_, u_prev_, kd_term_, u_max_, du_max_, tau_d_max_, posture_;
   Eigen::Array<bool, Eigen::Dynamic, 1> saturated_, integrator_hold_;
   JointMask ik_active_;  // the IK's active joints: the drives that have not failed
 };

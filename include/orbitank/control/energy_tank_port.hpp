@@ -34,6 +34,7 @@ struct TankPortSample {
   const Vector6& V_D;     ///< desired twist
   const Vector6& e_dot;   ///< twist error V - V_D
   double U;               ///< spring storage 1/2 e_x^T K_c_const e_x [J]
+  const Vector6& port;    ///< e_p: the twist error at the motor rate, where J^T F does work
 };
 
 class EnergyTankPort {

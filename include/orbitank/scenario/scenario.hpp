@@ -315,6 +315,7 @@ struct ThresholdConfig {
   std::optional<double> min_contact_force;       ///< [N] (to show that contact happened)
   std::optional<double> min_interval_margin;     ///< [J] worst interval, controller's V1
   std::optional<double> min_true_energy_margin;  ///< [J] worst interval, true energy
+  std::optional<double> max_true_energy_margin;  ///< [J] ... must fall below (violation shown)
   std::optional<double> max_singular_ticks;      ///< control ticks with the singularity floor on
   std::optional<double> max_event_torque_jump;   ///< [Nm per tick] around any timed event
   std::optional<double> max_event_tcp_jump;      ///< [m] change of the TCP error at an event
@@ -350,7 +351,10 @@ struct ThresholdConfig {
     a("min_interval_margin", min_interval_margin, "J",
       "worst interval min_t [m(t) - max_{s<=t} m(s)] of the V1 margin");
     a("min_true_energy_margin", min_true_energy_margin, "J",
-      "worst interval of the true-energy margin (plant energy + virtual spring + tank)");
+      "worst interval of the true-energy margin (plant energy + the controller's storages); "
+      "runs with a tank: -0.005 when not set");
+    a("max_true_energy_margin", max_true_energy_margin, "J",
+      "the true-energy margin must fall below this (evidence of a violation shown on purpose)");
     a("max_singular_ticks", max_singular_ticks, "",
       "control ticks with the singularity floor active (status singular)");
     a("max_event_torque_jump", max_event_torque_jump, "Nm",

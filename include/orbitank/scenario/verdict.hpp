@@ -3,8 +3,12 @@
 // The honest part of a run's verdict (docs/scenarios.md, "Verdict"): besides the scenario's own
 // thresholds a run fails when the tank could not pay (deficit), T went below epsilon, a joint
 // passed its limit or a value became non-finite, unless its thresholds allow it explicitly
-// (thresholds.allow_*). The worst-interval passivity margins are checked when their thresholds
-// are set. A motion that cannot be executed within the run is rejected before it starts
+// (thresholds.allow_*). Passivity is judged on the worst-interval margin against the true
+// energy: every run with an active tank must keep it >= kTrueEnergyMarginTarget unless its
+// thresholds set another limit (min_true_energy_margin, from the measured value and its named
+// port, docs/results.md); a run that shows a violation on purpose says so with
+// max_true_energy_margin. The controller's own V1 margin is checked when its threshold is set.
+// A motion that cannot be executed within the run is rejected before it starts
 // (motion_check.hpp).
 #include <string>
 #include <vector>
@@ -19,6 +23,8 @@ namespace orbitank {
 
 /// Tolerance of "T >= epsilon" for the discrete bookkeeping of the valve [J].
 inline constexpr double kTankEpsilonTolerance = 1e-3;
+/// Worst-interval true-energy margin every run with a tank keeps by default (issue 10) [J].
+inline constexpr double kTrueEnergyMarginTarget = -0.005;
 
 /// Appends the verdict's checks (names as in summary.json) to *checks.
 void AppendVerdictChecks(const Scenario& s, const PassivityMargins& p, const StatusCounts& c,
