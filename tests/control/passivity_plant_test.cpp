@@ -57,8 +57,9 @@ struct PlantPassivityResult {
   double margin_spring = 0.0;  ///< the same with V + 1/2 tau^T K^-1 tau (joint springs)
   double margin_drive = 0.0;   ///< ... + 1/2 dtheta^T B_theta dtheta - 1/2 dq^T B_theta dq (motors)
   double margin_loop =
-      0.0;             ///< V as in `margin`, with the torque loop's -D_s tau_dot counted as a port
-  double min_T = 1e9;  ///< tank energy
+      0.0;  ///< V as in `margin`, with the torque loop's -D_s tau_dot counted as a port
+  double margin_elastic = 0.0;  ///< V + joint springs + motors, with the torque loop as a port
+  double min_T = 1e9;           ///< tank energy
   double max_kc_change = 0.0;   ///< max |K_c(t) - K_c(0)|_F / |K_c(0)|_F
   double max_spring = 0.0;      ///< max 1/2 tau^T K^-1 tau [J]
   double work = 0.0;            ///< integral e_dot^T F_ext at the end [J]
@@ -184,7 +185,7 @@ PlantPassivityResult RunPlantPassivity(const PlantPassivityCase& c) {
   const Matrix6 K0 = ctrl.diagnostics().K_c;
   const double V0 = V(ctrl.diagnostics()), S0 = Spring(), D0 = Drive();
   const double dt = plant.control_dt();
-  IntervalMargin m_v, m_spring, m_drive, m_loop;
+  IntervalMargin m_v, m_spring, m_drive, m_loop, m_elastic;
   CartesianReference ref;
   ref.X_WD = X0;
   double work = 0.0, loop_work = 0.0;
@@ -209,6 +210,7 @@ PlantPassivityResult RunPlantPassivity(const PlantPassivityCase& c) {
     m_spring.Add(M - S);
     m_drive.Add(M - S - Dr);
     m_loop.Add(M + loop_work);
+    m_elastic.Add(M - S - Dr + loop_work);
     r.min_T = std::min(r.min_T, d.tank_energy);
     r.max_kc_change = std::max(r.max_kc_change, (d.K_c - K0).norm() / K0.norm());
     r.max_spring = std::max(r.max_spring, S + S0);
@@ -222,6 +224,7 @@ PlantPassivityResult RunPlantPassivity(const PlantPassivityCase& c) {
   r.margin_spring = m_spring.worst();
   r.margin_drive = m_drive.worst();
   r.margin_loop = m_loop.worst();
+  r.margin_elastic = m_elastic.worst();
   r.work = work;
   return r;
 }
@@ -254,14 +257,18 @@ double QuasiStaticPumpingMargin(const PlantPassivityCase& c, const PlantPassivit
 }
 
 TEST(PlantPassivity, WithTankOverSeededRandomForces) {
-  // Measured (docs/controllers.md, "Passivity on the plant"): V1 margin -0.007 .. -0.018 J; with
-  // the torque loop's -D_s tau_dot counted as a port -0.003 .. -0.004 J.
+  // Measured (docs/controllers.md, "Passivity on the plant"): V1 margin -0.019 .. -0.037 J. The
+  // tank books the law's work at the motor rate (docs/interpretation.md#tank-port-rate), so it
+  // pays for what the law puts into the joint springs and the motors, which V1 does not store:
+  // the matching book is V1 + springs + motors with the torque loop's -D_s tau_dot as a port,
+  // -0.0026 .. -0.0099 J (V1 + loop port alone: -0.013 .. -0.018 J; before the motor-rate
+  // booking -0.003 .. -0.004 J, with the springs' work credited to the tank).
   for (unsigned seed = 1; seed <= 3; ++seed) {
     PlantPassivityCase c;
     c.seed = seed;
     const PlantPassivityResult r = RunPlantPassivity(c);
     EXPECT_GE(r.margin, -0.05) << "seed " << seed;
-    EXPECT_GE(r.margin_loop, -0.01) << "seed " << seed;
+    EXPECT_GE(r.margin_elastic, -0.012) << "seed " << seed;
     EXPECT_GE(r.min_T, EnergyTankParams().epsilon - 1e-9) << "seed " << seed;
     EXPECT_GT(r.max_kc_change, 0.3) << "the profile must vary K_c(q) substantially";
   }
