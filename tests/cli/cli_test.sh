@@ -49,8 +49,10 @@ expect_rc 2 "$cli" run step_response/all_4khz -o v "${short[@]}" || true
 [[ ! -e v/step_response/multi_rate ]] || fail "step_response/all_4khz ran other variants"
 
 # --- SIGTERM like SIGINT: exit 143, complete rows, a summary that says interrupted -----------
+# (60 s simulated: the run is still going when the signal comes, however fast the machine)
+long=(--no-plots --quiet --set duration=60)
 for sig in INT TERM; do
-  "$cli" run point_to_point/impedance --no-plots --quiet -o sig_$sig >/dev/null 2>&1 &
+  "$cli" run point_to_point/impedance "${long[@]}" -o sig_$sig >/dev/null 2>&1 &
   pid=$!
   for _ in $(seq 100); do [[ -s sig_$sig/point_to_point/impedance/timeseries.csv ]] && break; sleep 0.1; done
   sleep 0.5
@@ -69,7 +71,7 @@ done
 "$cli" run point_to_point/impedance -o stale "${short[@]}" >/dev/null 2>&1
 d=stale/point_to_point/impedance
 [[ -f $d/summary.json && -f stale/summary.json ]] || fail "no summaries after a run"
-"$cli" run point_to_point/impedance --no-plots --quiet -o stale >/dev/null 2>&1 &
+"$cli" run point_to_point/impedance "${long[@]}" -o stale >/dev/null 2>&1 &
 pid=$!
 for _ in $(seq 100); do [[ ! -e $d/summary.json ]] && break; sleep 0.05; done
 sleep 0.3
