@@ -99,6 +99,7 @@ ControlCascade::ControlCascade(const Robot& robot, const CascadeParams& params)
                   DriveVector(robot_, &JointDrive::motor_inertia), Stiction(robot_) / 1.2,
                   params.supervisor) {
   params.Validate(ParamPath("control cascade"), {n_});
+  supervisor_.SetFrictionCompensated(params.friction.enabled);
   const int frame = ResolveFrame(robot_, params.tcp_frame);
   K_inv_ = LinkEstimateKInv(robot_, params.torque);
   b_theta_ = DriveVector(robot_, &JointDrive::motor_inertia)

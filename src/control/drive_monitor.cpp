@@ -26,6 +26,7 @@ DriveMonitor::DriveMonitor(ConstRefVectorX B, ConstRefVectorX stiction,
                         " stiction values for ", n_, " drives");
   threshold_ = params.threshold_factor * stiction.array() + params.threshold_offset;
   stiction_ = stiction;
+  friction_margin_.setZero(n_);
   for (VectorX* v : {&r_, &integral_, &p0_, &lock_timer_, &limp_timer_, &weak_timer_, &t_fail_}) {
     v->setZero(n_);
   }
@@ -46,6 +47,10 @@ void DriveMonitor::Reset() {
   failed_.setConstant(false);
   kind_.setConstant(JointFailure::kNone);
   primed_ = false;
+}
+
+void DriveMonitor::SetFrictionCompensated(bool compensated) {
+  friction_margin_ = compensated ? VectorX::Zero(n_) : stiction_;
 }
 
 void DriveMonitor::Declare(int joint, JointFailure kind, double t) {
@@ -74,9 +79,12 @@ void DriveMonitor::Update(ConstRefVectorX dtheta, ConstRefVectorX tau, ConstRefV
     // A healthy motor at rest breaks away once the load exceeds its stiction.
     const bool lock =
         at_rest && std::abs(u[j] - tau[j]) > (1.0 + params_.lock_margin) * stiction_[j];
-    const bool limp = !at_rest && std::abs(u[j]) > threshold_[j] &&
-                      std::abs(r_[j] + u[j]) < params_.limp_ratio * std::abs(u[j]);
-    const bool weak = !at_rest && !limp && std::abs(r_[j]) > threshold_[j];
+    // A healthy drive's residual is its uncompensated friction (friction_margin_ bounds it);
+    // a limp one's is -u: the torque does not arrive.
+    const double m = friction_margin_[j], u_net = std::abs(u[j]) - m;
+    const bool limp =
+        !at_rest && u_net > threshold_[j] && std::abs(r_[j] + u[j]) < params_.limp_ratio * u_net;
+    const bool weak = !at_rest && !limp && std::abs(r_[j]) > threshold_[j] + m;
     lock_timer_[j] = lock ? lock_timer_[j] + dt : 0.0;
     limp_timer_[j] = limp ? limp_timer_[j] + dt : 0.0;
     weak_timer_[j] = weak ? weak_timer_[j] + dt : 0.0;

@@ -66,6 +66,10 @@ class DriveMonitor {
   void Update(ConstRefVectorX dtheta, ConstRefVectorX tau, ConstRefVectorX u,
               ConstRefVectorX tau_f_hat, double t, double dt);
   void Declare(int joint, JointFailure kind, double t);
+  /// Whether the command u includes a friction estimate (the friction observer is on). Without
+  /// it the residual carries the drive's whole friction, up to its stiction, in a healthy drive:
+  /// the limp and weak tests then only judge the part of u beyond the stiction (setup time).
+  void SetFrictionCompensated(bool compensated);
 
   const VectorX& residual() const { return r_; }
   const VectorX& threshold() const { return threshold_; }
@@ -83,8 +87,8 @@ class DriveMonitor {
  private:
   DriveMonitorParams params_;
   int n_ = 0;
-  VectorX B_, stiction_, threshold_, r_, integral_, p0_, lock_timer_, limp_timer_, weak_timer_,
-      t_fail_;
+  VectorX B_, stiction_, threshold_, friction_margin_, r_, integral_, p0_, lock_timer_, limp_timer_,
+      weak_timer_, t_fail_;
   Eigen::Array<bool, Eigen::Dynamic, 1> failed_, weak_;
   Eigen::Array<JointFailure, Eigen::Dynamic, 1> kind_;
   bool primed_ = false;

@@ -105,6 +105,8 @@ class FaultSupervisor {
   void ObserveDrives(ConstRefVectorX u, ConstRefVectorX tau_f_hat, double dt);
   /// A drive declared failed (event), kind kLocked or kLimp.
   void DeclareJointFailure(int joint, JointFailure kind);
+  /// DriveMonitor::SetFrictionCompensated (setup time).
+  void SetFrictionCompensated(bool compensated) { drives_.SetFrictionCompensated(compensated); }
   /// Enters the latched safe hold (e.g. the cascade found no usable model).
   void EnterSafeHold() { state_ = SupervisorState::kSafeHold; }
 
