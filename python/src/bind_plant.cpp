@@ -2,33 +2,17 @@
 // sensors, contacts, wrenches, perturbation, seed, controller.rate_hz), as the runner configures
 // it from a scenario. Step API: sense(m) -> Measurement, step(u) -> status; the batch API
 // (run) is in bind_rollout.cpp.
-#include "orbitank/dynamics/algorithms.hpp"
-#include "orbitank/plant/modal_frequency.hpp"
 #include "orbitank/plant/plant.hpp"
+#include "orbitank/scenario/runner.hpp"
 #include "orbitank/scenario/scenario_yaml.hpp"
 #include "py_common.hpp"
 #include "py_plant.hpp"
 #include "py_scenario_dict.hpp"
-#include "scenario_build.hpp"
 
 namespace orbitank::python {
 
 std::unique_ptr<Plant> MakePlant(const Robot& robot, const Scenario& s) {
-  ORBITANK_THROW_UNLESS(robot.model.tcp_frame >= 0, robot.source, ": the robot has no TCP frame");
-  ValidateScenario(s, {robot.model.njoints});
-  VectorX q0 = robot.HomeConfiguration();
-  Data data0(robot.model);
-  ForwardKinematics(robot.model, data0, q0);
-  Robot plant_robot = robot;
-  ApplyRandomPerturbation(s, &plant_robot);
-  PlantOptions options =
-      MakePlantOptions(s, robot, data0.X_WF[static_cast<std::size_t>(robot.model.tcp_frame)]);
-  if (s.plant.max_omega_h > 0.0)  // as the runner: RK4 steps from the stiffest elastic mode
-    options.substeps = SubstepsFor(StiffestModalFrequency(plant_robot, plant_robot.q_home),
-                                   options.control_rate, s.plant.max_omega_h, options.substeps);
-  auto plant = std::make_unique<Plant>(plant_robot, options);
-  plant->Reset(plant->RestState(robot.q_home));
-  return plant;
+  return BuildPlant(s, robot);  // as the runner builds it
 }
 
 const std::set<std::string>& PlantKeys() {

@@ -18,13 +18,7 @@ Vector3 RotationLog(const Matrix3& R) {
 
 BaseAttitudeControl::BaseAttitudeControl(const BaseAttitudeControlOptions& options)
     : options_(options) {
-  ORBITANK_THROW_UNLESS(options.kp >= 0.0 && options.kd >= 0.0,
-                        "plant: base_attitude_control: kp and kd must be >= 0, got ", options.kp,
-                        ", ", options.kd);
-  ORBITANK_THROW_UNLESS((options.max_torque.array() >= 0.0).all(),
-                        "plant: base_attitude_control.max_torque must be >= 0");
-  ORBITANK_THROW_UNLESS(std::abs(options.reference.norm() - 1.0) < 1e-6,
-                        "plant: base_attitude_control.reference must be a unit quaternion");
+  options.Validate(ParamPath("plant.base_attitude_control"));
 }
 
 void BaseAttitudeControl::Reset(const Matrix3& R_WB) {

@@ -5,32 +5,10 @@
 #include "orbitank/common/error.hpp"
 
 namespace orbitank::plant {
-namespace {
-
-void CheckChannel(const SensorChannel& c, const char* name) {
-  ORBITANK_THROW_UNLESS(std::isfinite(c.noise_stddev) && c.noise_stddev >= 0.0, "plant: sensors.",
-                        name, ".noise_stddev must be finite and >= 0, got ", c.noise_stddev);
-  ORBITANK_THROW_UNLESS(std::isfinite(c.quantum) && c.quantum >= 0.0, "plant: sensors.", name,
-                        ".quantum must be finite and >= 0, got ", c.quantum);
-}
-
-}  // namespace
 
 SensorModel::SensorModel(const SensorOptions& options, int n, bool has_wrench)
     : options_(options), has_wrench_(has_wrench) {
-  CheckChannel(options.theta, "theta");
-  CheckChannel(options.dtheta, "dtheta");
-  CheckChannel(options.tau, "tau");
-  CheckChannel(options.dtau, "dtau");
-  CheckChannel(options.base_position, "base_position");
-  CheckChannel(options.base_attitude, "base_attitude");
-  CheckChannel(options.base_linear_velocity, "base_linear_velocity");
-  CheckChannel(options.base_angular_velocity, "base_angular_velocity");
-  CheckChannel(options.ft_force, "ft_force");
-  CheckChannel(options.ft_torque, "ft_torque");
-  ORBITANK_THROW_UNLESS(options.delay_ticks >= 0 && options.delay_ticks <= 100000,
-                        "plant: sensors.delay_ticks must be in [0, 100000], got ",
-                        options.delay_ticks);
+  options.Validate(ParamPath("plant.sensors"));
   line_.resize(options.delay_ticks + 1);
   for (Measurement& m : line_) m.Resize(n);
   rng_.seed(options.seed);

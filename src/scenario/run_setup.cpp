@@ -4,12 +4,13 @@
 #include <cmath>
 #include <sstream>
 
+#include "orbitank/common/error.hpp"
 #include "orbitank/dynamics/algorithms.hpp"
 #include "orbitank/plant/modal_frequency.hpp"
 #include "orbitank/scenario/applied_values.hpp"
-#include "orbitank/scenario/cascade_scenario.hpp"
 #include "orbitank/scenario/motion_check.hpp"
 #include "orbitank/scenario/runner.hpp"
+#include "orbitank/scenario/scenario_yaml.hpp"
 #include "scenario_build.hpp"
 
 namespace orbitank {
@@ -108,6 +109,21 @@ Trajectory PlanTrajectory(const Scenario& s, const Robot& robot) {
   });
 }
 
+std::unique_ptr<Plant> BuildPlant(const Scenario& s, const Robot& robot, RunResult* result) {
+  ORBITANK_THROW_UNLESS(robot.model.tcp_frame >= 0, robot.source, ": the robot has no TCP frame");
+  ValidateScenario(s, {robot.model.njoints});
+  VectorX q_full0;
+  const Isometry3 X_tcp0 = TcpAtRest(robot, &q_full0);  // contacts are placed relative to it
+  Robot plant_robot = robot;
+  ApplyRandomPerturbation(s, &plant_robot);
+  PlantOptions options = MakePlantOptions(s, robot, X_tcp0);
+  RunResult step;
+  ChooseSubsteps(s, plant_robot, &options, result != nullptr ? result : &step);
+  auto plant = std::make_unique<Plant>(plant_robot, options);
+  plant->Reset(plant->RestState(robot.q_home));
+  return plant;
+}
+
 RunSetup BuildRunSetup(const Scenario& s, RunResult* result) {
   RunSetup r;
   r.robot = BuildRobot(s);
@@ -115,12 +131,7 @@ RunSetup BuildRunSetup(const Scenario& s, RunResult* result) {
   VectorX q_full0;
   r.X_tcp0 = TcpAtRest(robot, &q_full0);  // the TCP's start pose on the nominal model at rest
 
-  Robot plant_robot = robot;
-  ApplyRandomPerturbation(s, &plant_robot);
-  PlantOptions plant_options = MakePlantOptions(s, robot, r.X_tcp0);
-  ChooseSubsteps(s, plant_robot, &plant_options, result);
-  r.plant = std::make_unique<Plant>(plant_robot, plant_options);
-  r.plant->Reset(r.plant->RestState(robot.q_home));
+  r.plant = BuildPlant(s, robot, result);
 
   r.controller = MakeController(s, robot);  // by name (controller.type)
   // What the run really uses, from the built objects (campaigns test it against their draws).
@@ -135,15 +146,20 @@ RunSetup BuildRunSetup(const Scenario& s, RunResult* result) {
   return r;
 }
 
-PassivityProbe MakePassivityProbe(const Scenario& s, const RunSetup& setup) {
+void CheckScenario(const Scenario& s) {
+  RunResult unused;
+  BuildRunSetup(s, &unused);  // robot, plant, controller and motion exactly as a run builds them
+}
+
+PassivityProbe MakePassivityProbe(const RunSetup& setup) {
   const int n = setup.robot.model.njoints;
-  const CascadeParams* cascade = CascadeOf(s);  // the torque loop (11) of the cascade
-  const VectorX one_plus_kt = VectorX::Ones(n) + (cascade ? cascade->torque.k_T : VectorX::Zero(n));
-  return PassivityProbe(
-      setup.plant->model(), setup.plant->robot().MotorInertia().cwiseQuotient(one_plus_kt),
-      (cascade ? cascade->torque.k_S : VectorX::Zero(n)).cwiseQuotient(one_plus_kt),
-      setup.plant->robot().Stiffness(),
-      !cascade || cascade->impedance.law == CartesianLaw::kFixedBaseP4_36);
+  VectorX k_T = VectorX::Zero(n), k_S = VectorX::Zero(n);  // no torque loop: unshaped drives
+  setup.controller->TorqueLoopGains(&k_T, &k_S);
+  const VectorX one_plus_kt = VectorX::Ones(n) + k_T;
+  return PassivityProbe(setup.plant->model(),
+                        setup.plant->robot().MotorInertia().cwiseQuotient(one_plus_kt),
+                        k_S.cwiseQuotient(one_plus_kt), setup.plant->robot().Stiffness(),
+                        setup.controller->IgnoresBaseMotion());
 }
 
 }  // namespace orbitank

@@ -31,8 +31,8 @@ struct RunSetup {
 /// key throws). Fills the result's plant step (omega_max, substeps, warnings) and motion_problem.
 RunSetup BuildRunSetup(const Scenario& s, RunResult* result);
 
-/// The true-energy probe of the run: the drives as the cascade's torque loop (11) shapes them
-/// (no shaping for another controller).
-PassivityProbe MakePassivityProbe(const Scenario& s, const RunSetup& setup);
+/// The true-energy probe of the run: the drives as the controller's torque loop (11) shapes
+/// them (Controller::TorqueLoopGains; unshaped for a controller without one).
+PassivityProbe MakePassivityProbe(const RunSetup& setup);
 
 }  // namespace orbitank

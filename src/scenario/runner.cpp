@@ -82,7 +82,7 @@ class RunLoop {
         telemetry_(controller_.telemetry()),
         result_(result),
         metrics_(s.metrics, setup.step),
-        probe_(MakePassivityProbe(s, setup)) {
+        probe_(MakePassivityProbe(setup)) {
     const int n = setup.robot.model.njoints;
     meas_.Resize(n);
     cmd_.Resize(n);

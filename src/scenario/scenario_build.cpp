@@ -7,7 +7,6 @@
 #include "event_schedule.hpp"
 #include "orbitank/common/error.hpp"
 #include "orbitank/robot/robot_loader.hpp"
-#include "orbitank/scenario/motion_check.hpp"
 #include "orbitank/scenario/runner.hpp"
 #include "orbitank/scenario/scenario_yaml.hpp"
 
@@ -138,7 +137,8 @@ Robot BuildRobot(const Scenario& s) {
                           m.builtin, "'");
     robot = LoadBuiltinRobot(m.base);
   }
-  ORBITANK_THROW_UNLESS(robot.model.tcp_frame >= 0, Key(s, "model"), ": the robot has no TCP frame");
+  ORBITANK_THROW_UNLESS(robot.model.tcp_frame >= 0, Key(s, "model"),
+                        ": the robot has no TCP frame");
   if (m.base_mass > 0.0) {
     // A lighter or heavier servicer of the same shape: mass and inertia about the COM scale
     // together (same radii of gyration), the COM stays (the mass-ratio study, docs/results.md).
@@ -161,13 +161,6 @@ Robot BuildRobot(const Scenario& s) {
     robot.q_home = Eigen::Map<const VectorX>(m.q_init.data(), robot.model.njoints);
   }
   return robot;
-}
-
-void CheckScenario(const Scenario& s) {
-  const Robot robot = BuildRobot(s);
-  const auto controller = MakeController(s, robot);
-  EventSchedule(s, *controller, 1.0 / s.controller.rate_hz, robot.model.njoints);
-  RequireExecutableMotion(s, robot, PlanTrajectory(s, robot));
 }
 
 }  // namespace orbitank

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "joint_pd_controller.hpp"
@@ -66,7 +67,8 @@ TEST(ControllerRegistry, UnknownTypeAndForeignKeysAreErrors) {
   ExpectContains(e, "t.yaml:3:");
   ExpectContains(e, "controller.type: unknown controller type 'nope' (known: cascade");
   // The keys are those of the named type: a cascade key is unknown to joint_pd.
-  ExpectContains(LoadError("controller: {type: joint_pd, k_t: [1]}\n"), "controller.k_t: unknown key");
+  ExpectContains(LoadError("controller: {type: joint_pd, k_t: [1]}\n"),
+                 "controller.k_t: unknown key");
   ExpectContains(LoadError("controller: {type: joint_pd, damping: -1}\n"),
                  "controller.damping: must be >= 0, got -1");
 }
@@ -102,9 +104,10 @@ TEST(CheckRejectsWhatRunRejects, PerJointSizeAgainstTheRobot) {
 
 TEST(CheckRejectsWhatRunRejects, TankBandsThatOverlap) {
   // Loads (initial > epsilon, max >= initial), but the valve bands of (35) overlap.
-  const auto [check, run] = CheckAndRunErrors(
-      {"controller.tank.max_energy=0.25", "controller.tank.initial_energy=0.2"});
-  ExpectContains(check, "controller.tank.max_energy: must exceed epsilon + 2 band (0.3 J), got 0.25");
+  const auto [check, run] =
+      CheckAndRunErrors({"controller.tank.max_energy=0.25", "controller.tank.initial_energy=0.2"});
+  ExpectContains(check,
+                 "controller.tank.max_energy: must exceed epsilon + 2 band (0.3 J), got 0.25");
   EXPECT_EQ(check, run);
 }
 
@@ -123,6 +126,20 @@ TEST(CheckRejectsWhatRunRejects, MoreRobotAndRateDependentValues) {
                  "model.q_init: 3 values given, the robot has 7 joints");
   ExpectContains(CheckAndRunErrors({"controller.observer_frequency_hz=1500"}).first,
                  "controller.observer_frequency_hz: must be in (0, rate_hz/4), got 1500");
+}
+
+TEST(CheckRejectsWhatRunRejects, PlantKeys) {
+  // Known only to the plant's options (the robot's frame names): check builds the plant as run.
+  auto [check, run] = CheckAndRunErrors({"wrenches=[{frame: no_such_frame, duration: 0.1}]"});
+  ExpectContains(check, "plant.wrenches[0].frame: unknown frame 'no_such_frame'");
+  EXPECT_EQ(check, run);
+  // Rejected by the scenario's own sections, before the robot is built.
+  std::tie(check, run) = CheckAndRunErrors({"contacts=[{stiffness: -1}]"});
+  ExpectContains(check, "contacts[0].stiffness: must be > 0, got -1");
+  EXPECT_EQ(check, run);
+  std::tie(check, run) = CheckAndRunErrors({"sensors.delay_ticks=-1"});
+  ExpectContains(check, "sensors.delay_ticks: must be in [0, 1000], got -1");
+  EXPECT_EQ(check, run);
 }
 
 TEST(CheckRejectsWhatRunRejects, ValidScenariosPassBoth) {

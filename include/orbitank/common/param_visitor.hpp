@@ -60,7 +60,9 @@ class ParamList {
 };
 
 template <class T>
-concept ParamStruct = requires(T& t, ParamVisitor& v) { t.Visit(v); };
+concept ParamStruct = requires(T& t, ParamVisitor& v) {
+  t.Visit(v);
+};
 template <class T>
 struct IsParamList : std::false_type {};
 template <ParamStruct T>
@@ -147,8 +149,10 @@ class ParamVisitor {
 /// What a Validate may check against besides the values: the robot and the control rate
 /// (unknown = not checked, e.g. before the robot is loaded).
 struct ParamContext {
-  int njoints = -1;             ///< joints of the robot; < 0: unknown
+  int njoints = -1;              ///< joints of the robot; < 0: unknown
   double control_rate_hz = 0.0;  ///< rate the controller runs at [Hz]; 0: unknown
+  /// Whether the robot has a frame of this name; empty: unknown.
+  std::function<bool(const std::string&)> has_frame = nullptr;
 };
 
 /// Where a parameter struct sits in the schema ("controller.tank"), for messages that name the

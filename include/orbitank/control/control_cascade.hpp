@@ -175,6 +175,14 @@ class ControlCascade : public Controller, public Telemetry {
   /// Telemetry (cascade_telemetry.cpp): the storage of (38) / (31), the port, and the log
   /// channels of the last Update.
   const Telemetry* telemetry() const override { return this; }
+  bool TorqueLoopGains(VectorX* k_T, VectorX* k_S) const override {
+    *k_T = params_.torque.k_T;
+    *k_S = params_.torque.k_S;
+    return true;
+  }
+  bool IgnoresBaseMotion() const override {
+    return params_.impedance.law == CartesianLaw::kFixedBaseP4_36;
+  }
   std::vector<TelemetryChannel> Channels() const override;
   void Sample(TelemetrySample* out) const override;
   void Log(double* values) const override;

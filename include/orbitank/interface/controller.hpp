@@ -49,6 +49,14 @@ class Controller {
   }
   /// Applies a change ChangeProblem accepted (timed events). Real-time safe.
   virtual void ApplyChange(const ControllerChange& /*change*/) {}
+  /// Gains of the controller's joint torque loop (11) per joint, k_T = K_T K^-1 and
+  /// k_S = K_S K^-1 [s]: they shape the drives the energy books see (B_theta = (I + K_T)^-1 B).
+  /// false (outputs untouched): no torque loop, the drives are unshaped. Not real-time.
+  virtual bool TorqueLoopGains(VectorX* /*k_T*/, VectorX* /*k_S*/) const { return false; }
+  /// Whether the task law treats the base as fixed (law (36) under P.4): the energy books then
+  /// count the task spring's reaction on a floating base as a port. Default: a law that does not
+  /// model the base.
+  virtual bool IgnoresBaseMotion() const { return true; }
 };
 
 }  // namespace orbitank

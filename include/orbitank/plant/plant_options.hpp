@@ -2,8 +2,9 @@
 #pragma once
 // Configuration of the plant simulator (plant/plant.hpp). Every field has a default, so
 // `PlantOptions{}` is the nominal plant: 4 kHz control, RK4 at 8 kHz, friction from the robot's
-// YAML, ideal sensors, no contact, no attitude control. Plant's constructor validates the options
-// against the robot and throws ConfigError naming the offending field.
+// YAML, ideal sensors, no contact, no attitude control. Each struct lists its keys once in Visit
+// and checks its values once in Validate (common/param_visitor.hpp); Plant's constructor calls
+// PlantOptions::Validate against the robot and throws ConfigError naming the key path.
 // Frames: W world; wrenches are [force; torque] (torque about the frame origin), world axes.
 #include <cstdint>
 #include <limits>
@@ -12,15 +13,17 @@
 
 #include "orbitank/common/eigen_types.hpp"
 #include "orbitank/common/enum_names.hpp"
+#include "orbitank/common/param_visitor.hpp"
 
 namespace orbitank {
 
 /// Which motor friction law tau_f of eq. (1) the plant uses (docs/plant.md, "Friction").
 enum class FrictionModel {
   kFromRobot,  ///< each drive's FrictionParams::kind (kStribeck -> kStickSlip, kLuGre -> kLuGre)
-  kStickSlip,  ///< Coulomb + viscous + Stribeck with a stick/slip switch: holds at rest below breakaway
+  kStickSlip,  ///< Coulomb + viscous + Stribeck with a stick/slip switch: holds at rest below
+               ///< breakaway
   kLuGre,      ///< LuGre bristle model (state friction_z), parameters from FrictionParams
-  kSmooth,     ///< tanh-regularized Coulomb + viscous + Stribeck; creeps under load (comparison only)
+  kSmooth,  ///< tanh-regularized Coulomb + viscous + Stribeck; creeps under load (comparison only)
 };
 constexpr EnumTable<FrictionModel, 4> EnumNamesOf(FrictionModel) {
   return {{{"from_robot", FrictionModel::kFromRobot},
@@ -36,17 +39,28 @@ enum class WrenchProfile {
   kRamp,   ///< rises linearly from 0 at start to the full wrench at start + duration, then held
 };
 constexpr EnumTable<WrenchProfile, 3> EnumNamesOf(WrenchProfile) {
-  return {{{"step", WrenchProfile::kStep}, {"pulse", WrenchProfile::kPulse},
+  return {{{"step", WrenchProfile::kStep},
+           {"pulse", WrenchProfile::kPulse},
            {"ramp", WrenchProfile::kRamp}}};
 }
 
 /// A scripted external wrench acting on a named frame of the robot (the F_ext of eq. (2)).
 struct ExternalWrenchScript {
-  std::string frame;                  ///< frame name (Model::frames), e.g. the TCP
+  std::string frame;  ///< frame name (Model::frames), e.g. the TCP
   WrenchProfile kind = WrenchProfile::kPulse;
-  double start = 0.0;                 ///< [s]
-  double duration = 0.0;              ///< [s] (pulse length / ramp rise time)
-  Vector6 wrench = Vector6::Zero();   ///< [force; torque about the frame origin], world axes [N, Nm]
+  double start = 0.0;                ///< [s]
+  double duration = 0.0;             ///< [s] (pulse length / ramp rise time)
+  Vector6 wrench = Vector6::Zero();  ///< [force; torque about the frame origin], world axes [N, Nm]
+
+  void Visit(ParamVisitor& v) {
+    v("frame", frame, "", "robot frame the wrench acts on (Model::frames)");
+    v("kind", kind, "", "step, pulse or ramp");
+    v("start", start, "s", "time the wrench starts");
+    v("duration", duration, "s", "pulse length / ramp rise time");
+    v("wrench", wrench, "N, Nm", "[force; torque about the frame origin], world axes");
+  }
+  /// ctx.has_frame (if set) must know frame.
+  void Validate(const ParamPath& at, const ParamContext& ctx = {}) const;
 };
 
 /// A compliant wall (half space) touched by one point of the robot: the origin of `frame`.
@@ -54,14 +68,27 @@ struct ExternalWrenchScript {
 /// along n_W, s(d) = min(1, d / damping_depth), plus regularized Coulomb friction mu * F_n
 /// opposing the tangential slip velocity.
 struct WallContact {
-  std::string frame;                      ///< robot frame whose origin touches the wall (usually the TCP)
-  Vector3 point_W = Vector3::Zero();      ///< a point on the wall surface [m]
-  Vector3 normal_W = Vector3::UnitX();    ///< outward unit normal (points from the wall into free space)
-  double stiffness = 1e4;                 ///< k [N/m]
-  double damping = 100.0;                 ///< c [N s/m]
-  double friction = 0.0;                  ///< mu [-]
-  double slip_velocity = 1e-3;            ///< regularization of the friction direction [m/s]
-  double damping_depth = 1e-3;            ///< damping ramps in over this penetration [m] (continuous force)
+  std::string frame;  ///< robot frame whose origin touches the wall (usually the TCP)
+  Vector3 point_W = Vector3::Zero();  ///< a point on the wall surface [m]
+  Vector3 normal_W =
+      Vector3::UnitX();         ///< outward unit normal (points from the wall into free space)
+  double stiffness = 1e4;       ///< k [N/m]
+  double damping = 100.0;       ///< c [N s/m]
+  double friction = 0.0;        ///< mu [-]
+  double slip_velocity = 1e-3;  ///< regularization of the friction direction [m/s]
+  double damping_depth = 1e-3;  ///< damping ramps in over this penetration [m] (continuous force)
+
+  void Visit(ParamVisitor& v) {
+    v("frame", frame, "", "robot frame whose origin touches the wall");
+    v("point", point_W, "m", "a point on the wall surface, world");
+    v("normal", normal_W, "", "outward unit normal, world (normalized by the plant)");
+    v("stiffness", stiffness, "N/m", "contact stiffness k");
+    v("damping", damping, "N s/m", "contact damping c");
+    v("friction", friction, "", "Coulomb friction coefficient mu");
+    v("slip_velocity", slip_velocity, "m/s", "regularization of the friction direction");
+    v("damping_depth", damping_depth, "m", "damping ramps in over this penetration");
+  }
+  void Validate(const ParamPath& at, const ParamContext& ctx = {}) const;
 };
 
 /// A free-floating rigid target (e.g. a client satellite) with a spherical contact surface centred
@@ -69,19 +96,40 @@ struct WallContact {
 /// of `frame` (a sphere of radius tool_radius around that point).
 struct TargetBody {
   bool enabled = false;
-  std::string frame;                      ///< robot frame that touches the target (usually the TCP)
-  double mass = 50.0;                     ///< [kg]
-  Matrix3 inertia = Matrix3::Identity() * 5.0;  ///< about the COM, body axes [kg m^2]
-  Vector3 position_W = Vector3(2.0, 0.0, 1.0);  ///< initial COM position [m]
+  std::string frame;   ///< robot frame that touches the target (usually the TCP)
+  double mass = 50.0;  ///< [kg]
+  Matrix3 inertia = Matrix3::Identity() * 5.0;   ///< about the COM, body axes [kg m^2]
+  Vector3 position_W = Vector3(2.0, 0.0, 1.0);   ///< initial COM position [m]
   Quaternion attitude = Quaternion::Identity();  ///< initial attitude R_WT
-  Vector6 twist = Vector6::Zero();        ///< initial [v_T; omega_T] in target body axes
-  double radius = 0.3;                    ///< contact sphere radius [m]
-  double tool_radius = 0.0;               ///< radius of the robot's contact point [m]
-  double stiffness = 1e4;                 ///< [N/m]
-  double damping = 100.0;                 ///< [N s/m]
-  double friction = 0.0;                  ///< mu [-]
-  double slip_velocity = 1e-3;            ///< [m/s]
-  double damping_depth = 1e-3;            ///< [m], as WallContact::damping_depth
+  Vector6 twist = Vector6::Zero();               ///< initial [v_T; omega_T] in target body axes
+  double radius = 0.3;                           ///< contact sphere radius [m]
+  double tool_radius = 0.0;                      ///< radius of the robot's contact point [m]
+  double stiffness = 1e4;                        ///< [N/m]
+  double damping = 100.0;                        ///< [N s/m]
+  double friction = 0.0;                         ///< mu [-]
+  double slip_velocity = 1e-3;                   ///< [m/s]
+  double damping_depth = 1e-3;                   ///< [m], as WallContact::damping_depth
+
+  void Visit(ParamVisitor& v) {
+    v("enabled", enabled, "", "simulate the floating target");
+    v("frame", frame, "", "robot frame that touches the target");
+    v("mass", mass, "kg", "target mass");
+    v.Fixed({"inertia", "kg m^2", "inertia about the COM, body axes (column-major 3x3)"},
+            inertia.data(), 9);
+    v("position", position_W, "m", "initial COM position, world");
+    v.Fixed({"attitude", "", "initial attitude R_WT as quaternion [x, y, z, w]"},
+            attitude.coeffs().data(), 4);
+    v("twist", twist, "m/s, rad/s", "initial [v_T; omega_T], target body axes");
+    v("radius", radius, "m", "contact sphere radius");
+    v("tool_radius", tool_radius, "m", "radius of the robot's contact point");
+    v("stiffness", stiffness, "N/m", "contact stiffness");
+    v("damping", damping, "N s/m", "contact damping");
+    v("friction", friction, "", "Coulomb friction coefficient mu");
+    v("slip_velocity", slip_velocity, "m/s", "regularization of the friction direction");
+    v("damping_depth", damping_depth, "m", "damping ramps in over this penetration");
+  }
+  /// Checked only when enabled.
+  void Validate(const ParamPath& at, const ParamContext& ctx = {}) const;
 };
 
 /// Optional base attitude control ("actively compensated by satellite", assumption P.4):
@@ -90,34 +138,68 @@ struct TargetBody {
 /// changes the momentum of robot + base, and its work is logged as base_control_work.
 struct BaseAttitudeControlOptions {
   bool enabled = false;
-  double kp = 2000.0;                          ///< [Nm/rad]
-  double kd = 4000.0;                          ///< [Nm s/rad]
-  Vector3 max_torque = Vector3::Constant(0.5); ///< per body axis [Nm] (wheel torque limit)
-  bool use_initial_attitude = true;            ///< reference = base attitude at Reset
+  double kp = 2000.0;                             ///< [Nm/rad]
+  double kd = 4000.0;                             ///< [Nm s/rad]
+  Vector3 max_torque = Vector3::Constant(0.5);    ///< per body axis [Nm] (wheel torque limit)
+  bool use_initial_attitude = true;               ///< reference = base attitude at Reset
   Quaternion reference = Quaternion::Identity();  ///< used when use_initial_attitude is false
+
+  void Visit(ParamVisitor& v) {
+    v("enabled", enabled, "", "the satellite actively holds its attitude (P.4)");
+    v("kp", kp, "Nm/rad", "attitude control stiffness");
+    v("kd", kd, "Nm s/rad", "attitude control damping");
+    v("max_torque", max_torque, "Nm", "attitude torque limit per body axis");
+    v("use_initial_attitude", use_initial_attitude, "", "reference = base attitude at reset");
+    v.Fixed({"reference", "", "reference attitude as quaternion [x, y, z, w]"},
+            reference.coeffs().data(), 4);
+  }
+  void Validate(const ParamPath& at, const ParamContext& ctx = {}) const;
 };
 
 /// Noise / quantization of one sensor channel (applied per component).
 struct SensorChannel {
   double noise_stddev = 0.0;  ///< white Gaussian noise, standard deviation
   double quantum = 0.0;       ///< quantization step (0 = none): round(x / quantum) * quantum
+
+  void Visit(ParamVisitor& v) {
+    v("noise_stddev", noise_stddev, "", "white Gaussian noise (std), unit of the channel");
+    v("quantum", quantum, "", "quantization step, 0 = none");
+  }
+  void Validate(const ParamPath& at, const ParamContext& ctx = {}) const;
 };
 
 /// What the controller sees (control/measurement.hpp). Ideal by default.
 struct SensorOptions {
-  std::uint64_t seed = 42;          ///< seed of the noise generator (reproducible runs)
-  int delay_ticks = 0;              ///< every channel is delayed by this many control ticks
-  SensorChannel theta;              ///< motor encoder [rad]
-  SensorChannel dtheta;             ///< motor rate [rad/s]
-  SensorChannel tau;                ///< joint torque sensor [Nm]
-  SensorChannel dtau;               ///< torque rate [Nm/s]
-  SensorChannel base_position;      ///< navigation position [m]
-  SensorChannel base_attitude;      ///< navigation attitude: small rotation noise [rad]
+  std::uint64_t seed = 42;              ///< seed of the noise generator (reproducible runs)
+  int delay_ticks = 0;                  ///< every channel is delayed by this many control ticks
+  SensorChannel theta;                  ///< motor encoder [rad]
+  SensorChannel dtheta;                 ///< motor rate [rad/s]
+  SensorChannel tau;                    ///< joint torque sensor [Nm]
+  SensorChannel dtau;                   ///< torque rate [Nm/s]
+  SensorChannel base_position;          ///< navigation position [m]
+  SensorChannel base_attitude;          ///< navigation attitude: small rotation noise [rad]
   SensorChannel base_linear_velocity;   ///< [m/s], base axes
   SensorChannel base_angular_velocity;  ///< [rad/s], base axes
-  bool wrist_ft = true;             ///< report the F/T sensor if the robot has one (Robot::ft_sensor_frame)
-  SensorChannel ft_force;           ///< [N]
-  SensorChannel ft_torque;          ///< [Nm]
+  bool wrist_ft = true;     ///< report the F/T sensor if the robot has one (Robot::ft_sensor_frame)
+  SensorChannel ft_force;   ///< [N]
+  SensorChannel ft_torque;  ///< [Nm]
+
+  void Visit(ParamVisitor& v) {
+    v("seed", seed, "", "seed of the noise generator");
+    v("delay_ticks", delay_ticks, "ticks", "measurement delay in control ticks");
+    v("theta", theta, "rad", "motor encoder");
+    v("dtheta", dtheta, "rad/s", "motor rate");
+    v("tau", tau, "Nm", "joint torque sensor");
+    v("dtau", dtau, "Nm/s", "joint torque rate");
+    v("base_position", base_position, "m", "navigation position");
+    v("base_attitude", base_attitude, "rad", "navigation attitude (small rotation)");
+    v("base_linear_velocity", base_linear_velocity, "m/s", "navigation velocity, base axes");
+    v("base_angular_velocity", base_angular_velocity, "rad/s", "navigation rate, base axes");
+    v("wrist_ft", wrist_ft, "", "report the wrist F/T sensor if the robot has one");
+    v("ft_force", ft_force, "N", "F/T sensor force");
+    v("ft_torque", ft_torque, "Nm", "F/T sensor torque");
+  }
+  void Validate(const ParamPath& at, const ParamContext& ctx = {}) const;
 };
 
 /// Multiplicative perturbation of the plant's parameters relative to the robot description, for
@@ -129,6 +211,16 @@ struct PlantPerturbation {
   double motor_inertia_scale = 1.0;  ///< motor inertia B
   double friction_scale = 1.0;       ///< Coulomb, stiction and viscous friction
   double damping_scale = 1.0;        ///< joint damping D_j
+
+  void Visit(ParamVisitor& v) {
+    v("link_mass_scale", link_mass_scale, "", "scale of the arm links' masses and inertias");
+    v("base_mass_scale", base_mass_scale, "", "scale of the base's mass and inertia");
+    v("stiffness_scale", stiffness_scale, "", "scale of the joint stiffness K");
+    v("motor_inertia_scale", motor_inertia_scale, "", "scale of the motor inertia B");
+    v("friction_scale", friction_scale, "", "scale of Coulomb, stiction and viscous friction");
+    v("damping_scale", damping_scale, "", "scale of the joint damping D_j");
+  }
+  void Validate(const ParamPath& at, const ParamContext& ctx = {}) const;
 };
 
 struct PlantOptions {
@@ -137,12 +229,12 @@ struct PlantOptions {
   int substeps = 2;              ///< RK4 steps per control period (2 -> 8 kHz)
 
   // --- drive physics ---------------------------------------------------------------------------
-  bool friction = true;                          ///< motor friction tau_f of eq. (1)
+  bool friction = true;  ///< motor friction tau_f of eq. (1)
   FrictionModel friction_model = FrictionModel::kFromRobot;
-  double smooth_friction_velocity = 1e-3;        ///< v_eps of tanh(v / v_eps) for kSmooth [rad/s]
-  bool joint_damping = true;                     ///< D_j (dtheta - dq) in eq. (3), from the drives
-  bool torque_saturation = true;                 ///< |u| <= JointDrive::max_motor_torque
-  bool torque_rate_limit = true;                 ///< |du/dt| <= JointDrive::max_torque_rate
+  double smooth_friction_velocity = 1e-3;  ///< v_eps of tanh(v / v_eps) for kSmooth [rad/s]
+  bool joint_damping = true;               ///< D_j (dtheta - dq) in eq. (3), from the drives
+  bool torque_saturation = true;           ///< |u| <= JointDrive::max_motor_torque
+  bool torque_rate_limit = true;           ///< |du/dt| <= JointDrive::max_torque_rate
 
   // --- base ----------------------------------------------------------------------------------
   BaseAttitudeControlOptions base_attitude_control;
@@ -159,8 +251,28 @@ struct PlantOptions {
   PlantPerturbation perturbation;
 
   // --- divergence detection ------------------------------------------------------------------
-  double max_speed = 1e3;        ///< any |v|, |dtheta| above this [rad/s or m/s] = diverged
-  double max_deflection = 1.0;   ///< any |theta - q| above this [rad] = diverged
+  double max_speed = 1e3;       ///< any |v|, |dtheta| above this [rad/s or m/s] = diverged
+  double max_deflection = 1.0;  ///< any |theta - q| above this [rad] = diverged
+
+  void Visit(ParamVisitor& v) {
+    v("control_rate", control_rate, "Hz", "control rate; a step advances 1 / control_rate");
+    v("substeps", substeps, "", "RK4 steps per control period");
+    v("friction", friction, "", "simulate motor friction (parameters of the robot file)");
+    v("friction_model", friction_model, "", "from_robot, stick_slip, lugre or smooth");
+    v("smooth_friction_velocity", smooth_friction_velocity, "rad/s", "v_eps of the smooth law");
+    v("joint_damping", joint_damping, "", "physical joint damping D_j of the robot file");
+    v("torque_saturation", torque_saturation, "", "clip |u| at the drive's max motor torque");
+    v("torque_rate_limit", torque_rate_limit, "", "clip du/dt at the drive's max torque rate");
+    v("base_attitude_control", base_attitude_control, "", "attitude control of the satellite");
+    v("wrenches", wrenches, "", "scripted external wrenches");
+    v("walls", walls, "", "compliant walls");
+    v("target", target, "", "free-floating target body");
+    v("sensors", sensors, "", "what the controller sees");
+    v("perturbation", perturbation, "", "plant parameters relative to the robot file");
+    v("max_speed", max_speed, "rad/s, m/s", "divergence detection: speed limit");
+    v("max_deflection", max_deflection, "rad", "divergence detection: joint deflection limit");
+  }
+  void Validate(const ParamPath& at, const ParamContext& ctx = {}) const;
 };
 
 }  // namespace orbitank

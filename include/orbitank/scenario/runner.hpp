@@ -13,9 +13,11 @@
 // *interrupt becomes true; the CSV then holds every tick up to that point, and the status says so.
 #include <atomic>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "orbitank/plant/plant.hpp"
 #include "orbitank/robot/robot.hpp"
 #include "orbitank/scenario/event_outcome.hpp"
 #include "orbitank/scenario/metrics.hpp"
@@ -84,9 +86,16 @@ struct RunResult {
 /// applied. Throws ConfigError naming the scenario file and key on any problem.
 Robot BuildRobot(const Scenario& scenario);
 
-/// Everything RunScenario checks before its loop, without running: the scenario against the robot
-/// (ValidateScenario with the joint count) and the controller's construction. Throws the same
-/// ConfigError RunScenario would (`orbitank check`).
+/// The scenario's plant for this nominal robot, exactly as a run builds it: the scenario checked
+/// against the robot, the random perturbation on the plant's copy, the scenario's plant options
+/// (contacts placed at the TCP's start pose), the RK4 step from the stiffest elastic mode; reset
+/// to rest at robot.q_home. result (optional) receives the plant step and its warnings.
+std::unique_ptr<Plant> BuildPlant(const Scenario& scenario, const Robot& robot,
+                                  RunResult* result = nullptr);
+
+/// Everything RunScenario checks before its loop, without running: it builds the robot, the
+/// plant, the controller and the motion exactly as a run does, so it throws the same ConfigError
+/// RunScenario would (`orbitank check`).
 void CheckScenario(const Scenario& scenario);
 /// The planned desired TCP motion of the scenario (limits applied, stretched if they require).
 Trajectory PlanTrajectory(const Scenario& scenario, const Robot& robot);

@@ -1,0 +1,113 @@
+// Validation of the plant's option structs (plant_options.hpp): one Validate per struct, naming
+// the failing key by its schema path. Plant's constructor (via PlantModel) calls
+// PlantOptions::Validate, so every caller gets the same rule and the same message.
+#include "orbitank/plant/plant_options.hpp"
+
+#include <cmath>
+
+#include <Eigen/Eigenvalues>
+
+namespace orbitank {
+namespace {
+
+void CheckFrame(const ParamPath& at, const std::string& frame, const ParamContext& ctx) {
+  if (ctx.has_frame) at.Check(ctx.has_frame(frame), "frame", "unknown frame '", frame, "'");
+}
+
+// The contact law of walls and the target: k, c, mu >= 0, slip_velocity > 0, depth >= 0.
+void CheckContactLaw(const ParamPath& at, double stiffness, double damping, double friction,
+                     double slip_velocity, double damping_depth) {
+  at.CheckAtLeast("stiffness", stiffness, 0.0);
+  at.CheckAtLeast("damping", damping, 0.0);
+  at.CheckAtLeast("friction", friction, 0.0);
+  at.CheckPositive("slip_velocity", slip_velocity);
+  at.CheckAtLeast("damping_depth", damping_depth, 0.0);
+}
+
+}  // namespace
+
+void ExternalWrenchScript::Validate(const ParamPath& at, const ParamContext& ctx) const {
+  CheckFrame(at, frame, ctx);
+  at.Check(std::isfinite(start), "start", "must be finite, got ", start);
+  at.CheckAtLeast("duration", duration, 0.0);
+  at.Check(kind != WrenchProfile::kRamp || duration > 0.0, "duration",
+           "a ramp needs a rise time > 0");
+  at.Check(wrench.allFinite(), "wrench", "must be finite");
+}
+
+void WallContact::Validate(const ParamPath& at, const ParamContext& ctx) const {
+  CheckFrame(at, frame, ctx);
+  at.Check(point_W.allFinite(), "point", "must be finite");
+  at.Check(normal_W.allFinite() && normal_W.norm() > 1e-9, "normal", "must not be zero");
+  CheckContactLaw(at, stiffness, damping, friction, slip_velocity, damping_depth);
+}
+
+void TargetBody::Validate(const ParamPath& at, const ParamContext& ctx) const {
+  if (!enabled) return;
+  CheckFrame(at, frame, ctx);
+  at.CheckPositive("mass", mass);
+  const Eigen::SelfAdjointEigenSolver<Matrix3> es(0.5 * (inertia + inertia.transpose()));
+  at.Check(inertia.allFinite() && es.eigenvalues().minCoeff() > 0.0 &&
+               (inertia - inertia.transpose()).norm() < 1e-9,
+           "inertia", "must be symmetric positive definite");
+  at.Check(position_W.allFinite(), "position", "must be finite");
+  at.Check(attitude.coeffs().allFinite() && attitude.norm() > 0.5, "attitude",
+           "must be a (nearly) unit quaternion");
+  at.Check(twist.allFinite(), "twist", "must be finite");
+  at.CheckPositive("radius", radius);
+  at.CheckAtLeast("tool_radius", tool_radius, 0.0);
+  CheckContactLaw(at, stiffness, damping, friction, slip_velocity, damping_depth);
+}
+
+void BaseAttitudeControlOptions::Validate(const ParamPath& at, const ParamContext&) const {
+  at.CheckAtLeast("kp", kp, 0.0);
+  at.CheckAtLeast("kd", kd, 0.0);
+  at.Check((max_torque.array() >= 0.0).all(), "max_torque", "must be >= 0 (inf: no limit)");
+  at.Check(std::abs(reference.norm() - 1.0) < 1e-6, "reference", "must be a unit quaternion");
+}
+
+void SensorChannel::Validate(const ParamPath& at, const ParamContext&) const {
+  at.CheckAtLeast("noise_stddev", noise_stddev, 0.0);
+  at.CheckAtLeast("quantum", quantum, 0.0);
+}
+
+void SensorOptions::Validate(const ParamPath& at, const ParamContext& ctx) const {
+  at.Check(delay_ticks >= 0 && delay_ticks <= 100000, "delay_ticks", "must be in [0, 100000], got ",
+           delay_ticks);
+  for (const auto& [key, c] :
+       {std::pair{"theta", &theta}, std::pair{"dtheta", &dtheta}, std::pair{"tau", &tau},
+        std::pair{"dtau", &dtau}, std::pair{"base_position", &base_position},
+        std::pair{"base_attitude", &base_attitude},
+        std::pair{"base_linear_velocity", &base_linear_velocity},
+        std::pair{"base_angular_velocity", &base_angular_velocity},
+        std::pair{"ft_force", &ft_force}, std::pair{"ft_torque", &ft_torque}})
+    c->Validate(at / key, ctx);
+}
+
+void PlantPerturbation::Validate(const ParamPath& at, const ParamContext&) const {
+  for (const auto& [key, v] : {std::pair{"link_mass_scale", link_mass_scale},
+                               std::pair{"base_mass_scale", base_mass_scale},
+                               std::pair{"stiffness_scale", stiffness_scale},
+                               std::pair{"motor_inertia_scale", motor_inertia_scale}})
+    at.CheckPositive(key, v);
+  at.CheckAtLeast("friction_scale", friction_scale, 0.0);
+  at.CheckAtLeast("damping_scale", damping_scale, 0.0);
+}
+
+void PlantOptions::Validate(const ParamPath& at, const ParamContext& ctx) const {
+  at.CheckPositive("control_rate", control_rate);
+  at.Check(substeps >= 1 && substeps <= 1000, "substeps", "must be in [1, 1000], got ", substeps);
+  at.CheckPositive("smooth_friction_velocity", smooth_friction_velocity);
+  // inf switches the divergence detection off.
+  at.Check(max_speed > 0.0, "max_speed", "must be > 0, got ", max_speed);
+  at.Check(max_deflection > 0.0, "max_deflection", "must be > 0, got ", max_deflection);
+  base_attitude_control.Validate(at / "base_attitude_control", ctx);
+  for (std::size_t i = 0; i < wrenches.size(); ++i)
+    wrenches[i].Validate(at.Element("wrenches", i), ctx);
+  for (std::size_t i = 0; i < walls.size(); ++i) walls[i].Validate(at.Element("walls", i), ctx);
+  target.Validate(at / "target", ctx);
+  sensors.Validate(at / "sensors", ctx);
+  perturbation.Validate(at / "perturbation", ctx);
+}
+
+}  // namespace orbitank
