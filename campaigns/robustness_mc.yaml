@@ -10,19 +10,19 @@ base: point_to_point
 runs: 230
 seed: 2026
 set:
-  sensors.theta_noise: 1.0e-5          # encoder [rad], as scenarios/robustness.yaml
-  sensors.dtheta_noise: 1.0e-3
-  sensors.dtau_noise: 5.0
-  sensors.base_position_noise: 1.0e-4
-  sensors.base_attitude_noise: 1.0e-5
+  plant.sensors.theta.noise_stddev: 1.0e-5   # encoder [rad], as scenarios/robustness.yaml
+  plant.sensors.dtheta.noise_stddev: 1.0e-3
+  plant.sensors.dtau.noise_stddev: 5.0
+  plant.sensors.base_position.noise_stddev: 1.0e-4
+  plant.sensors.base_attitude.noise_stddev: 1.0e-5
 parameters:
   variant: {choice: [impedance, position]}
-  perturbation.link_mass_scale: {uniform: [0.8, 1.2]}
-  perturbation.stiffness_scale: {uniform: [0.8, 1.2]}
-  perturbation.motor_inertia_scale: {uniform: [0.8, 1.2]}
-  perturbation.friction_scale: {uniform: [0.8, 1.2]}
-  sensors.tau_noise: {normal: {mean: 0.05, stddev: 0.02, min: 0.0, max: 0.1}}   # [Nm]
-  sensors.delay_ticks: {integer: [0, 2]}
+  plant.perturbation.link_mass_scale: {uniform: [0.8, 1.2]}
+  plant.perturbation.stiffness_scale: {uniform: [0.8, 1.2]}
+  plant.perturbation.motor_inertia_scale: {uniform: [0.8, 1.2]}
+  plant.perturbation.friction_scale: {uniform: [0.8, 1.2]}
+  plant.sensors.tau.noise_stddev: {normal: {mean: 0.05, stddev: 0.02, min: 0.0, max: 0.1}}   # [Nm]
+  plant.sensors.delay_ticks: {integer: [0, 2]}
 group_by: [variant]
 worst: {count: 3, metrics: [max_position_error, passivity_margin, interval_margin]}
 keep_series: worst_and_failing

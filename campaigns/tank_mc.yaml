@@ -25,11 +25,11 @@ set:
   trajectory.waypoints: "[{position: [0.0, ${dy}, 0.0], duration: 2.5, hold: 0.8}, {position: [0.0, 0.0, 0.0], duration: 2.5, hold: 0.5}]"
   # Per newton of load: the TCP force [0.6672, 0.6868, 0.2888] and on the bus the opposite force
   # with the pair's moment [0.9284, -0.576, -0.7744] (tank_worth's wrenches / 25 N).
-  wrenches: "[{profile: ramp, start: 0.2, duration: 0.5, wrench: [${load*0.6672}, ${load*0.6868}, ${load*0.2888}, 0, 0, 0]},
-    {profile: ramp, start: 4.3, duration: 0.5, wrench: [${load*-0.6672}, ${load*-0.6868}, ${load*-0.2888}, 0, 0, 0]},
-    {profile: ramp, start: 0.2, duration: 0.5, frame: satellite_bus, wrench: [${load*-0.6672}, ${load*-0.6868}, ${load*-0.2888}, ${load*0.9284}, ${load*-0.576}, ${load*-0.7744}]},
-    {profile: ramp, start: 4.3, duration: 0.5, frame: satellite_bus, wrench: [${load*0.6672}, ${load*0.6868}, ${load*0.2888}, ${load*-0.9284}, ${load*0.576}, ${load*0.7744}]}]"
-  contacts: "[{kind: wall, offset: [0.0, ${dy*reach}, 0.0], normal: [0.0, -1.0, 0.0], stiffness: ${k}, damping: 30.0, friction: 0.1}]"
+  plant.wrenches: "[{kind: ramp, start: 0.2, duration: 0.5, wrench: [${load*0.6672}, ${load*0.6868}, ${load*0.2888}, 0, 0, 0]},
+    {kind: ramp, start: 4.3, duration: 0.5, wrench: [${load*-0.6672}, ${load*-0.6868}, ${load*-0.2888}, 0, 0, 0]},
+    {kind: ramp, start: 0.2, duration: 0.5, frame: satellite_bus, wrench: [${load*-0.6672}, ${load*-0.6868}, ${load*-0.2888}, ${load*0.9284}, ${load*-0.576}, ${load*-0.7744}]},
+    {kind: ramp, start: 4.3, duration: 0.5, frame: satellite_bus, wrench: [${load*0.6672}, ${load*0.6868}, ${load*0.2888}, ${load*-0.9284}, ${load*0.576}, ${load*0.7744}]}]"
+  plant.walls: "[{anchor: frame_start, point: [0.0, ${dy*reach}, 0.0], normal: [0.0, -1.0, 0.0], stiffness: ${k}, damping: 30.0, friction: 0.1}]"
 group_by: [variant, $reach]
 worst: {count: 3, metrics: [interval_margin, true_energy_margin, max_position_error]}
 keep_series: worst

@@ -14,78 +14,78 @@ controller: {supervisor: {enabled: false}}
 variants:
   impedance_0:
     controller: {mode: impedance, observer_kind: p}
-    sensors: {delay_ticks: 0}
+    plant: {sensors: {delay_ticks: 0}}
     thresholds: {max_position_error: 0.002, min_tank_energy: 0.1, min_passivity_margin: -0.05,
                  min_true_energy_margin: -0.006}  # measured -0.0054 J
   impedance_1:
     controller: {mode: impedance, observer_kind: p}
-    sensors: {delay_ticks: 1}
+    plant: {sensors: {delay_ticks: 1}}
     thresholds: {max_position_error: 0.002, min_tank_energy: 0.1, min_passivity_margin: -0.05,
                  min_true_energy_margin: -0.006}  # measured -0.0054 J
   impedance_2:
     controller: {mode: impedance, observer_kind: p}
-    sensors: {delay_ticks: 2}
+    plant: {sensors: {delay_ticks: 2}}
     thresholds: {max_position_error: 0.002, min_tank_energy: 0.1, min_passivity_margin: -0.05,
                  min_true_energy_margin: -0.006}  # measured -0.0054 J
   impedance_3:
     controller: {mode: impedance, observer_kind: p}
-    sensors: {delay_ticks: 3}
+    plant: {sensors: {delay_ticks: 3}}
     thresholds: {max_position_error: 0.002, min_tank_energy: 0.1, min_passivity_margin: -0.05,
                  min_true_energy_margin: -0.006}  # measured -0.0054 J
   impedance_4:
     controller: {mode: impedance, observer_kind: p}
-    sensors: {delay_ticks: 4}
+    plant: {sensors: {delay_ticks: 4}}
     thresholds: {max_position_error: 0.002, min_tank_energy: 0.1, min_passivity_margin: -0.05,
                  min_true_energy_margin: -0.006}  # measured -0.0054 J
   impedance_5:
     controller: {mode: impedance, observer_kind: p}
-    sensors: {delay_ticks: 5}
+    plant: {sensors: {delay_ticks: 5}}
     thresholds: {expect_unstable: true, min_base_attitude_drift: 0.0105}  # beyond the margin
   impedance_6:
     controller: {mode: impedance, observer_kind: p}
-    sensors: {delay_ticks: 6}
+    plant: {sensors: {delay_ticks: 6}}
     thresholds: {expect_unstable: true, min_base_attitude_drift: 0.0105}  # beyond the margin
   impedance_7:
     controller: {mode: impedance, observer_kind: p}
-    sensors: {delay_ticks: 7}
+    plant: {sensors: {delay_ticks: 7}}
     thresholds: {expect_unstable: true, min_base_attitude_drift: 0.0105}  # beyond the margin
   impedance_8:
     controller: {mode: impedance, observer_kind: p}
-    sensors: {delay_ticks: 8}
+    plant: {sensors: {delay_ticks: 8}}
     thresholds: {expect_unstable: true, min_base_attitude_drift: 0.0105}  # beyond the margin
   position_0:
     controller: {mode: position, observer_kind: pi}
-    sensors: {delay_ticks: 0}
+    plant: {sensors: {delay_ticks: 0}}
     thresholds: {max_position_error: 0.002}
   position_1:
     controller: {mode: position, observer_kind: pi}
-    sensors: {delay_ticks: 1}
+    plant: {sensors: {delay_ticks: 1}}
     thresholds: {max_position_error: 0.002}
   position_2:
     controller: {mode: position, observer_kind: pi}
-    sensors: {delay_ticks: 2}
+    plant: {sensors: {delay_ticks: 2}}
     thresholds: {max_position_error: 0.002}
   position_3:
     controller: {mode: position, observer_kind: pi}
-    sensors: {delay_ticks: 3}
+    plant: {sensors: {delay_ticks: 3}}
     thresholds: {max_position_error: 0.002}
   position_4:
     controller: {mode: position, observer_kind: pi}
-    sensors: {delay_ticks: 4}
+    plant: {sensors: {delay_ticks: 4}}
     thresholds: {max_position_error: 0.002}
   position_5:
     controller: {mode: position, observer_kind: pi}
-    sensors: {delay_ticks: 5}
+    plant: {sensors: {delay_ticks: 5}}
     thresholds: {expect_unstable: true, min_base_attitude_drift: 0.0105}  # beyond the margin
   position_6:
     controller: {mode: position, observer_kind: pi}
-    sensors: {delay_ticks: 6}
+    plant: {sensors: {delay_ticks: 6}}
     thresholds: {expect_unstable: true, min_base_attitude_drift: 0.0105}  # beyond the margin
   position_7:
     controller: {mode: position, observer_kind: pi}
-    sensors: {delay_ticks: 7}
+    plant: {sensors: {delay_ticks: 7}}
     thresholds: {expect_unstable: true, min_base_attitude_drift: 0.0105}  # beyond the margin
   position_8:
     controller: {mode: position, observer_kind: pi}
-    sensors: {delay_ticks: 8}
+    plant: {sensors: {delay_ticks: 8}}
     thresholds: {expect_unstable: true, min_base_attitude_drift: 0.0105}  # beyond the margin

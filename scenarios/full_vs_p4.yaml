@@ -13,7 +13,7 @@ variants:
   p4_attitude_control:
     description: "law (36) with the satellite holding its attitude (P.4 'compensated by satellite')"
     controller: {mode: impedance, law: p4}
-    plant: {base_attitude_control: true}
+    plant: {base_attitude_control: {enabled: true}}
 thresholds:
   max_position_error: 0.01
   min_tank_energy: 0.1

@@ -20,11 +20,10 @@ trajectory:
 controller:
   observer_kind: p
 plant:
-  base_attitude_control: true
-  base_attitude_max_torque: 30.0
-contacts:
-  - {kind: wall, offset: [0.0, 0.0, -0.03], normal: [0.0, 0.0, 1.0], stiffness: 3000, damping: 30,
-     friction: 0.1}
+  base_attitude_control: {enabled: true, max_torque: 30.0}
+  walls:   # 3 cm below the TCP's start, facing it
+    - {anchor: frame_start, point: [0.0, 0.0, -0.03], normal: [0.0, 0.0, 1.0], stiffness: 3000,
+       damping: 30, friction: 0.1}
 thresholds:
   min_contact_force: 5.0      # contact really happened
   max_contact_force: 40.0
@@ -36,14 +35,16 @@ variants:
   wall_no_tank:
     controller: {tank: {enabled: false}}
   target_tank:
-    contacts:
-      - {kind: floating_target, offset: [0.0, 0.0, -0.03], normal: [0.0, 0.0, 1.0], stiffness: 3000,
-         damping: 30, target_mass: 20, target_inertia: 0.5, target_radius: 0.2}
+    plant:   # a sphere whose top is 3 cm below the TCP's start
+      walls: []
+      target: {enabled: true, anchor: frame_start, position: [0.0, 0.0, -0.23], radius: 0.2,
+               mass: 20, inertia: [0.5, 0, 0, 0, 0.5, 0, 0, 0, 0.5], stiffness: 3000, damping: 30}
     thresholds: {min_tank_energy: 0.1, min_passivity_margin: -0.05, min_contact_force: 1.0,
                  min_true_energy_margin: -0.010}  # measured -0.009 J
   target_no_tank:
     controller: {tank: {enabled: false}}
-    contacts:
-      - {kind: floating_target, offset: [0.0, 0.0, -0.03], normal: [0.0, 0.0, 1.0], stiffness: 3000,
-         damping: 30, target_mass: 20, target_inertia: 0.5, target_radius: 0.2}
+    plant:
+      walls: []
+      target: {enabled: true, anchor: frame_start, position: [0.0, 0.0, -0.23], radius: 0.2,
+               mass: 20, inertia: [0.5, 0, 0, 0, 0.5, 0, 0, 0, 0.5], stiffness: 3000, damping: 30}
     thresholds: {min_contact_force: 1.0}

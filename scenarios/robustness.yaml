@@ -4,13 +4,14 @@
 name: robustness
 description: "point-to-point task, plant parameters +-20 % and sensor noise, nominal controller"
 extends: point_to_point
-sensors:
-  theta_noise: 1.0e-5          # encoder [rad] (about 19 bit per turn)
-  dtheta_noise: 1.0e-3
-  tau_noise: 0.05              # torque sensor [Nm]
-  dtau_noise: 5.0
-  base_position_noise: 1.0e-4
-  base_attitude_noise: 1.0e-5
+plant:
+  sensors:                     # noise standard deviations
+    theta: {noise_stddev: 1.0e-5}      # encoder [rad] (about 19 bit per turn)
+    dtheta: {noise_stddev: 1.0e-3}
+    tau: {noise_stddev: 0.05}          # torque sensor [Nm]
+    dtau: {noise_stddev: 5.0}
+    base_position: {noise_stddev: 1.0e-4}
+    base_attitude: {noise_stddev: 1.0e-5}
 thresholds:
   max_position_error: 0.01
   min_tank_energy: 0.1
@@ -18,17 +19,17 @@ thresholds:
 variants:
   heavy_soft:
     controller: {mode: impedance}
-    perturbation: {link_mass_scale: 1.2, stiffness_scale: 0.8, motor_inertia_scale: 1.2, friction_scale: 1.2}
+    plant: {perturbation: {link_mass_scale: 1.2, stiffness_scale: 0.8, motor_inertia_scale: 1.2, friction_scale: 1.2}}
     thresholds: {min_true_energy_margin: -0.012}  # measured -0.0105 J
   light_stiff:
     controller: {mode: impedance}
-    perturbation: {link_mass_scale: 0.8, stiffness_scale: 1.2, motor_inertia_scale: 0.8, friction_scale: 0.8}
+    plant: {perturbation: {link_mass_scale: 0.8, stiffness_scale: 1.2, motor_inertia_scale: 0.8, friction_scale: 0.8}}
   random_20:
     controller: {mode: impedance}
-    perturbation: {random_range: 0.2}
+    plant: {perturbation: {random_range: 0.2}}
     thresholds: {min_true_energy_margin: -0.0066}  # measured -0.0059 J
   position_heavy_soft:
     controller: {mode: position, observer_kind: pi}
-    perturbation: {link_mass_scale: 1.2, stiffness_scale: 0.8, motor_inertia_scale: 1.2, friction_scale: 1.2}
+    plant: {perturbation: {link_mass_scale: 1.2, stiffness_scale: 0.8, motor_inertia_scale: 1.2, friction_scale: 1.2}}
     # Robustness criterion for every variant: still within the paper's 1 cm level.
     thresholds: {min_tank_energy: ~, min_passivity_margin: ~}

@@ -22,23 +22,22 @@ trajectory:
 controller:
   observer_kind: p
 plant:
-  base_attitude_control: true
-  base_attitude_max_torque: 30.0
-# The load on the TCP (ramped on before each outward move, off after it) and its reaction on
-# the bus: -F at the bus origin plus the moment -r x F of the pair (r: mid-path TCP position).
-wrenches:
-  - {profile: ramp, start: 0.2, duration: 0.5, wrench: [16.68, 17.17, 7.22, 0, 0, 0]}
-  - {profile: ramp, start: 4.3, duration: 0.5, wrench: [-16.68, -17.17, -7.22, 0, 0, 0]}
-  - {profile: ramp, start: 7.7, duration: 0.5, wrench: [16.68, 17.17, 7.22, 0, 0, 0]}
-  - {profile: ramp, start: 11.8, duration: 0.5, wrench: [-16.68, -17.17, -7.22, 0, 0, 0]}
-  - {profile: ramp, start: 0.2, duration: 0.5, frame: satellite_bus,
-     wrench: [-16.68, -17.17, -7.22, 23.21, -14.4, -19.36]}
-  - {profile: ramp, start: 4.3, duration: 0.5, frame: satellite_bus,
-     wrench: [16.68, 17.17, 7.22, -23.21, 14.4, 19.36]}
-  - {profile: ramp, start: 7.7, duration: 0.5, frame: satellite_bus,
-     wrench: [-16.68, -17.17, -7.22, 23.21, -14.4, -19.36]}
-  - {profile: ramp, start: 11.8, duration: 0.5, frame: satellite_bus,
-     wrench: [16.68, 17.17, 7.22, -23.21, 14.4, 19.36]}
+  base_attitude_control: {enabled: true, max_torque: 30.0}
+  # The load on the TCP (ramped on before each outward move, off after it) and its reaction on
+  # the bus: -F at the bus origin plus the moment -r x F of the pair (r: mid-path TCP position).
+  wrenches:
+    - {kind: ramp, start: 0.2, duration: 0.5, wrench: [16.68, 17.17, 7.22, 0, 0, 0]}
+    - {kind: ramp, start: 4.3, duration: 0.5, wrench: [-16.68, -17.17, -7.22, 0, 0, 0]}
+    - {kind: ramp, start: 7.7, duration: 0.5, wrench: [16.68, 17.17, 7.22, 0, 0, 0]}
+    - {kind: ramp, start: 11.8, duration: 0.5, wrench: [-16.68, -17.17, -7.22, 0, 0, 0]}
+    - {kind: ramp, start: 0.2, duration: 0.5, frame: satellite_bus,
+       wrench: [-16.68, -17.17, -7.22, 23.21, -14.4, -19.36]}
+    - {kind: ramp, start: 4.3, duration: 0.5, frame: satellite_bus,
+       wrench: [16.68, 17.17, 7.22, -23.21, 14.4, 19.36]}
+    - {kind: ramp, start: 7.7, duration: 0.5, frame: satellite_bus,
+       wrench: [-16.68, -17.17, -7.22, 23.21, -14.4, -19.36]}
+    - {kind: ramp, start: 11.8, duration: 0.5, frame: satellite_bus,
+       wrench: [16.68, 17.17, 7.22, -23.21, 14.4, 19.36]}
 thresholds:
   max_position_error: 0.1     # the load deflects the soft impedance by 3-5 cm
 variants:

@@ -1,7 +1,7 @@
-// The plant simulator from Python (plant/plant.hpp), configured by a dict of scenario keys (plant,
-// sensors, contacts, wrenches, perturbation, seed, controller.rate_hz), as the runner configures
-// it from a scenario. Step API: sense(m) -> Measurement, step(u) -> status; the batch API
-// (run) is in bind_rollout.cpp.
+// The plant simulator from Python (plant/plant.hpp), configured by a dict of scenario keys (plant:
+// the plant's options with walls, target, wrenches, sensors, perturbation; seed;
+// controller.rate_hz), built as the runner builds it (BuildPlant, scenario/runner.hpp). Step API:
+// sense(m) -> Measurement, step(u) -> status; the batch API (run) is in bind_rollout.cpp.
 #include "orbitank/plant/plant.hpp"
 #include "orbitank/scenario/runner.hpp"
 #include "orbitank/scenario/scenario_yaml.hpp"
@@ -16,8 +16,7 @@ std::unique_ptr<Plant> MakePlant(const Robot& robot, const Scenario& s) {
 }
 
 const std::set<std::string>& PlantKeys() {
-  static const std::set<std::string> keys = {"plant",        "sensors", "contacts",  "wrenches",
-                                             "perturbation", "seed",    "controller"};
+  static const std::set<std::string> keys = {"plant", "seed", "controller"};
   return keys;
 }
 
@@ -62,8 +61,9 @@ void BindPlantClass(py::module_& m) {
   using RO = py::return_value_policy;
   py::class_<Plant>(m, "Plant",
                     "The ground-truth simulator (eqs. (1)-(4)): robot, friction, contacts, "
-                    "sensors. config: a dict of scenario keys (plant, sensors, contacts, wrenches, "
-                    "perturbation, seed, controller: {rate_hz}); starts at rest at q_home.")
+                    "sensors. config: a dict of scenario keys (plant: {walls, target, wrenches, "
+                    "sensors, perturbation, ...}, seed, controller: {rate_hz}); starts at rest at "
+                    "q_home.")
       .def(py::init([](const Robot& robot, py::handle config) {
              return MakePlant(robot, ScenarioFromDict(config, PlantKeys()));
            }),

@@ -19,7 +19,7 @@ PlantData::PlantData(const PlantModel& m)
       attitude(m.options.base_attitude_control),
       rk4(m.layout.dim, m.pose_blocks),
       stage_data(m.model()),
-      sensors(m.options.sensors, m.n, m.ft_frame >= 0) {
+      sensors(m.options.sensors, m.options.seed, m.n, m.ft_frame >= 0) {
   const int n = m.n;
   tau.setZero(n);
   tau_f.setZero(n);

@@ -5,7 +5,10 @@
 #include <cmath>
 #include <limits>
 
+#include <random>
+
 #include "orbitank/common/error.hpp"
+#include "orbitank/dynamics/algorithms.hpp"
 #include "orbitank/plant/energy_ledger.hpp"
 
 namespace orbitank::plant {
@@ -16,13 +19,54 @@ namespace {
 const PlantOptions& Validated(const Robot& nominal, const PlantOptions& options) {
   ParamContext ctx;
   ctx.njoints = nominal.model.njoints;
-  ctx.has_frame = [&](const std::string& f) { return nominal.model.FrameIndex(f) >= 0; };
+  ctx.has_frame = [&](const std::string& f) { return ContactFrame(nominal.model, f) >= 0; };
   options.Validate(ParamPath("plant"), ctx);
   return options;
 }
 
-Robot PerturbedRobot(const Robot& nominal, const PlantPerturbation& p) {
+// Per link and per joint factors in [1-r, 1+r] from the plant's seed.
+void ApplyRandomPerturbation(double r, std::uint64_t seed, Robot* robot) {
+  if (r <= 0.0) return;
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> f(1.0 - r, 1.0 + r);
+  for (int i = 1; i < robot->model.nbodies; ++i) {
+    const double k = f(rng);
+    robot->model.inertia[static_cast<std::size_t>(i)].mass *= k;
+    robot->model.inertia[static_cast<std::size_t>(i)].inertia_com *= k;
+  }
+  for (auto& d : robot->drives) {
+    d.stiffness *= f(rng);
+    d.motor_inertia *= f(rng);
+    const double k = f(rng);
+    d.friction.coulomb *= k;
+    d.friction.stiction *= k;
+    d.friction.viscous *= k;
+  }
+}
+
+// Where an anchored contact's offsets start: the frame's origin at rest in the home pose.
+Vector3 StartPosition(const Model& m, const VectorX& q_home, int frame) {
+  VectorX q = m.Neutral();
+  q.segment(m.joint_q_offset(), m.njoints) = q_home;
+  Data data(m);
+  ForwardKinematics(m, data, q);
+  return data.X_WF[static_cast<std::size_t>(frame)].translation();
+}
+
+}  // namespace
+
+int ContactFrame(const Model& model, const std::string& name) {
+  return name.empty() ? model.tcp_frame : model.FrameIndex(name);
+}
+
+}  // namespace orbitank::plant
+
+namespace orbitank {
+
+Robot PlantRobot(const Robot& nominal, const PlantOptions& options) {
+  const PlantPerturbation& p = options.perturbation;
   Robot r = nominal;
+  plant::ApplyRandomPerturbation(p.random_range, options.seed, &r);
   for (int i = 0; i < r.model.nbodies; ++i) {
     const double s = i == 0 ? p.base_mass_scale : p.link_mass_scale;
     r.model.inertia[i].mass *= s;
@@ -38,6 +82,11 @@ Robot PerturbedRobot(const Robot& nominal, const PlantPerturbation& p) {
   }
   return r;
 }
+
+}  // namespace orbitank
+
+namespace orbitank::plant {
+namespace {
 
 void ValidateRobot(const Robot& robot, const PlantOptions& options) {
   const Model& model = robot.model;
@@ -74,7 +123,7 @@ int SiteOf(const Model& model, int frame, std::vector<WrenchSite>* sites) {
 }  // namespace
 
 PlantModel::PlantModel(const Robot& nominal, const PlantOptions& opt)
-    : robot(PerturbedRobot(nominal, Validated(nominal, opt).perturbation)), options(opt) {
+    : robot(PlantRobot(nominal, Validated(nominal, opt))), options(opt) {
   const Model& m = robot.model;
   ValidateRobot(robot, options);
   n = m.njoints;
@@ -107,17 +156,23 @@ void PlantModel::InitActuation() {
 void PlantModel::InitEnvironment() {
   const Model& m = robot.model;
   for (std::size_t i = 0; i < options.wrenches.size(); ++i) {
-    const int f = m.FrameIndex(options.wrenches[i].frame);
+    const int f = ContactFrame(m, options.wrenches[i].frame);
     wrench_site.push_back(SiteOf(m, f, &sites));
   }
   for (std::size_t i = 0; i < options.walls.size(); ++i) {
-    const int f = m.FrameIndex(options.walls[i].frame);
-    options.walls[i].normal_W.normalize();
+    WallContact& w = options.walls[i];
+    const int f = ContactFrame(m, w.frame);
+    if (w.anchor == ContactAnchor::kFrameStart) w.point_W += StartPosition(m, robot.q_home, f);
+    w.anchor = ContactAnchor::kWorld;
+    w.normal_W.normalize();
     wall_site.push_back(SiteOf(m, f, &sites));
   }
   if (options.target.enabled) {
     TargetBody& tb = options.target;
-    const int f = m.FrameIndex(tb.frame);
+    const int f = ContactFrame(m, tb.frame);
+    if (tb.anchor == ContactAnchor::kFrameStart)
+      tb.position_W = StartPosition(m, robot.q_home, f) + tb.position_W;
+    tb.anchor = ContactAnchor::kWorld;
     tb.attitude.normalize();
     bodies.emplace_back(tb.mass, tb.inertia);
     const ContactLaw law{tb.stiffness, tb.damping, tb.friction, tb.slip_velocity, tb.damping_depth};

@@ -3,6 +3,7 @@
 // robot, the validated options and everything derived from them once, at construction. The
 // mutable part (state, scratch) is PlantData (plant_data.hpp); the stages read a PlantModel and
 // write a PlantData.
+#include <string>
 #include <vector>
 
 #include "contact.hpp"
@@ -14,6 +15,9 @@
 #include "orbitank/robot/robot.hpp"
 
 namespace orbitank::plant {
+
+/// The frame a contact or wrench names: the robot's TCP for "" (-1 if unknown or no TCP).
+int ContactFrame(const Model& model, const std::string& name);
 
 /// Chart of the floating base's pose block: Integrate (dynamics/algorithms.hpp) moves the base
 /// along the SE(3) exponential of its body twist (tests/plant/integrator_test.cpp checks it).

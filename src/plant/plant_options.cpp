@@ -10,8 +10,11 @@
 namespace orbitank {
 namespace {
 
+// An empty frame is the TCP (ctx.has_frame("") tells whether the robot has one).
 void CheckFrame(const ParamPath& at, const std::string& frame, const ParamContext& ctx) {
-  if (ctx.has_frame) at.Check(ctx.has_frame(frame), "frame", "unknown frame '", frame, "'");
+  if (!ctx.has_frame || ctx.has_frame(frame)) return;
+  at.Check(!frame.empty(), "frame", "empty (the TCP), but the robot has no TCP frame");
+  at.Check(false, "frame", "unknown frame '", frame, "'");
 }
 
 // The contact law of walls and the target: k, c, mu >= 0, slip_velocity > 0, depth >= 0.
@@ -92,6 +95,8 @@ void PlantPerturbation::Validate(const ParamPath& at, const ParamContext&) const
     at.CheckPositive(key, v);
   at.CheckAtLeast("friction_scale", friction_scale, 0.0);
   at.CheckAtLeast("damping_scale", damping_scale, 0.0);
+  at.Check(random_range >= 0.0 && random_range < 0.9, "random_range", "must be in [0, 0.9), got ",
+           random_range);
 }
 
 void PlantOptions::Validate(const ParamPath& at, const ParamContext& ctx) const {

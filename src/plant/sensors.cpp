@@ -6,12 +6,12 @@
 
 namespace orbitank::plant {
 
-SensorModel::SensorModel(const SensorOptions& options, int n, bool has_wrench)
-    : options_(options), has_wrench_(has_wrench) {
+SensorModel::SensorModel(const SensorOptions& options, std::uint64_t seed, int n, bool has_wrench)
+    : options_(options), seed_(seed), has_wrench_(has_wrench) {
   options.Validate(ParamPath("plant.sensors"));
   line_.resize(options.delay_ticks + 1);
   for (Measurement& m : line_) m.Resize(n);
-  rng_.seed(options.seed);
+  rng_.seed(seed_);
 }
 
 double SensorModel::Channel(const SensorChannel& c, double x) {
@@ -56,7 +56,7 @@ void SensorModel::Corrupt(const Measurement& ideal, Measurement* m) {
 }
 
 void SensorModel::Reset(const Measurement& ideal) {
-  rng_.seed(options_.seed);
+  rng_.seed(seed_);
   normal_.reset();
   for (Measurement& m : line_) Corrupt(ideal, &m);
   head_ = 0;

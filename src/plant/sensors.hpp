@@ -1,7 +1,7 @@
 #pragma once
-// Sensor model (docs/plant.md, "Sensors"): what a controller may see. The plant computes the ideal readings from the
-// ground truth; this class adds white Gaussian noise (seeded), quantization and a delay of a
-// whole number of control ticks, per channel (PlantOptions::sensors). Ideal by default.
+// Sensor model (docs/plant.md, "Sensors"): what a controller may see. The plant computes the ideal
+// readings from the ground truth; this class adds white Gaussian noise (seeded), quantization and a
+// delay of a whole number of control ticks, per channel (PlantOptions::sensors). Ideal by default.
 #include <random>
 #include <vector>
 
@@ -13,8 +13,9 @@ namespace orbitank::plant {
 class SensorModel {
  public:
   SensorModel() = default;
-  /// Validates the options (throws ConfigError) and sizes the delay line for n joints.
-  SensorModel(const SensorOptions& options, int n, bool has_wrench);
+  /// Validates the options (throws ConfigError) and sizes the delay line for n joints; the noise
+  /// comes from `seed` (PlantOptions::seed).
+  SensorModel(const SensorOptions& options, std::uint64_t seed, int n, bool has_wrench);
 
   /// Restarts the noise generator from the seed and fills the delay line with `ideal` (corrupted).
   void Reset(const Measurement& ideal);
@@ -27,6 +28,7 @@ class SensorModel {
   double Channel(const SensorChannel& c, double x);
 
   SensorOptions options_;
+  std::uint64_t seed_ = 0;
   bool has_wrench_ = false;
   std::mt19937_64 rng_;
   std::normal_distribution<double> normal_{0.0, 1.0};

@@ -9,7 +9,10 @@ const std::vector<std::string> kXyz = {"x", "y", "z"};
 
 }  // namespace
 
-bool HasEnvironment(const Scenario& s) { return !s.contacts.empty() || !s.wrenches.empty(); }
+bool HasEnvironment(const Scenario& s) {
+  const PlantOptions& p = s.plant.options;
+  return !p.walls.empty() || p.target.enabled || !p.wrenches.empty();
+}
 
 void AddBasePlots(const RunResult& r, const std::string& csv, std::vector<PlotSpec>* plots) {
   const Scenario& s = r.scenario;
@@ -17,8 +20,8 @@ void AddBasePlots(const RunResult& r, const std::string& csv, std::vector<PlotSp
                       "rotation vector of R_B(t) R_B(0)^T [deg]");
   AddSeries(&att, csv, "base_rot_", kXyz, kDeg, "about ");
   plots->push_back(att);
-  PlotSpec pos = Plot("base_translation.png", "Base (satellite) translation" + Tag(s),
-                      "p_B(t) - p_B(0) [mm]");
+  PlotSpec pos =
+      Plot("base_translation.png", "Base (satellite) translation" + Tag(s), "p_B(t) - p_B(0) [mm]");
   for (const std::string& ax : kXyz) {
     pos.stats.push_back({csv, "base_p_" + ax, "B" + ax});
     std::string change = "(";  // appended: GCC 12 warns falsely on "(" + std::string&&

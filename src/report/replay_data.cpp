@@ -11,8 +11,8 @@
 
 #include "orbitank/common/error.hpp"
 #include "orbitank/common/json_text.hpp"
-#include "orbitank/scenario/run_summary.hpp"
 #include "orbitank/scenario/cascade_scenario.hpp"
+#include "orbitank/scenario/run_summary.hpp"
 
 namespace orbitank {
 namespace {
@@ -143,17 +143,35 @@ std::string RobotJson(const Robot& robot, const std::string& urdf) {
   return o;
 }
 
+// A contact's drawing: "point" on its surface facing the robot, outward "normal", "radius".
+std::string ContactJson(const char* kind, const Vector3& point, const Vector3& normal,
+                        double radius) {
+  const Vector3 n = normal.norm() > 0 ? Vector3(normal.normalized()) : Vector3(-1, 0, 0);
+  return std::string("{\"kind\":") + JsonString(kind) + ",\"point\":" + Vec(point) +
+         ",\"normal\":" + Vec(n) + ",\"radius\":" + Num(radius) + "}";
+}
+
 std::string SceneJson(const Scenario& sc, const Samples& s) {
+  // Anchored contacts start at the TCP's first logged position (a frame other than the TCP is
+  // drawn from there too: the replay has no other frame's start).
   const Vector3 p0(s["p_x"][0], s["p_y"][0], s["p_z"][0]);
+  const auto at = [&](ContactAnchor a, const Vector3& p) {
+    return a == ContactAnchor::kFrameStart ? Vector3(p0 + p) : p;
+  };
+  const PlantOptions& plant = sc.plant.options;
+  std::vector<std::string> contacts;
+  for (const WallContact& w : plant.walls)
+    contacts.push_back(ContactJson("wall", at(w.anchor, w.point_W), w.normal_W, 0.0));
+  if (plant.target.enabled) {
+    const TargetBody& t = plant.target;
+    const Vector3 centre = at(t.anchor, t.position_W), towards = p0 - centre;
+    const Vector3 n = towards.norm() > 0 ? Vector3(towards.normalized()) : Vector3(-1, 0, 0);
+    contacts.push_back(ContactJson("floating_target", centre + n * t.radius, n, t.radius));
+  }
   std::string o =
-      "{\"contacts\":" + JsonList(sc.contacts.size(), ",", [&](std::size_t i) {
-        const ContactConfig& c = sc.contacts[i];
-        const Vector3 n = c.normal.norm() > 0 ? Vector3(c.normal.normalized()) : Vector3(-1, 0, 0);
-        return "{\"kind\":" + JsonString(EnumName(c.kind)) + ",\"point\":" + Vec(p0 + c.offset) +
-               ",\"normal\":" + Vec(n) + ",\"radius\":" + Num(c.target_radius) + "}";
-      });
+      "{\"contacts\":" + JsonList(contacts.size(), ",", [&](std::size_t i) { return contacts[i]; });
   const EnergyTankParams* tank = ActiveTank(sc);
-  const EnergyTankParams shown = tank != nullptr             ? *tank
+  const EnergyTankParams shown = tank != nullptr            ? *tank
                                  : CascadeOf(sc) != nullptr ? CascadeOf(sc)->impedance.tank
                                                             : EnergyTankParams();
   o += ",\n\"tank\":{\"enabled\":" + std::string(tank ? "true" : "false") +
@@ -187,9 +205,9 @@ std::string EventsJson(const RunResult& r, const Samples& s) {
     ev.push_back({sc.trajectory.start, "trajectory start"});
     if (r.trajectory_end > sc.trajectory.start) ev.push_back({r.trajectory_end, "trajectory end"});
   }
-  for (const WrenchConfig& w : sc.wrenches) {
-    ev.push_back({w.start, std::string("wrench ") + EnumName(w.profile) + " on"});
-    if (w.profile == WrenchProfile::kPulse) ev.push_back({w.start + w.duration, "wrench off"});
+  for (const ExternalWrenchScript& w : sc.plant.options.wrenches) {
+    ev.push_back({w.start, std::string("wrench ") + EnumName(w.kind) + " on"});
+    if (w.kind == WrenchProfile::kPulse) ev.push_back({w.start + w.duration, "wrench off"});
   }
   ContactEvents(s, &ev);
   if (const EnergyTankParams* tank = ActiveTank(sc)) {
@@ -220,10 +238,9 @@ std::string ReplayDataScript(const RunResult& run, const Robot& robot, const std
   std::ostringstream o;
   o << "// orbitank replay data (docs/replay.md); generated, do not edit.\n"
     << "window.ORBITANK_REPLAY = {\"format\":1,\n\"run\":{\"name\":" << JsonString(sc.full_name())
-    << ",\"description\":" << JsonString(sc.description) << ",\"status\":"
-    << JsonString(Verdict(run))
-    << ",\"duration\":" << Num(sc.duration) << ",\"max_rate_hz\":" << Num(kReplayMaxRateHz)
-    << "},\n"
+    << ",\"description\":" << JsonString(sc.description)
+    << ",\"status\":" << JsonString(Verdict(run)) << ",\"duration\":" << Num(sc.duration)
+    << ",\"max_rate_hz\":" << Num(kReplayMaxRateHz) << "},\n"
     << "\"robot\":" << RobotJson(robot, urdf) << ",\n"
     << "\"scene\":" << SceneJson(sc, s) << ",\n"
     << "\"events\":" << EventsJson(run, s) << ",\n"

@@ -112,14 +112,10 @@ Trajectory PlanTrajectory(const Scenario& s, const Robot& robot) {
 std::unique_ptr<Plant> BuildPlant(const Scenario& s, const Robot& robot, RunResult* result) {
   ORBITANK_THROW_UNLESS(robot.model.tcp_frame >= 0, robot.source, ": the robot has no TCP frame");
   ValidateScenario(s, {robot.model.njoints});
-  VectorX q_full0;
-  const Isometry3 X_tcp0 = TcpAtRest(robot, &q_full0);  // contacts are placed relative to it
-  Robot plant_robot = robot;
-  ApplyRandomPerturbation(s, &plant_robot);
-  PlantOptions options = MakePlantOptions(s, robot, X_tcp0);
+  PlantOptions options = MakePlantOptions(s);
   RunResult step;
-  ChooseSubsteps(s, plant_robot, &options, result != nullptr ? result : &step);
-  auto plant = std::make_unique<Plant>(plant_robot, options);
+  ChooseSubsteps(s, PlantRobot(robot, options), &options, result != nullptr ? result : &step);
+  auto plant = std::make_unique<Plant>(robot, options);
   plant->Reset(plant->RestState(robot.q_home));
   return plant;
 }

@@ -19,10 +19,9 @@ std::string Key(const Scenario& s, const std::string& key);
 /// A model path relative to the scenario file's folder.
 std::string ResolvePath(const Scenario& s, const std::string& file);
 
-/// Random per-link / per-joint factors in [1-r, 1+r] applied to the plant's copy of the robot.
-void ApplyRandomPerturbation(const Scenario& s, Robot* robot);
-
-PlantOptions MakePlantOptions(const Scenario& s, const Robot& robot, const Isometry3& X_tcp0);
+/// The plant's options: the scenario's plant section with the control rate, the RK4 substeps
+/// (plant.rate_hz / controller.rate_hz) and the seed of the scenario.
+PlantOptions MakePlantOptions(const Scenario& s);
 
 /// The scenario's controller (controller.type from the registry, with its parameters).
 std::unique_ptr<Controller> MakeController(const Scenario& s, const Robot& robot);

@@ -46,7 +46,9 @@ std::string OutputNameProblem(const std::string& name) {
   return "";
 }
 
-void ValidateScenario(const Scenario& s, const ParamContext& ctx) { s.Validate(ScenarioPath(s), ctx); }
+void ValidateScenario(const Scenario& s, const ParamContext& ctx) {
+  s.Validate(ScenarioPath(s), ctx);
+}
 
 void ModelConfig::Validate(const ParamPath& at, const ParamContext& ctx) const {
   if (urdf.empty() && yaml.empty()) {
@@ -66,44 +68,10 @@ void ModelConfig::Validate(const ParamPath& at, const ParamContext& ctx) const {
            base_mass);
 }
 
-void PlantConfig::Validate(const ParamPath& at, const ParamContext&) const {
+void PlantSection::Validate(const ParamPath& at, const ParamContext& ctx) const {
   at.Check(rate_hz <= 1e6, "rate_hz", "must be <= 1 MHz, got ", rate_hz);
-  at.Check(base_attitude_kp >= 0.0, "base_attitude_kp", "must be >= 0");
-  at.Check(base_attitude_kd >= 0.0, "base_attitude_kd", "must be >= 0");
-  at.Check(base_attitude_max_torque > 0.0, "base_attitude_max_torque", "must be > 0");
-  at.Check(max_speed > 0.0, "max_speed", "must be > 0");
-  at.Check(max_deflection > 0.0, "max_deflection", "must be > 0");
-}
-
-void SensorConfig::Validate(const ParamPath& at, const ParamContext&) const {
-  for (const auto& [key, v] : {std::pair{"theta_noise", theta_noise},
-                               std::pair{"dtheta_noise", dtheta_noise},
-                               std::pair{"tau_noise", tau_noise}, std::pair{"dtau_noise", dtau_noise},
-                               std::pair{"base_position_noise", base_position_noise},
-                               std::pair{"base_attitude_noise", base_attitude_noise},
-                               std::pair{"base_velocity_noise", base_velocity_noise},
-                               std::pair{"encoder_resolution", encoder_resolution},
-                               std::pair{"torque_resolution", torque_resolution}})
-    at.CheckAtLeast(key, v, 0.0);
-  at.Check(delay_ticks >= 0 && delay_ticks <= 1000, "delay_ticks", "must be in [0, 1000], got ",
-           delay_ticks);
-}
-
-void ContactConfig::Validate(const ParamPath& at, const ParamContext&) const {
-  at.Check(normal.norm() > 1e-9, "normal", "must not be zero");
-  at.CheckPositive("stiffness", stiffness);
-  at.CheckAtLeast("damping", damping, 0.0);
-  at.CheckAtLeast("friction", friction, 0.0);
-  at.CheckPositive("target_mass", target_mass);
-  at.CheckPositive("target_inertia", target_inertia);
-  at.CheckPositive("target_radius", target_radius);
-}
-
-void WrenchConfig::Validate(const ParamPath& at, const ParamContext&) const {
-  at.CheckAtLeast("start", start, 0.0);
-  at.CheckAtLeast("duration", duration, 0.0);
-  at.Check(profile != WrenchProfile::kRamp || duration > 0.0, "duration",
-           "a ramp needs a rise time > 0");
+  at.CheckAtLeast("max_omega_h", max_omega_h, 0.0);
+  options.Validate(at, ctx);
 }
 
 void WaypointConfig::Validate(const ParamPath& at, const ParamContext&) const {
@@ -129,21 +97,11 @@ void TrajectoryConfig::Validate(const ParamPath& at, const ParamContext& ctx) co
     waypoints[i].Validate(at.Element("waypoints", i), ctx);
 }
 
-void PerturbationConfig::Validate(const ParamPath& at, const ParamContext&) const {
-  for (const auto& [key, v] : {std::pair{"link_mass_scale", link_mass_scale},
-                               std::pair{"stiffness_scale", stiffness_scale},
-                               std::pair{"motor_inertia_scale", motor_inertia_scale},
-                               std::pair{"friction_scale", friction_scale}})
-    at.Check(v > 0.0 && v <= 10.0, key, "must be in (0, 10], got ", v);
-  at.Check(random_range >= 0.0 && random_range < 0.9, "random_range", "must be in [0, 0.9), got ",
-           random_range);
-}
-
 void MetricsConfig::Validate(const ParamPath& at, const ParamContext&) const {
   at.Check(error_from >= 0.0, "error_from", "must be >= 0");
   at.Check(jump_exclusion >= 0.0, "jump_exclusion", "must be >= 0");
-  at.Check(settling_band > 0.0 && settling_band < 0.5, "settling_band",
-           "must be in (0, 0.5), got ", settling_band);
+  at.Check(settling_band > 0.0 && settling_band < 0.5, "settling_band", "must be in (0, 0.5), got ",
+           settling_band);
 }
 
 void OutputConfig::Validate(const ParamPath& at, const ParamContext&) const {
@@ -177,24 +135,16 @@ void Scenario::Validate(const ParamPath& at, const ParamContext& ctx) const {
   controller.Validate(at / "controller", ctx);
   const double rate = controller.rate_hz;
   at.Check(IsIntegerRatio(plant.rate_hz, rate), "plant.rate_hz",
-           "must be an integer multiple of controller.rate_hz (", rate, " Hz), got ", plant.rate_hz);
+           "must be an integer multiple of controller.rate_hz (", rate, " Hz), got ",
+           plant.rate_hz);
   plant.Validate(at / "plant", ctx);
   at.Check(output.log_rate_hz > 0.0 && IsIntegerRatio(rate, output.log_rate_hz),
            "output.log_rate_hz", "must divide controller.rate_hz (", rate,
            " Hz) into an integer, got ", output.log_rate_hz);
-  sensors.Validate(at / "sensors", ctx);
-  int targets = 0;
-  for (std::size_t i = 0; i < contacts.size(); ++i) {
-    contacts[i].Validate(at.Element("contacts", i), ctx);
-    if (contacts[i].kind == ContactKind::kFloatingTarget) ++targets;
-    at.Element("contacts", i).Check(targets <= 1, "kind", "at most one floating_target is supported");
-  }
-  for (std::size_t i = 0; i < wrenches.size(); ++i) wrenches[i].Validate(at.Element("wrenches", i), ctx);
   trajectory.Validate(at / "trajectory", ctx);
   for (std::size_t i = 0; i < events.size(); ++i) events[i].Validate(at.Element("events", i), ctx);
   const CascadeParams* cascade = CascadeOf(*this);
   ValidateEventTimes(events, duration, cascade ? cascade->mode_blend_time : -1.0, at);
-  perturbation.Validate(at / "perturbation", ctx);
   metrics.Validate(at / "metrics", ctx);
   thresholds.Validate(at / "thresholds", ctx);
   output.Validate(at / "output", ctx);

@@ -25,14 +25,14 @@ runs: 200
 seed: 99
 set:
   duration: 0.0005
-  contacts: "[{kind: wall, offset: [0.0, 0.0, -0.5], normal: [0.0, 0.0, 1.0], stiffness: ${k}}]"
+  plant.walls: "[{anchor: frame_start, point: [0.0, 0.0, -0.5], normal: [0.0, 0.0, 1.0], stiffness: ${k}}]"
 parameters:
-  perturbation.link_mass_scale: {uniform: [0.8, 1.2]}
-  perturbation.stiffness_scale: {normal: {mean: 1.0, stddev: 0.1, min: 0.8, max: 1.2}}
-  perturbation.motor_inertia_scale: {uniform: [0.8, 1.2]}
-  perturbation.friction_scale: {log_uniform: [0.5, 2.0]}
-  sensors.delay_ticks: {integer: [0, 2]}
-  sensors.tau_noise: {uniform: [0.0, 0.1]}
+  plant.perturbation.link_mass_scale: {uniform: [0.8, 1.2]}
+  plant.perturbation.stiffness_scale: {normal: {mean: 1.0, stddev: 0.1, min: 0.8, max: 1.2}}
+  plant.perturbation.motor_inertia_scale: {uniform: [0.8, 1.2]}
+  plant.perturbation.friction_scale: {log_uniform: [0.5, 2.0]}
+  plant.sensors.delay_ticks: {integer: [0, 2]}
+  plant.sensors.tau.noise_stddev: {uniform: [0.0, 0.1]}
   controller.tank.epsilon: {log_uniform: [0.05, 0.5]}
   $k: {uniform: [1000.0, 5000.0]}
 keep_series: none
@@ -77,12 +77,12 @@ TEST(CampaignApplied, EveryRunCompletedAndReadBackItsDraws) {
   ASSERT_EQ(Rows().size(), 200u);
   for (const auto& r : Rows()) ASSERT_EQ(r.status, "completed") << r.id << ": " << r.message;
   const std::map<std::string, std::string> keys = {
-      {"perturbation.link_mass_scale", "plant.link_mass_scale"},
-      {"perturbation.stiffness_scale", "plant.stiffness_scale"},
-      {"perturbation.motor_inertia_scale", "plant.motor_inertia_scale"},
-      {"perturbation.friction_scale", "plant.friction_scale"},
-      {"sensors.delay_ticks", "sensors.delay_ticks"},
-      {"sensors.tau_noise", "sensors.tau_noise"},
+      {"plant.perturbation.link_mass_scale", "plant.link_mass_scale"},
+      {"plant.perturbation.stiffness_scale", "plant.stiffness_scale"},
+      {"plant.perturbation.motor_inertia_scale", "plant.motor_inertia_scale"},
+      {"plant.perturbation.friction_scale", "plant.friction_scale"},
+      {"plant.sensors.delay_ticks", "sensors.delay_ticks"},
+      {"plant.sensors.tau.noise_stddev", "sensors.tau_noise"},
       {"controller.tank.epsilon", "controller.tank.epsilon"},
       {"$k", "contact.stiffness"}};
   for (const auto& [key, applied] : keys)

@@ -48,9 +48,9 @@ TEST(Sensors, NoiseIsSeededAndQuantizationRounds) {
   PlantOptions o;
   o.sensors.theta.noise_stddev = 1e-4;
   o.sensors.tau.quantum = 0.5;
-  o.sensors.seed = 7;
+  o.seed = 7;
   auto run = [&](std::uint64_t seed) {
-    o.sensors.seed = seed;
+    o.seed = seed;
     Plant plant(LoadBuiltinRobot(), o);
     plant.Reset(Moving(plant));
     Command cmd;

@@ -46,7 +46,7 @@ def test_cascade_dict_errors_match_the_cli(tmp_path, yaml_text, params):
 
 @pytest.mark.parametrize("yaml_text, config", [
     ("plant:\n  rate_hz: 3\n", {"plant": {"rate_hz": 3}}),
-    ("sensors:\n  delay_ticks: x\n", {"sensors": {"delay_ticks": "x"}}),
+    ("plant:\n  sensors:\n    delay_ticks: x\n", {"plant": {"sensors": {"delay_ticks": "x"}}}),
     ("plant:\n  friction_model: sticky\n", {"plant": {"friction_model": "sticky"}}),
 ])
 def test_plant_dict_errors_match_the_cli(tmp_path, yaml_text, config):

@@ -31,7 +31,7 @@ def varied_batch(robot):
         ref[r, :, 3:] = quat
     q0 = np.tile(robot.q_home, (runs, 1))
     q0[:, 0] += np.linspace(-0.05, 0.05, runs)
-    plants = [{"seed": r, "sensors": {"tau_noise": 0.01 * r}} for r in range(runs)]
+    plants = [{"seed": r, "plant": {"sensors": {"tau": {"noise_stddev": 0.01 * r}}}} for r in range(runs)]
     plants[3] = {"plant": {"rate_hz": 3}}  # invalid: this run fails, the others run
     controllers = [{"tank": {"epsilon": 0.1 + 0.05 * r}} for r in range(runs)]
     return dict(plant=plants, controller=controllers, initial_q=q0, reference=ref)

@@ -127,13 +127,13 @@ def test_several_scenarios_on_threads_keep_a_bad_one_apart():
 def test_campaign_table(tmp_path):
     spec = {"name": "py_small", "base": "step_response", "variant": "multi_rate", "runs": 3,
             "seed": 7, "set": {"duration": 0.3},
-            "parameters": {"perturbation.link_mass_scale": {"uniform": [0.9, 1.1]}}}
+            "parameters": {"plant.perturbation.link_mass_scale": {"uniform": [0.9, 1.1]}}}
     c = ot.run_campaign(spec, str(tmp_path / "camp"), jobs=2)
     t = c.table
     assert c.executed == 3 and list(t["id"]) == ["r000000", "r000001", "r000002"]
     assert t["index"].dtype == np.int64 and t["seed"].dtype == np.uint64
     assert t["passed"].dtype == bool
-    scale = t["param.perturbation.link_mass_scale"]
+    scale = t["param.plant.perturbation.link_mass_scale"]
     assert scale.dtype == np.float64 and ((0.9 <= scale) & (scale <= 1.1)).all()
     assert len(set(scale)) == 3
     assert os.path.exists(tmp_path / "camp" / "runs.csv")

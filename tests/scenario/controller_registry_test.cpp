@@ -129,17 +129,21 @@ TEST(CheckRejectsWhatRunRejects, MoreRobotAndRateDependentValues) {
 }
 
 TEST(CheckRejectsWhatRunRejects, PlantKeys) {
-  // Known only to the plant's options (the robot's frame names): check builds the plant as run.
-  auto [check, run] = CheckAndRunErrors({"wrenches=[{frame: no_such_frame, duration: 0.1}]"});
+  // The plant's options are the scenario's plant section: one rule, one message, known to check
+  // (the robot's frame names too) and to run alike.
+  auto [check, run] = CheckAndRunErrors({"plant.wrenches=[{frame: no_such_frame, duration: 0.1}]"});
   ExpectContains(check, "plant.wrenches[0].frame: unknown frame 'no_such_frame'");
+  ExpectContains(check, "--set plant.wrenches=");
   EXPECT_EQ(check, run);
-  // Rejected by the scenario's own sections, before the robot is built.
-  std::tie(check, run) = CheckAndRunErrors({"contacts=[{stiffness: -1}]"});
-  ExpectContains(check, "contacts[0].stiffness: must be > 0, got -1");
+  std::tie(check, run) = CheckAndRunErrors({"plant.walls=[{stiffness: -1}]"});
+  ExpectContains(check, "plant.walls[0].stiffness: must be >= 0, got -1");
   EXPECT_EQ(check, run);
-  std::tie(check, run) = CheckAndRunErrors({"sensors.delay_ticks=-1"});
-  ExpectContains(check, "sensors.delay_ticks: must be in [0, 1000], got -1");
+  std::tie(check, run) = CheckAndRunErrors({"plant.sensors.delay_ticks=-1"});
+  ExpectContains(check, "plant.sensors.delay_ticks: must be in [0, 100000], got -1");
   EXPECT_EQ(check, run);
+  // An empty frame is the TCP: valid on a robot that has one.
+  EXPECT_NO_THROW(CheckScenario(
+      LoadBuiltinScenario("point_to_point", {"plant.walls=[{anchor: frame_start}]"}).front()));
 }
 
 TEST(CheckRejectsWhatRunRejects, ValidScenariosPassBoth) {

@@ -133,7 +133,7 @@ TEST(Verdict, DelayedRunWithADeficitFailsWithTheReason) {
   opt.out_dir = dir.string();
   // The unprotected law beyond its delay margin (the fault supervisor would hold the arm).
   const Scenario s = Builtin("point_to_point", "impedance",
-                             {"sensors.delay_ticks=8", "controller.supervisor.enabled=false",
+                             {"plant.sensors.delay_ticks=8", "controller.supervisor.enabled=false",
                               "thresholds.max_position_error=~", "thresholds.min_tank_energy=~",
                               "thresholds.min_passivity_margin=~"});
   const RunResult r = RunScenario(s, opt);
@@ -184,7 +184,7 @@ TEST(Verdict, ExpectedInstabilityIsShownOrTheRunFails) {
       "thresholds.min_passivity_margin=~", "thresholds.min_true_energy_margin=~",
       "thresholds.expect_unstable=true", "thresholds.min_position_error=0.01"};
   std::vector<std::string> delayed = claim;
-  delayed.push_back("sensors.delay_ticks=8");
+  delayed.push_back("plant.sensors.delay_ticks=8");
   const RunResult bad = RunScenario(Builtin("point_to_point", "impedance", delayed), opt);
   ASSERT_EQ(bad.status, RunStatus::kCompleted) << bad.message;
   EXPECT_GT(bad.metrics.max_position_error, 0.01);

@@ -126,8 +126,8 @@ TEST(ScenarioYaml, UnknownKeysAreErrorsWithFileLineAndPath) {
   e = ErrorOf("controller:\n  tank:\n    epsilom: 0.1\n");
   ExpectContains(e, "test.yaml:3:");
   ExpectContains(e, "controller.tank.epsilom");
-  e = ErrorOf("contacts:\n  - {kind: wall, stifness: 10}\n");
-  ExpectContains(e, "contacts[0].stifness");
+  e = ErrorOf("plant:\n  walls:\n    - {anchor: frame_start, stifness: 10}\n");
+  ExpectContains(e, "plant.walls[0].stifness");
   e = ErrorOf("variants:\n  v1: {plant: {nope: 1}}\n");
   ExpectContains(e, "variants.v1.plant.nope");
   e = ErrorOf("name: a\n", {"controller.nope=3"});
@@ -174,13 +174,16 @@ TEST(ScenarioYaml, ImpossibleValuesAreErrors) {
   ExpectContains(ErrorOf("trajectory: {duration: 0}\n"), "trajectory.duration: must be > 0 s");
   ExpectContains(ErrorOf("trajectory: {rotation: [4, 0, 0]}\n"),
                  "trajectory.rotation: rotation angle must be below pi");
-  ExpectContains(ErrorOf("sensors: {tau_noise: -0.1}\n"), "sensors.tau_noise: must be >= 0");
-  ExpectContains(ErrorOf("perturbation: {random_range: 0.95}\n"),
-                 "perturbation.random_range: must be in [0, 0.9)");
-  ExpectContains(ErrorOf("contacts: [{normal: [0, 0, 0]}]\n"),
-                 "contacts[0].normal: must not be zero");
-  ExpectContains(ErrorOf("wrenches: [{profile: ramp, duration: 0}]\n"),
-                 "wrenches[0].duration: a ramp needs a rise time > 0");
+  ExpectContains(ErrorOf("plant: {sensors: {tau: {noise_stddev: -0.1}}}\n"),
+                 "plant.sensors.tau.noise_stddev: must be >= 0");
+  ExpectContains(ErrorOf("plant: {perturbation: {random_range: 0.95}}\n"),
+                 "plant.perturbation.random_range: must be in [0, 0.9)");
+  ExpectContains(ErrorOf("plant: {walls: [{normal: [0, 0, 0]}]}\n"),
+                 "plant.walls[0].normal: must not be zero");
+  ExpectContains(ErrorOf("plant: {wrenches: [{kind: ramp, duration: 0}]}\n"),
+                 "plant.wrenches[0].duration: a ramp needs a rise time > 0");
+  ExpectContains(ErrorOf("plant: {target: {enabled: true, inertia: 0.5}}\n"),
+                 "plant.target.inertia: must be symmetric positive definite");
   ExpectContains(ErrorOf("model: {builtin: hal9000}\n"),
                  "model.builtin: unknown built-in model 'hal9000'");
   ExpectContains(ErrorOf("name: 'a b'\n"), "name: must consist of letters");
@@ -238,8 +241,9 @@ TEST(ScenarioYaml, SchemaListsEveryKey) {
   const std::string md = ScenarioSchemaMarkdown();
   for (const char* key :
        {"`duration`", "`controller.tank.epsilon`", "`trajectory.waypoints[].hold`",
-        "`contacts[].target_mass`", "`thresholds.min_passivity_margin`",
-        "`perturbation.friction_scale`", "`plant.rate_hz`", "`sensors.tau_noise`"})
+        "`plant.target.mass`", "`plant.walls[].stiffness`", "`thresholds.min_passivity_margin`",
+        "`plant.perturbation.friction_scale`", "`plant.rate_hz`",
+        "`plant.sensors.tau.noise_stddev`"})
     ExpectContains(md, key);
   ExpectContains(md, "| `controller.rate_hz` | number | `4000.0` | Hz |");
 }

@@ -55,6 +55,10 @@ struct PlantStepInfo {
                              ///< step is too coarse for LuGre (raise substeps, docs/plant.md)
 };
 
+/// The robot a Plant built from these options simulates: the nominal robot with
+/// options.perturbation applied (the random factors first, then the scales). Does not validate.
+Robot PlantRobot(const Robot& nominal, const PlantOptions& options);
+
 class Plant {
  public:
   /// Copies the robot (with options.perturbation applied) and sizes every buffer.

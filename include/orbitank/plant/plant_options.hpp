@@ -44,16 +44,25 @@ constexpr EnumTable<WrenchProfile, 3> EnumNamesOf(WrenchProfile) {
            {"ramp", WrenchProfile::kRamp}}};
 }
 
+/// Where the point of a wall and the position of the target are given: in world coordinates, or
+/// as offsets (world axes) from the origin of the contact frame with the robot at rest in its home
+/// pose (Robot::q_home, base at the origin), so a contact can be placed without knowing where the
+/// robot's tool starts.
+enum class ContactAnchor { kWorld, kFrameStart };
+constexpr EnumTable<ContactAnchor, 2> EnumNamesOf(ContactAnchor) {
+  return {{{"world", ContactAnchor::kWorld}, {"frame_start", ContactAnchor::kFrameStart}}};
+}
+
 /// A scripted external wrench acting on a named frame of the robot (the F_ext of eq. (2)).
 struct ExternalWrenchScript {
-  std::string frame;  ///< frame name (Model::frames), e.g. the TCP
+  std::string frame;  ///< frame name (Model::frames); empty: the robot's TCP
   WrenchProfile kind = WrenchProfile::kPulse;
   double start = 0.0;                ///< [s]
   double duration = 0.0;             ///< [s] (pulse length / ramp rise time)
   Vector6 wrench = Vector6::Zero();  ///< [force; torque about the frame origin], world axes [N, Nm]
 
   void Visit(ParamVisitor& v) {
-    v("frame", frame, "", "robot frame the wrench acts on (Model::frames)");
+    v("frame", frame, "", "robot frame the wrench acts on; empty = the TCP");
     v("kind", kind, "", "step, pulse or ramp");
     v("start", start, "s", "time the wrench starts");
     v("duration", duration, "s", "pulse length / ramp rise time");
@@ -63,24 +72,31 @@ struct ExternalWrenchScript {
   void Validate(const ParamPath& at, const ParamContext& ctx = {}) const;
 };
 
+/// The one default of the contact law of walls and the target (k [N/m], c [N s/m]).
+inline constexpr double kDefaultContactStiffness = 2000.0;
+inline constexpr double kDefaultContactDamping = 50.0;
+
 /// A compliant wall (half space) touched by one point of the robot: the origin of `frame`.
 /// Penetration d = (point - p_W) . (-n_W) > 0 gives the normal force max(0, k d + c s(d) d_dot)
 /// along n_W, s(d) = min(1, d / damping_depth), plus regularized Coulomb friction mu * F_n
 /// opposing the tangential slip velocity.
 struct WallContact {
-  std::string frame;  ///< robot frame whose origin touches the wall (usually the TCP)
-  Vector3 point_W = Vector3::Zero();  ///< a point on the wall surface [m]
+  std::string frame;  ///< robot frame whose origin touches the wall; empty: the TCP
+  ContactAnchor anchor = ContactAnchor::kWorld;  ///< how point_W is given
+  Vector3 point_W = Vector3::Zero();  ///< a point on the wall surface [m] (world after Plant)
   Vector3 normal_W =
-      Vector3::UnitX();         ///< outward unit normal (points from the wall into free space)
-  double stiffness = 1e4;       ///< k [N/m]
-  double damping = 100.0;       ///< c [N s/m]
-  double friction = 0.0;        ///< mu [-]
-  double slip_velocity = 1e-3;  ///< regularization of the friction direction [m/s]
+      Vector3::UnitX();  ///< outward unit normal (points from the wall into free space)
+  double stiffness = kDefaultContactStiffness;  ///< k [N/m]
+  double damping = kDefaultContactDamping;      ///< c [N s/m]
+  double friction = 0.0;                        ///< mu [-]
+  double slip_velocity = 1e-3;                  ///< regularization of the friction direction [m/s]
   double damping_depth = 1e-3;  ///< damping ramps in over this penetration [m] (continuous force)
 
   void Visit(ParamVisitor& v) {
-    v("frame", frame, "", "robot frame whose origin touches the wall");
-    v("point", point_W, "m", "a point on the wall surface, world");
+    v("frame", frame, "", "robot frame whose origin touches the wall; empty = the TCP");
+    v("anchor", anchor, "",
+      "point in world coordinates, or frame_start: offset from the frame's start position");
+    v("point", point_W, "m", "a point on the wall surface (world axes, see anchor)");
     v("normal", normal_W, "", "outward unit normal, world (normalized by the plant)");
     v("stiffness", stiffness, "N/m", "contact stiffness k");
     v("damping", damping, "N s/m", "contact damping c");
@@ -96,27 +112,30 @@ struct WallContact {
 /// of `frame` (a sphere of radius tool_radius around that point).
 struct TargetBody {
   bool enabled = false;
-  std::string frame;   ///< robot frame that touches the target (usually the TCP)
-  double mass = 50.0;  ///< [kg]
+  std::string frame;  ///< robot frame that touches the target; empty: the TCP
+  ContactAnchor anchor = ContactAnchor::kWorld;  ///< how position_W is given
+  double mass = 50.0;                            ///< [kg]
   Matrix3 inertia = Matrix3::Identity() * 5.0;   ///< about the COM, body axes [kg m^2]
-  Vector3 position_W = Vector3(2.0, 0.0, 1.0);   ///< initial COM position [m]
+  Vector3 position_W = Vector3(2.0, 0.0, 1.0);   ///< initial COM position [m] (see anchor)
   Quaternion attitude = Quaternion::Identity();  ///< initial attitude R_WT
   Vector6 twist = Vector6::Zero();               ///< initial [v_T; omega_T] in target body axes
   double radius = 0.3;                           ///< contact sphere radius [m]
   double tool_radius = 0.0;                      ///< radius of the robot's contact point [m]
-  double stiffness = 1e4;                        ///< [N/m]
-  double damping = 100.0;                        ///< [N s/m]
+  double stiffness = kDefaultContactStiffness;   ///< [N/m]
+  double damping = kDefaultContactDamping;       ///< [N s/m]
   double friction = 0.0;                         ///< mu [-]
   double slip_velocity = 1e-3;                   ///< [m/s]
   double damping_depth = 1e-3;                   ///< [m], as WallContact::damping_depth
 
   void Visit(ParamVisitor& v) {
     v("enabled", enabled, "", "simulate the floating target");
-    v("frame", frame, "", "robot frame that touches the target");
+    v("frame", frame, "", "robot frame that touches the target; empty = the TCP");
+    v("anchor", anchor, "",
+      "position in world coordinates, or frame_start: offset from the frame's start position");
     v("mass", mass, "kg", "target mass");
     v.Fixed({"inertia", "kg m^2", "inertia about the COM, body axes (column-major 3x3)"},
             inertia.data(), 9);
-    v("position", position_W, "m", "initial COM position, world");
+    v("position", position_W, "m", "initial COM position (world axes, see anchor)");
     v.Fixed({"attitude", "", "initial attitude R_WT as quaternion [x, y, z, w]"},
             attitude.coeffs().data(), 4);
     v("twist", twist, "m/s, rad/s", "initial [v_T; omega_T], target body axes");
@@ -170,7 +189,6 @@ struct SensorChannel {
 
 /// What the controller sees (control/measurement.hpp). Ideal by default.
 struct SensorOptions {
-  std::uint64_t seed = 42;              ///< seed of the noise generator (reproducible runs)
   int delay_ticks = 0;                  ///< every channel is delayed by this many control ticks
   SensorChannel theta;                  ///< motor encoder [rad]
   SensorChannel dtheta;                 ///< motor rate [rad/s]
@@ -185,7 +203,6 @@ struct SensorOptions {
   SensorChannel ft_torque;  ///< [Nm]
 
   void Visit(ParamVisitor& v) {
-    v("seed", seed, "", "seed of the noise generator");
     v("delay_ticks", delay_ticks, "ticks", "measurement delay in control ticks");
     v("theta", theta, "rad", "motor encoder");
     v("dtheta", dtheta, "rad/s", "motor rate");
@@ -211,6 +228,9 @@ struct PlantPerturbation {
   double motor_inertia_scale = 1.0;  ///< motor inertia B
   double friction_scale = 1.0;       ///< Coulomb, stiction and viscous friction
   double damping_scale = 1.0;        ///< joint damping D_j
+  /// Before the scales: every link's mass and inertia, and every drive's stiffness, motor inertia
+  /// and friction, times its own factor drawn uniformly from [1 - r, 1 + r] (PlantOptions::seed).
+  double random_range = 0.0;
 
   void Visit(ParamVisitor& v) {
     v("link_mass_scale", link_mass_scale, "", "scale of the arm links' masses and inertias");
@@ -219,6 +239,8 @@ struct PlantPerturbation {
     v("motor_inertia_scale", motor_inertia_scale, "", "scale of the motor inertia B");
     v("friction_scale", friction_scale, "", "scale of Coulomb, stiction and viscous friction");
     v("damping_scale", damping_scale, "", "scale of the joint damping D_j");
+    v("random_range", random_range, "",
+      "extra per-link/per-joint factor, uniform in [1-r, 1+r], drawn from the seed");
   }
   void Validate(const ParamPath& at, const ParamContext& ctx = {}) const;
 };
@@ -227,6 +249,7 @@ struct PlantOptions {
   // --- timing --------------------------------------------------------------------------------
   double control_rate = 4000.0;  ///< [Hz]; Step advances 1 / control_rate
   int substeps = 2;              ///< RK4 steps per control period (2 -> 8 kHz)
+  std::uint64_t seed = 42;       ///< seed of the sensor noise and the random perturbation
 
   // --- drive physics ---------------------------------------------------------------------------
   bool friction = true;  ///< motor friction tau_f of eq. (1)
@@ -254,9 +277,15 @@ struct PlantOptions {
   double max_speed = 1e3;       ///< any |v|, |dtheta| above this [rad/s or m/s] = diverged
   double max_deflection = 1.0;  ///< any |theta - q| above this [rad] = diverged
 
+  /// Every key: the timing and the seed (a scenario sets them from its own keys), then the rest.
   void Visit(ParamVisitor& v) {
     v("control_rate", control_rate, "Hz", "control rate; a step advances 1 / control_rate");
     v("substeps", substeps, "", "RK4 steps per control period");
+    v("seed", seed, "", "seed of the sensor noise and the random perturbation");
+    VisitPhysics(v);
+  }
+  /// The keys besides timing and seed: what is simulated (the scenario's plant section).
+  void VisitPhysics(ParamVisitor& v) {
     v("friction", friction, "", "simulate motor friction (parameters of the robot file)");
     v("friction_model", friction_model, "", "from_robot, stick_slip, lugre or smooth");
     v("smooth_friction_velocity", smooth_friction_velocity, "rad/s", "v_eps of the smooth law");

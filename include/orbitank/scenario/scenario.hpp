@@ -1,10 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
-// A scenario: everything one simulated experiment needs (model, plant, controller, sensors,
-// environment, trajectory, duration, seed, perturbations, pass/fail thresholds), as plain
-// default-valued structs. Each struct lists its fields once in Visit(), which drives the YAML
-// reader, the YAML writer (fully resolved scenario) and the schema listing (`orbitank schema`,
-// docs/scenarios.md), so defaults, units and docs live in one place (Drake's Serialize idea).
+// A scenario: everything one simulated experiment needs (model, plant with its environment,
+// sensors and perturbation, controller, trajectory, duration, seed, pass/fail thresholds), as
+// plain default-valued structs; the plant section is the plant's own options (PlantOptions). Each
+// struct lists its fields once in Visit(), which drives the YAML reader, the YAML writer (fully
+// resolved scenario) and the schema listing (`orbitank schema`, docs/scenarios.md), so defaults,
+// units and docs live in one place (Drake's Serialize idea).
 //
 // Units are SI throughout (m, rad, s, N, Nm, J, Hz). Cartesian 6-vectors are [linear; angular].
 #include <cstdint>
@@ -26,7 +27,7 @@ namespace orbitank {
 
 // --- enums (spelled in YAML by the names of EnumNamesOf, common/enum_names.hpp) -----------------
 
-// BaseType (model.hpp), FrictionModel and WrenchProfile (plant/plant_options.hpp) are reused.
+// BaseType (model.hpp) and the plant's enums (plant/plant_options.hpp) are reused.
 enum class TrajectoryKind { kHold, kStep, kPointToPoint, kWaypoints };
 constexpr EnumTable<TrajectoryKind, 4> EnumNamesOf(TrajectoryKind) {
   return {{{"hold", TrajectoryKind::kHold},
@@ -44,11 +45,6 @@ enum class OffsetFrame { kWorld, kTcp };
 constexpr EnumTable<OffsetFrame, 2> EnumNamesOf(OffsetFrame) {
   return {{{"world", OffsetFrame::kWorld}, {"tcp", OffsetFrame::kTcp}}};
 }
-enum class ContactKind { kWall, kFloatingTarget };
-constexpr EnumTable<ContactKind, 2> EnumNamesOf(ContactKind) {
-  return {{{"wall", ContactKind::kWall}, {"floating_target", ContactKind::kFloatingTarget}}};
-}
-
 // --- sections ------------------------------------------------------------------------------------
 
 struct ModelConfig {
@@ -56,8 +52,8 @@ struct ModelConfig {
   std::string urdf;                     ///< URDF path (relative to the scenario file)
   std::string yaml;                     ///< YAML sidecar path, required with urdf
   BaseType base = BaseType::kFloating;
-  std::vector<double> q_init;           ///< initial joint angles [rad]; empty = robot home pose
-  double base_mass = 0.0;  ///< > 0: floating base body mass [kg], inertia scaled with it
+  std::vector<double> q_init;  ///< initial joint angles [rad]; empty = robot home pose
+  double base_mass = 0.0;      ///< > 0: floating base body mass [kg], inertia scaled with it
 
   template <class A>
   void Visit(A& a) {
@@ -73,39 +69,22 @@ struct ModelConfig {
   void Validate(const ParamPath& at, const ParamContext& ctx = {}) const;
 };
 
-struct PlantConfig {
-  double rate_hz = 8000.0;       ///< RK4 integration rate, integer multiple of controller.rate_hz
-  double max_omega_h = 0.0;      ///< > 0: raise the RK4 rate until omega_max h <= this (modal_frequency.hpp)
-  bool friction = true;          ///< motor friction on
-  FrictionModel friction_model = FrictionModel::kFromRobot;
-  bool joint_damping = true;     ///< physical joint damping D_j of the robot file
-  bool torque_saturation = true; ///< |u| <= max motor torque of the robot file
-  bool torque_rate_limit = true; ///< |du/dt| <= max torque rate of the robot file
-  bool base_attitude_control = false;  ///< ideal attitude control of the satellite (P.4)
-  double base_attitude_kp = 2000.0;    ///< attitude controller stiffness [Nm/rad]
-  double base_attitude_kd = 4000.0;    ///< attitude controller damping [Nm s/rad]
-  double base_attitude_max_torque = 0.5;  ///< per axis [Nm]
-  double max_speed = 1e3;        ///< divergence: any speed above [rad/s, m/s]
-  double max_deflection = 1.0;   ///< divergence: any joint deflection above [rad]
+/// `plant:` - the simulator: its RK4 rate, and in place every key of the plant's own options
+/// (PlantOptions::VisitPhysics, plant/plant_options.hpp): drive physics, base attitude control,
+/// walls, target, wrenches, sensors, perturbation, divergence limits. The control rate is
+/// controller.rate_hz, the seed the scenario's `seed` (MakePlantOptions).
+struct PlantSection {
+  double rate_hz = 8000.0;   ///< RK4 integration rate, integer multiple of controller.rate_hz
+  double max_omega_h = 0.0;  ///< > 0: raise the RK4 rate until omega_max h <= this
+  PlantOptions options;      ///< all else (control_rate, substeps and seed are set by the run)
 
-  template <class A>
-  void Visit(A& a) {
-    a("rate_hz", rate_hz, "Hz", "plant RK4 rate (integer multiple of controller.rate_hz)");
-    a("max_omega_h", max_omega_h, "",
+  void Visit(ParamVisitor& v) {
+    v("rate_hz", rate_hz, "Hz", "plant RK4 rate (integer multiple of controller.rate_hz)");
+    v("max_omega_h", max_omega_h, "",
       "> 0: raise the RK4 rate until (stiffest elastic mode) x (step) <= this; 0: check only");
-    a("friction", friction, "", "simulate motor friction (parameters of the robot file)");
-    a("friction_model", friction_model, "", "from_robot, stick_slip, lugre or smooth");
-    a("joint_damping", joint_damping, "", "physical joint damping D_j of the robot file");
-    a("torque_saturation", torque_saturation, "", "clip |u| at the drive's max motor torque");
-    a("torque_rate_limit", torque_rate_limit, "", "clip du/dt at the drive's max torque rate");
-    a("base_attitude_control", base_attitude_control, "",
-      "the satellite actively holds its attitude (P.4 'compensated by satellite')");
-    a("base_attitude_kp", base_attitude_kp, "Nm/rad", "attitude control stiffness");
-    a("base_attitude_kd", base_attitude_kd, "Nm s/rad", "attitude control damping");
-    a("base_attitude_max_torque", base_attitude_max_torque, "Nm", "attitude torque limit per axis");
-    a("max_speed", max_speed, "rad/s, m/s", "divergence detection: speed limit");
-    a("max_deflection", max_deflection, "rad", "divergence detection: joint deflection limit");
+    options.VisitPhysics(v);
   }
+  /// rate_hz <= 1 MHz, max_omega_h >= 0, then PlantOptions::Validate.
   void Validate(const ParamPath& at, const ParamContext& ctx = {}) const;
 };
 
@@ -147,83 +126,6 @@ class ControllerSection {
   std::unique_ptr<ControllerParams> params_;
 };
 
-struct SensorConfig {
-  double theta_noise = 0.0;          ///< motor encoder noise std [rad]
-  double dtheta_noise = 0.0;         ///< motor rate noise std [rad/s]
-  double tau_noise = 0.0;            ///< torque sensor noise std [Nm]
-  double dtau_noise = 0.0;           ///< torque rate noise std [Nm/s]
-  double base_position_noise = 0.0;  ///< navigation noise std [m]
-  double base_attitude_noise = 0.0;  ///< navigation noise std [rad]
-  double base_velocity_noise = 0.0;  ///< navigation twist noise std [m/s, rad/s]
-  double encoder_resolution = 0.0;   ///< quantization step of theta [rad], 0 = none
-  double torque_resolution = 0.0;    ///< quantization step of tau [Nm], 0 = none
-  int delay_ticks = 0;               ///< measurement delay [control ticks]
-  bool ft_sensor = true;             ///< report the wrist F/T sensor if the robot has one
-
-  template <class A>
-  void Visit(A& a) {
-    a("theta_noise", theta_noise, "rad", "motor encoder noise (std)");
-    a("dtheta_noise", dtheta_noise, "rad/s", "motor rate noise (std)");
-    a("tau_noise", tau_noise, "Nm", "joint torque sensor noise (std)");
-    a("dtau_noise", dtau_noise, "Nm/s", "joint torque rate noise (std)");
-    a("base_position_noise", base_position_noise, "m", "navigation position noise (std)");
-    a("base_attitude_noise", base_attitude_noise, "rad", "navigation attitude noise (std)");
-    a("base_velocity_noise", base_velocity_noise, "m/s, rad/s", "navigation twist noise (std)");
-    a("encoder_resolution", encoder_resolution, "rad", "quantization of theta, 0 = none");
-    a("torque_resolution", torque_resolution, "Nm", "quantization of tau, 0 = none");
-    a("delay_ticks", delay_ticks, "ticks", "measurement delay in control ticks");
-    a("ft_sensor", ft_sensor, "", "report the wrist force/torque sensor if the robot has one");
-  }
-  void Validate(const ParamPath& at, const ParamContext& ctx = {}) const;
-};
-
-/// A compliant contact at the TCP: a wall (half-space fixed in the world) or a free-floating
-/// target body (a sphere the TCP pushes; at most one).
-struct ContactConfig {
-  ContactKind kind = ContactKind::kWall;
-  Vector3 offset = Vector3(0.05, 0, 0);  ///< surface point relative to the initial TCP [m], world
-  Vector3 normal = Vector3(-1, 0, 0);    ///< outward surface normal (points towards the robot)
-  double stiffness = 2000.0;             ///< [N/m]
-  double damping = 50.0;                 ///< [N s/m]
-  double friction = 0.0;                 ///< Coulomb coefficient mu [-]
-  double target_mass = 50.0;             ///< floating target mass [kg]
-  double target_inertia = 5.0;           ///< floating target inertia (diagonal) [kg m^2]
-  double target_radius = 0.3;            ///< floating target contact sphere radius [m]
-
-  template <class A>
-  void Visit(A& a) {
-    a("kind", kind, "", "wall (fixed half-space) or floating_target (free sphere)");
-    a("offset", offset, "m", "surface point relative to the initial TCP position, world axes");
-    a("normal", normal, "", "outward surface normal, world axes (normalized on load)");
-    a("stiffness", stiffness, "N/m", "contact stiffness");
-    a("damping", damping, "N s/m", "contact damping");
-    a("friction", friction, "", "Coulomb friction coefficient");
-    a("target_mass", target_mass, "kg", "mass of the floating target");
-    a("target_inertia", target_inertia, "kg m^2", "inertia of the floating target (diagonal)");
-    a("target_radius", target_radius, "m", "radius of the floating target's contact sphere");
-  }
-  void Validate(const ParamPath& at, const ParamContext& ctx = {}) const;
-};
-
-/// A scripted wrench at the TCP (or another frame).
-struct WrenchConfig {
-  WrenchProfile profile = WrenchProfile::kPulse;
-  double start = 0.0;
-  double duration = 0.0;             ///< pulse length / ramp rise time [s]
-  Vector6 wrench = Vector6::Zero();  ///< [force; torque], world axes
-  std::string frame;                 ///< robot frame; empty = the TCP
-
-  template <class A>
-  void Visit(A& a) {
-    a("profile", profile, "", "step (from start on), pulse (for duration) or ramp (rise over duration)");
-    a("start", start, "s", "on at");
-    a("duration", duration, "s", "pulse length or ramp rise time");
-    a("wrench", wrench, "N, Nm", "[fx fy fz tx ty tz], world axes, torque about the frame origin");
-    a("frame", frame, "", "robot frame it acts on; empty = the TCP");
-  }
-  void Validate(const ParamPath& at, const ParamContext& ctx = {}) const;
-};
-
 struct WaypointConfig {
   Vector3 position = Vector3::Zero();  ///< offset from the start pose [m]
   Vector3 rotation = Vector3::Zero();  ///< rotation vector from the start orientation [rad]
@@ -243,17 +145,17 @@ struct WaypointConfig {
 struct TrajectoryConfig {
   TrajectoryKind kind = TrajectoryKind::kPointToPoint;
   OffsetFrame frame = OffsetFrame::kWorld;
-  double start = 0.5;                 ///< start time [s]
+  double start = 0.5;                         ///< start time [s]
   Vector3 position = Vector3(0.0, 0.0, 0.2);  ///< target offset [m]
-  Vector3 rotation = Vector3::Zero();  ///< target rotation vector [rad]
-  double duration = 4.0;               ///< point-to-point duration [s] (minimum)
+  Vector3 rotation = Vector3::Zero();         ///< target rotation vector [rad]
+  double duration = 4.0;                      ///< point-to-point duration [s] (minimum)
   TimeScaling scaling = TimeScaling::kQuintic;
   std::vector<WaypointConfig> waypoints;
-  double max_linear_velocity = 0.1;    ///< software Cartesian limit [m/s]
-  double max_angular_velocity = 0.35;  ///< [rad/s]
-  double max_linear_acceleration = 0.5;   ///< [m/s^2]
-  double max_linear_jerk = 5.0;           ///< [m/s^3]
-  double joint_velocity_scale = 1.0;   ///< fraction of the robot's software joint limit used
+  double max_linear_velocity = 0.1;      ///< software Cartesian limit [m/s]
+  double max_angular_velocity = 0.35;    ///< [rad/s]
+  double max_linear_acceleration = 0.5;  ///< [m/s^2]
+  double max_linear_jerk = 5.0;          ///< [m/s^3]
+  double joint_velocity_scale = 1.0;     ///< fraction of the robot's software joint limit used
 
   template <class A>
   void Visit(A& a) {
@@ -263,7 +165,8 @@ struct TrajectoryConfig {
     a("position", position, "m", "target position offset (step, point_to_point)");
     a("rotation", rotation, "rad", "target rotation vector (step, point_to_point)");
     a("duration", duration, "s", "point-to-point duration (stretched if a limit requires)");
-    a("scaling", scaling, "", "time scaling: quintic or septic (jerk-continuous); slerp in orientation");
+    a("scaling", scaling, "",
+      "time scaling: quintic or septic (jerk-continuous); slerp in orientation");
     a("waypoints", waypoints, "", "list of waypoints (kind waypoints)");
     a("max_linear_velocity", max_linear_velocity, "m/s", "software Cartesian velocity limit");
     a("max_angular_velocity", max_angular_velocity, "rad/s", "software angular velocity limit");
@@ -271,26 +174,6 @@ struct TrajectoryConfig {
     a("max_linear_jerk", max_linear_jerk, "m/s^3", "Cartesian jerk limit");
     a("joint_velocity_scale", joint_velocity_scale, "",
       "fraction of the software joint velocity limits (robot file) the plan may use");
-  }
-  void Validate(const ParamPath& at, const ParamContext& ctx = {}) const;
-};
-
-/// Robustness: the plant's parameters differ from the controller's nominal model.
-struct PerturbationConfig {
-  double link_mass_scale = 1.0;       ///< every link mass and inertia x scale (plant only)
-  double stiffness_scale = 1.0;       ///< joint stiffness K x scale
-  double motor_inertia_scale = 1.0;   ///< B x scale
-  double friction_scale = 1.0;        ///< all friction parameters x scale
-  double random_range = 0.0;          ///< additionally per joint/link uniform in [1-r, 1+r] (seeded)
-
-  template <class A>
-  void Visit(A& a) {
-    a("link_mass_scale", link_mass_scale, "", "plant link masses and inertias x scale");
-    a("stiffness_scale", stiffness_scale, "", "plant joint stiffness x scale");
-    a("motor_inertia_scale", motor_inertia_scale, "", "plant motor inertia x scale");
-    a("friction_scale", friction_scale, "", "plant friction x scale");
-    a("random_range", random_range, "",
-      "extra per-joint/per-link factor, uniform in [1-r, 1+r], drawn from the seed");
   }
   void Validate(const ParamPath& at, const ParamContext& ctx = {}) const;
 };
@@ -362,7 +245,8 @@ struct ThresholdConfig {
     a("max_event_tcp_jump", max_event_tcp_jump, "m",
       "max change of the TCP error |p - p_d| over the same window, against its value at the event");
     a("allow_tank_deficit", allow_tank_deficit, "", "a tank deficit does not fail the run");
-    a("allow_tank_below_epsilon", allow_tank_below_epsilon, "", "T < epsilon does not fail the run");
+    a("allow_tank_below_epsilon", allow_tank_below_epsilon, "",
+      "T < epsilon does not fail the run");
     a("allow_joint_limit", allow_joint_limit, "", "a joint beyond its limit does not fail the run");
     a("allow_unexecutable_motion", allow_unexecutable_motion, "",
       "run a motion that ends after duration or leaves the workspace (reported, not rejected)");
@@ -393,7 +277,7 @@ struct OutputConfig {
   /// metrics are computed at the control rate whatever it is); `orbitank run --full-log` logs
   /// every tick.
   double log_rate_hz = 100.0;
-  bool plots = true;             ///< gnuplot PNGs
+  bool plots = true;  ///< gnuplot PNGs
 
   template <class A>
   void Visit(A& a) {
@@ -408,26 +292,22 @@ struct OutputConfig {
 struct Scenario {
   std::string name = "unnamed";
   std::string description;
-  std::string figure;            ///< which figure of the paper it reproduces, if any
-  double duration = 5.0;         ///< simulated time [s]
-  std::uint64_t seed = 1;        ///< noise and perturbation seed
+  std::string figure;      ///< which figure of the paper it reproduces, if any
+  double duration = 5.0;   ///< simulated time [s]
+  std::uint64_t seed = 1;  ///< noise and perturbation seed
   ModelConfig model;
-  PlantConfig plant;
+  PlantSection plant;
   ControllerSection controller;
-  SensorConfig sensors;
-  std::vector<ContactConfig> contacts;
-  std::vector<WrenchConfig> wrenches;
   TrajectoryConfig trajectory;
   std::vector<EventConfig> events;
-  PerturbationConfig perturbation;
   MetricsConfig metrics;
   ThresholdConfig thresholds;
   OutputConfig output;
 
   // Not part of the YAML: where it came from (for messages and relative paths).
-  std::string source;            ///< file path or "builtin:NAME"
-  std::string base_dir;          ///< directory of relative paths ("" = current)
-  std::string variant;           ///< name of the variant ("" if none)
+  std::string source;    ///< file path or "builtin:NAME"
+  std::string base_dir;  ///< directory of relative paths ("" = current)
+  std::string variant;   ///< name of the variant ("" if none)
   /// Where each key was set: "key.path" -> "file:line:col" or "--set ..." (for messages).
   std::map<std::string, std::string> origins;
 
@@ -437,17 +317,13 @@ struct Scenario {
     a("description", description, "", "one line shown in the report");
     a("figure", figure, "", "the paper's figure it reproduces");
     a("duration", duration, "s", "simulated time");
-    a("seed", seed, "", "seed of noise and random perturbations");
+    a("seed", seed, "", "seed of the sensor noise and the random perturbation (plant)");
     a("model", model, "", "robot model");
-    a("plant", plant, "", "simulator options");
+    a("plant", plant, "", "the simulator: contacts, wrenches, sensors, perturbation, ...");
     a("controller", controller, "", "the controller (type) and its parameters");
-    a("sensors", sensors, "", "sensor noise, quantization and delay (default ideal)");
-    a("contacts", contacts, "", "compliant contacts at the TCP");
-    a("wrenches", wrenches, "", "external wrenches at the TCP");
     a("trajectory", trajectory, "", "desired TCP motion");
     a("events", events, "",
       "timed changes of the controller during the run (docs/scenarios.md#events)");
-    a("perturbation", perturbation, "", "plant parameter errors (controller keeps nominal)");
     a("metrics", metrics, "", "metric options");
     a("thresholds", thresholds, "", "pass/fail limits (null = not checked)");
     a("output", output, "", "log and plot options");

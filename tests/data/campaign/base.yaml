@@ -3,6 +3,6 @@ name: campaign_base
 duration: 0.1
 trajectory: {kind: hold}
 controller: {observer_kind: p}
-sensors: {theta_noise: 1.0e-5, tau_noise: 0.05}
+plant: {sensors: {theta: {noise_stddev: 1.0e-5}, tau: {noise_stddev: 0.05}}}
 output: {plots: false}
 thresholds: {max_position_error: 0.01}
