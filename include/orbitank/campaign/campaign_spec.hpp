@@ -10,10 +10,10 @@
 //   runs: 230                     # Monte Carlo samples (per grid point)
 //   seed: 2026
 //   parameters:                   # key -> distribution
-//     perturbation.link_mass_scale: {uniform: [0.8, 1.2]}
-//     sensors.tau_noise: {normal: {mean: 0.05, stddev: 0.02, min: 0.0}}
+//     plant.perturbation.link_mass_scale: {uniform: [0.8, 1.2]}
+//     plant.sensors.tau.noise_stddev: {normal: {mean: 0.05, stddev: 0.02, min: 0.0}}
 //     controller.tank.epsilon: {log_uniform: [0.01, 1.0]}
-//     sensors.delay_ticks: {integer: [0, 2]}
+//     plant.sensors.delay_ticks: {integer: [0, 2]}
 //     variant: {choice: [impedance, position]}
 //   grid:                         # full-factorial sweep: key -> values
 //     controller.stiffness_mode: [nominal, constant]
@@ -38,7 +38,7 @@ enum class DistributionKind { kUniform, kNormal, kLogUniform, kInteger, kChoice 
 
 /// How one scenario key is drawn.
 struct ParameterSpec {
-  std::string key;  ///< scenario key path ("perturbation.link_mass_scale") or "variant"
+  std::string key;  ///< scenario key path ("plant.perturbation.link_mass_scale") or "variant"
   DistributionKind kind = DistributionKind::kUniform;
   double min = 0.0, max = 0.0;      ///< uniform, log-uniform, integer (inclusive); normal bounds
   double mean = 0.0, stddev = 0.0;  ///< normal
