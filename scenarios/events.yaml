@@ -17,11 +17,10 @@ variants:
         - {position: [0.0, 0.0, -0.045], duration: 1.2, hold: 1.5}  # 1.5 cm into the wall
         - {position: [0.0, 0.0, 0.0], duration: 1.0}                # retract
     plant:
-      base_attitude_control: true
-      base_attitude_max_torque: 30.0
-    contacts:
-      - {kind: wall, offset: [0.0, 0.0, -0.03], normal: [0.0, 0.0, 1.0], stiffness: 3000,
-         damping: 30, friction: 0.1}
+      base_attitude_control: {enabled: true, max_torque: 30.0}
+      walls:   # 3 cm below the TCP's start, facing it
+        - {anchor: frame_start, point: [0.0, 0.0, -0.03], normal: [0.0, 0.0, 1.0],
+           stiffness: 3000, damping: 30, friction: 0.1}
     events:
       - {t: 2.0, stiffness: [1600, 1600, 1600, 400, 400, 400]}
     thresholds:

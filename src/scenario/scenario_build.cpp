@@ -26,8 +26,9 @@ PlantOptions MakePlantOptions(const Scenario& s) {
   o.control_rate = s.controller.rate_hz;
   o.substeps = static_cast<int>(std::lround(s.plant.rate_hz / s.controller.rate_hz));
   o.seed = s.seed;
-  for (const EventWrench& w : EventWrenches(s.events)) {  // timed events (docs/scenarios.md#events)
-    ExternalWrenchScript e;  // empty frame: the TCP
+  // Timed events' wrenches (docs/scenarios.md#events), on the TCP (empty frame).
+  for (const EventWrench& w : EventWrenches(s.events)) {
+    ExternalWrenchScript e;
     e.kind = w.duration < 0.0 ? WrenchProfile::kStep : WrenchProfile::kPulse;
     e.start = w.start;
     e.duration = std::max(w.duration, 0.0);

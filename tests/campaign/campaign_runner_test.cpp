@@ -203,7 +203,7 @@ TEST(CampaignSpec, ProblemsNameTheFileAndKey) {
   // A key the scenario does not have fails when the spec is loaded (run 0 is resolved).
   const std::string bad = dir + "/bad_key.yaml";
   std::ofstream(bad)
-      << "base: base.yaml\nparameters: {perturbation.mass_scale: {uniform: [1, 2]}}\n";
+      << "base: base.yaml\nparameters: {plant.perturbation.mass_scale: {uniform: [1, 2]}}\n";
   EXPECT_THROW(LoadCampaignSpec(bad), ConfigError);
   fs::remove(bad);
 }

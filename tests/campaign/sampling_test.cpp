@@ -83,8 +83,10 @@ TEST(Sampling, IntegerAndChoiceHitEveryValueEqually) {
 
 TEST(Sampling, ParametersAreIndependentAndDrawsAreNotCorrelated) {
   // Two parameters of the same run draw from different sub-seeds: uncorrelated.
-  ParameterSpec a = Param("perturbation.link_mass_scale", DistributionKind::kUniform, 0.0, 1.0);
-  ParameterSpec b = Param("perturbation.stiffness_scale", DistributionKind::kUniform, 0.0, 1.0);
+  ParameterSpec a =
+      Param("plant.perturbation.link_mass_scale", DistributionKind::kUniform, 0.0, 1.0);
+  ParameterSpec b =
+      Param("plant.perturbation.stiffness_scale", DistributionKind::kUniform, 0.0, 1.0);
   const auto x = Draws(a), y = Draws(b);
   double sxy = 0.0;
   for (int i = 0; i < kDraws; ++i) sxy += (x[i] - 0.5) * (y[i] - 0.5);
@@ -97,8 +99,9 @@ CampaignSpec TwoParameterSpec() {
   s.base = "point_to_point";
   s.runs = 50;
   s.seed = 5;
-  s.parameters = {Param("perturbation.link_mass_scale", DistributionKind::kUniform, 0.8, 1.2),
-                  Param("perturbation.stiffness_scale", DistributionKind::kUniform, 0.8, 1.2)};
+  s.parameters = {
+      Param("plant.perturbation.link_mass_scale", DistributionKind::kUniform, 0.8, 1.2),
+      Param("plant.perturbation.stiffness_scale", DistributionKind::kUniform, 0.8, 1.2)};
   return s;
 }
 
@@ -106,7 +109,7 @@ TEST(Sampling, AddingAParameterLeavesTheOthersDrawsAlone) {
   CampaignSpec s = TwoParameterSpec();
   CampaignSpec t = s;
   t.parameters.insert(t.parameters.begin(),
-                      Param("sensors.delay_ticks", DistributionKind::kInteger, 0, 2));
+                      Param("plant.sensors.delay_ticks", DistributionKind::kInteger, 0, 2));
   for (long i = 0; i < s.total_runs(); ++i) {
     const RunPlan a = PlanRun(s, i), b = PlanRun(t, i);
     EXPECT_EQ(a.seed, b.seed);
@@ -131,7 +134,7 @@ TEST(Sampling, GridPointsInterleaveAndEachGetsItsRuns) {
   CampaignSpec s = TwoParameterSpec();
   s.runs = 3;
   s.grid = {{"controller.mode", {"impedance", "position"}},
-            {"sensors.delay_ticks", {"0", "1", "2"}}};
+            {"plant.sensors.delay_ticks", {"0", "1", "2"}}};
   ASSERT_EQ(s.total_runs(), 18);
   std::map<std::string, int> count;
   for (long i = 0; i < s.total_runs(); ++i) {
@@ -156,12 +159,12 @@ TEST(Sampling, GridPointsInterleaveAndEachGetsItsRuns) {
 TEST(Sampling, VariablesFillTheSetValues) {
   CampaignSpec s;
   s.base = "tank_worth";
-  s.sets = {"wrenches=[{profile: step, wrench: [0, ${load}, 0, 0, 0, -${load}]}]"};
+  s.sets = {"plant.wrenches=[{kind: step, wrench: [0, ${load}, 0, 0, 0, -${load}]}]"};
   s.parameters = {Param("$load", DistributionKind::kUniform, 10.0, 20.0)};
   const RunPlan p = PlanRun(s, 0);
   const auto o = p.Overrides(s);
   const std::string v = p.params[0].value;
-  EXPECT_EQ(o[0], "wrenches=[{profile: step, wrench: [0, " + v + ", 0, 0, 0, -" + v + "]}]");
+  EXPECT_EQ(o[0], "plant.wrenches=[{kind: step, wrench: [0, " + v + ", 0, 0, 0, -" + v + "]}]");
   for (const auto& text : o) EXPECT_EQ(text.find("$load="), std::string::npos) << text;
   // ${name*k}: the value times k; an unknown variable is an error.
   const std::vector<RunParameter> vars = {{"$load", "2.5"}, {"$f", "3"}};

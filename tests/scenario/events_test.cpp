@@ -31,9 +31,11 @@ trajectory:
   waypoints:
     - {position: [0.0, 0.0, -0.045], duration: 1.2, hold: 1.0}
 controller: {observer_kind: p}
-plant: {base_attitude_control: true, base_attitude_max_torque: 30.0}
-contacts:
-  - {kind: wall, offset: [0.0, 0.0, -0.03], normal: [0.0, 0.0, 1.0], stiffness: 3000, damping: 30}
+plant:
+  base_attitude_control: {enabled: true, max_torque: 30.0}
+  walls:
+    - {anchor: frame_start, point: [0.0, 0.0, -0.03], normal: [0.0, 0.0, 1.0], stiffness: 3000,
+       damping: 30}
 )";
 
 Scenario Load(const std::string& yaml) {
