@@ -3,6 +3,8 @@
 // the runner after Update; the eigenvalues are computed here, for logged rows only, outside the
 // real-time control step.
 #include <Eigen/Eigenvalues>
+#include <bit>
+#include <cmath>
 
 #include "orbitank/control/control_cascade.hpp"
 #include "orbitank/model/joint_units.hpp"
@@ -51,6 +53,11 @@ std::vector<TelemetryChannel> ControlCascade::Channels() const {
   // Eigenvalues of the 6x6 K_c, whose blocks are in N/m, N/rad and Nm/rad.
   for (const char* k : {"Kc_eig_min", "Kc_eig_max", "Kc_minus_Kconst_min_eig"})
     c.push_back({k, 1, {}, G::kStiffness, {"N/m or Nm/rad"}});
+  // The fault supervisor (docs/controllers.md#supervisor): its state (0 nominal, 1 degraded,
+  // 2 safe hold), the failed drives (bit j-1 for joint j) and the readings bridged this tick.
+  c.push_back({"supervisor_state", 1, {}, G::kOther, {"1"}});
+  c.push_back({"failed_drives", 1, {}, G::kOther, {"bits"}});
+  c.push_back({"bridged_readings", 1, {}, G::kOther, {"count"}});
   return c;
 }
 
@@ -89,6 +96,12 @@ void ControlCascade::Log(double* values) const {
   Put(&p, eig_K.eigenvalues()[0]);
   Put(&p, eig_K.eigenvalues()[5]);
   Put(&p, eig_dK.eigenvalues()[0]);
+  const FaultSupervisor& sup = supervisor_;
+  Put(&p, static_cast<double>(sup.state()));
+  double failed = 0.0;
+  for (int j = 0; j < n_ && j < 52; ++j) failed += sup.failed()[j] ? std::ldexp(1.0, j) : 0.0;
+  Put(&p, failed);
+  Put(&p, std::popcount(sup.bridged_joints()) + (sup.navigation_bridged() ? 1 : 0));
 }
 
 }  // namespace orbitank

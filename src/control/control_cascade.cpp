@@ -420,6 +420,7 @@ std::uint32_t ControlCascade::Update(const Measurement& raw, double dt, Command*
   if (model_tick && !UpdateModelTerms(m, dt)) return SafeHold(m, dt, cmd);
   torque_.UpdateTorqueRate(m.tau, m.dtau, dt);
   if (mode_ == ControlMode::kPosition && cartesian_target_) InterpolateIkReference(dt);
+  if (reconfigure) PreloadAfterReconfigure();
 
   const double w_pos = PositionWeight(dt);  // mode blend
   std::uint32_t status = OuterLoop(w_pos, dt);

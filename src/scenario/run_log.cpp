@@ -26,8 +26,12 @@ Vector3 RotationVector(const Quaternion& q) {
 }  // namespace
 
 RunLog::RunLog(const Model& model, const Telemetry* telemetry, const Isometry3& X_tcp0,
-               const Quaternion& q_base0)
-    : telemetry_(telemetry), n_(model.njoints), X_tcp0_(X_tcp0), q_base0_(q_base0) {
+               const Quaternion& q_base0, int nfaults)
+    : telemetry_(telemetry),
+      n_(model.njoints),
+      nfaults_(nfaults),
+      X_tcp0_(X_tcp0),
+      q_base0_(q_base0) {
   if (telemetry_ != nullptr) channels_ = telemetry_->Channels();
   int total = 0;
   for (const auto& c : channels_) total += c.size;
@@ -77,6 +81,8 @@ RunLog::RunLog(const Model& model, const Telemetry* telemetry, const Isometry3& 
   c_st_ = csv_.AddColumn("control_status", "bits");  // ControlStatus flags as an integer
   c_ev_ = csv_.AddColumn("event", "count");  // events applied so far: decimation cannot hide one
   c_ct_ = csv_.AddColumn("compute_us", "us");
+  // faults[i] active: fault_<i> (1 or 0)
+  if (nfaults_ > 0) c_fault_ = csv_.AddColumns("fault", nfaults_, 0, CsvRecorder::Units{"1"});
   AddChannels(TelemetryGroup::kOther);
 }
 
@@ -143,6 +149,9 @@ void RunLog::Write(const RunTick& tick, const Plant& plant, const MetricsAccumul
   csv_.Set(c_st_, static_cast<double>(tick.status));
   csv_.Set(c_ev_, static_cast<double>(tick.events));
   csv_.Set(c_ct_, s.compute_time * 1e6);
+  const FaultMask active = plant.active_faults();
+  for (int i = 0; i < nfaults_; ++i)
+    csv_.Set(c_fault_ + i, static_cast<double>((active >> i) & 1u));
   WriteChannels();
   csv_.WriteRow();
 }

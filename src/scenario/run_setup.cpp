@@ -128,6 +128,7 @@ RunSetup BuildRunSetup(const Scenario& s, RunResult* result) {
   r.X_tcp0 = TcpAtRest(robot, &q_full0);  // the TCP's start pose on the nominal model at rest
 
   r.plant = BuildPlant(s, robot, result);
+  r.plant->SetFaults(s.faults);  // validated again for the plant's robot (F/T sensor present)
 
   r.controller = MakeController(s, robot);  // by name (controller.type)
   // What the run really uses, from the built objects (campaigns test it against their draws).

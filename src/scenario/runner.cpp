@@ -89,7 +89,8 @@ class RunLoop {
     plant_.Sense(&meas_);
     controller_.Activate(meas_);
     const Quaternion q_base0(plant_.data().X_WB[0].rotation());
-    log_ = std::make_unique<RunLog>(setup.robot.model, telemetry_, setup.X_tcp0, q_base0);
+    log_ = std::make_unique<RunLog>(setup.robot.model, telemetry_, setup.X_tcp0, q_base0,
+                                    static_cast<int>(setup.plant->faults().size()));
   }
 
   /// The CSV and its units sidecar (timeseries_units.csv next to it).

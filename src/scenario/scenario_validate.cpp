@@ -118,6 +118,22 @@ void ThresholdConfig::Validate(const ParamPath& at, const ParamContext&) const {
            "min_position_error, min_base_attitude_drift or min_overshoot");
 }
 
+/// Each fault (Fault::Validate for the robot), and what relates it to the run: it starts
+/// before the end (else it would never act), a wrench fault needs the F/T sensor reported.
+void Scenario::ValidateFaults(const ParamPath& at, const ParamContext& ctx) const {
+  at.Check(faults.size() <= 64, "faults", "at most 64 faults, got ", faults.size());
+  for (std::size_t i = 0; i < faults.size(); ++i) {
+    const Fault& f = faults[i];
+    const ParamPath fi = at.Element("faults", i);
+    f.Validate(fi, ctx);
+    fi.Check(f.start < duration, "start", "must be before the end of the run (duration ",
+             duration, " s), or the fault never acts; got ", f.start);
+    fi.Check(IsActuatorFault(f.kind) || f.channel != FaultChannel::kWrench ||
+                 plant.options.sensors.wrist_ft,
+             "channel", "a wrench fault needs the F/T sensor (plant.sensors.wrist_ft: true)");
+  }
+}
+
 void Scenario::Validate(const ParamPath& at, const ParamContext& ctx) const {
   const std::string name_problem = OutputNameProblem(name);
   at.Check(name_problem.empty(), "name", name_problem);
@@ -141,6 +157,7 @@ void Scenario::Validate(const ParamPath& at, const ParamContext& ctx) const {
   at.Check(output.log_rate_hz > 0.0 && IsIntegerRatio(rate, output.log_rate_hz),
            "output.log_rate_hz", "must divide controller.rate_hz (", rate,
            " Hz) into an integer, got ", output.log_rate_hz);
+  ValidateFaults(at, ctx);
   trajectory.Validate(at / "trajectory", ctx);
   for (std::size_t i = 0; i < events.size(); ++i) events[i].Validate(at.Element("events", i), ctx);
   const CascadeParams* cascade = CascadeOf(*this);

@@ -50,7 +50,7 @@ TEST(CascadeTelemetry, LogFillsExactlyTheDeclaredValuesWithoutAllocating) {
   ASSERT_NE(t, nullptr);
   const int total = Total(t->Channels());
   const int n = loop.robot.model.njoints;
-  EXPECT_EQ(total, 6 + 6 + 2 * n + 8 + 6 + 2 + 3);
+  EXPECT_EQ(total, 6 + 6 + 2 * n + 8 + 6 + 2 + 3 + 3);
   const double nan = std::numeric_limits<double>::quiet_NaN();
   std::vector<double> values(static_cast<std::size_t>(total) + 4, nan);
   TelemetrySample sample;
@@ -68,13 +68,18 @@ TEST(CascadeTelemetry, LogFillsExactlyTheDeclaredValuesWithoutAllocating) {
   EXPECT_EQ(values[12], d.tau_d[0]);
   EXPECT_EQ(values[12 + 2 * n], d.tank_energy);
   // The stiffness eigenvalues: K_c - lambda I is singular at both ends of the spectrum.
-  const double lo = values[total - 3], hi = values[total - 2];
+  const double lo = values[total - 6], hi = values[total - 5];
   EXPECT_GT(lo, 0.0);
   EXPECT_LE(lo, hi);
   for (double lambda : {lo, hi}) {
     const Matrix6 A = d.K_c - lambda * Matrix6::Identity();
     EXPECT_NEAR(A.determinant() / std::pow(hi, 6), 0.0, 1e-9) << lambda;
   }
+  // The supervisor's columns: nominal, no failed drive, nothing bridged.
+  EXPECT_EQ(values[total - 3], static_cast<double>(loop.ctrl.supervisor().state()));
+  EXPECT_EQ(values[total - 3], 0.0);
+  EXPECT_EQ(values[total - 2], 0.0);
+  EXPECT_EQ(values[total - 1], 0.0);
 }
 
 TEST(CascadeTelemetry, StorageIsV1WithTheTankAndV31WithoutIt) {

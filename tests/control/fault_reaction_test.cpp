@@ -28,6 +28,7 @@ Fault F(FaultKind kind, FaultChannel channel, int joint, double start, double du
 struct Outcome {
   bool finite = true;
   double max_du = 0.0;             // largest per-tick change of any u [Nm]
+  VectorX max_du_joint;            // the same per joint [Nm]
   double max_error = 0.0;          // largest TCP error to the reference (ground truth) [m]
   double final_error = 0.0;        // at the end [m]
   double final_speed = 0.0;        // max |dq| at the end [rad/s]
@@ -56,6 +57,7 @@ Outcome RunFaults(const std::vector<Fault>& faults, double seconds,
   const Isometry3 X0 = plant.data().X_WF[robot.model.tcp_frame];
   Outcome o;
   VectorX u_prev = VectorX::Zero(7);
+  o.max_du_joint = VectorX::Zero(7);
   CartesianReference ref;
   ref.X_WD = X0;
   const int ticks = static_cast<int>(seconds / kDt);
@@ -81,7 +83,10 @@ Outcome RunFaults(const std::vector<Fault>& faults, double seconds,
                       (used.X_WB.translation() - X_WB.translation()).norm();
     o.reading_error = finite ? std::max(o.reading_error, re) : INFINITY;
     o.finite = o.finite && cmd.u.allFinite();
-    if (k > 0) o.max_du = std::max(o.max_du, (cmd.u - u_prev).cwiseAbs().maxCoeff());
+    if (k > 0) {
+      o.max_du_joint = o.max_du_joint.cwiseMax((cmd.u - u_prev).cwiseAbs());
+      o.max_du = o.max_du_joint.maxCoeff();
+    }
     u_prev = cmd.u;
     const SupervisorState ss = ctrl.supervisor().state();
     o.held = o.held || ss == SupervisorState::kSafeHold;
@@ -256,6 +261,28 @@ TEST(FaultReaction, LockedJointIsDetectedAndLeavesTheTask) {
   EXPECT_EQ(o.jacobian_column, 0.0);
   EXPECT_FALSE(o.held);
   EXPECT_LT(o.final_error, 5e-3);
+}
+
+// Position mode: the IK, the position integrator and its feed-forward switch to 6 joints. The
+// healthy joints must not get a torque pulse at the switch (was: 16 Nm per tick on joint 1 for a
+// lock of joint 3: the IK rate differenced across the switch as an acceleration, and the
+// integrator preloaded before this tick's IK step, with the link instead of the motor state).
+TEST(FaultReaction, PositionModeReconfigurationSparesTheHealthyJoints) {
+  CascadeParams cp;
+  cp.initial_mode = ControlMode::kPosition;
+  const Outcome nominal = RunFaults({}, 2.0, cp);
+  const Outcome o = RunFaults({F(FaultKind::kLock, FaultChannel::kTau, 3, 0.6, 0.0)}, 2.0, cp);
+  EXPECT_TRUE(o.finite);
+  EXPECT_EQ(o.failed, 1u << 2);
+  EXPECT_LT(o.t_failed, 0.7) << "detection time";
+  EXPECT_FALSE(o.held);
+  EXPECT_LT(o.max_error, nominal.max_error + 1e-3);  // nominal 4.9 mm (the start transient)
+  double healthy = 0.0;
+  for (int j = 0; j < 7; ++j) {
+    if (j != 2) healthy = std::max(healthy, o.max_du_joint[j]);
+  }
+  // Measured 0.37 Nm (nominal 0.24 Nm); without the fix 16.4 Nm.
+  EXPECT_LT(healthy, 2.0) << "nominal " << nominal.max_du;
 }
 
 TEST(FaultReaction, LimpJointIsDetected) {

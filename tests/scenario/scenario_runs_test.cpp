@@ -129,7 +129,11 @@ TEST_P(BuiltinScenario, RunsAndMeetsItsThresholds) {
         {"interaction/wall_tank", 0.07},
         {"interaction/wall_no_tank", 0.07},
         {"events/stiffness_under_contact", 0.08},  // the wall contact of interaction/wall_*
-        {"position_paths/near_limit_position", 0.07}};
+        {"position_paths/near_limit_position", 0.07},
+        {"faults/lock3_impedance", 0.08},  // the brake stops motor 3 at once: 0.075 Nm
+        // The safe hold damps the motors, not the links: their elastic swing against the
+        // stopped motors rings on (1.93 Nm, docs/controllers.md#supervisor).
+        {"faults/limp5_impedance", 2.0}};
     if (!s.thresholds.expect_unstable) {
       const auto it = known.find(s.full_name());
       EXPECT_LE(r.metrics.max_torque_ripple, it == known.end() ? 0.05 : it->second) << Describe(r);

@@ -203,6 +203,7 @@ class ControlCascade : public Controller, public Telemetry {
   void ActivateFrom(const Measurement& m);
   /// The failed drives leave the task model, the null space and the IK (bumpless).
   void Reconfigure();
+  void PreloadAfterReconfigure();
   /// Zeroes the failed drives' entries of v.
   void MaskFailed(RefVectorX v) const;
   /// Hold with damping (safe reaction); returns the status.

@@ -19,6 +19,7 @@
 #include "orbitank/common/eigen_types.hpp"
 #include "orbitank/common/param_visitor.hpp"
 #include "orbitank/model/model.hpp"
+#include "orbitank/plant/fault_injection.hpp"
 #include "orbitank/plant/plant_options.hpp"
 #include "orbitank/scenario/controller_registry.hpp"
 #include "orbitank/scenario/event_config.hpp"
@@ -298,6 +299,7 @@ struct Scenario {
   ModelConfig model;
   PlantSection plant;
   ControllerSection controller;
+  std::vector<Fault> faults;     ///< injected sensor and actuator faults (plant/fault_injection.hpp)
   TrajectoryConfig trajectory;
   std::vector<EventConfig> events;
   MetricsConfig metrics;
@@ -321,6 +323,7 @@ struct Scenario {
     a("model", model, "", "robot model");
     a("plant", plant, "", "the simulator: contacts, wrenches, sensors, perturbation, ...");
     a("controller", controller, "", "the controller (type) and its parameters");
+    a("faults", faults, "", "injected sensor and actuator faults (docs/scenarios.md#faults)");
     a("trajectory", trajectory, "", "desired TCP motion");
     a("events", events, "",
       "timed changes of the controller during the run (docs/scenarios.md#events)");
@@ -331,6 +334,8 @@ struct Scenario {
 
   /// Every section, then what relates sections (rates, at most one floating target).
   void Validate(const ParamPath& at, const ParamContext& ctx = {}) const;
+  /// The faults: each one's own rules, and that it starts within the run.
+  void ValidateFaults(const ParamPath& at, const ParamContext& ctx) const;
 
   /// Name including the variant, e.g. "point_to_point/position".
   std::string full_name() const { return variant.empty() ? name : name + "/" + variant; }
