@@ -3,7 +3,7 @@
 # (uniform), torque-sensor noise drawn per run, a measurement delay of 0-2 control ticks, in both
 # modes (impedance: the paper's 1 cm level; position: 1 mm), while the controller keeps the
 # nominal model. 230 runs: with no failure they demonstrate 99 % success at 90 % confidence
-# (orbitank campaign size 0.99 0.9).
+# (orbitank campaign size 0.99 0.9); `require` makes that the exit code (2 unless demonstrated).
 name: robustness_mc
 description: "point-to-point, plant +-20 % (masses, stiffness, motor inertia, friction), sensor noise, delay 0-2 ticks, both modes"
 base: point_to_point
@@ -26,3 +26,4 @@ parameters:
 group_by: [variant]
 worst: {count: 3, metrics: [max_position_error, passivity_margin, interval_margin]}
 keep_series: worst_and_failing
+require: {success: 0.99, confidence: 0.9}

@@ -9,8 +9,10 @@ bash scripts/install_deps.sh
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j"$(nproc)" --target orbitank_cli
 # Reduced campaigns first (the report links their pages): 8 and 2 x 4 runs, one worst run
-# kept per metric, each started over.
+# kept per metric, each started over. 8 runs cannot demonstrate robustness_mc's requirement
+# (99 % success at 90 % confidence takes 230 runs without a failure): its exit code 2 says so
+# ("NOT MET" in its summary) and does not stop the job; any other failure does.
 ./build/apps/orbitank campaign robustness_mc --runs 8 --worst 1 --restart -q \
-  -o out/campaigns/robustness_mc
+  -o out/campaigns/robustness_mc || [[ $? == 2 ]]
 ./build/apps/orbitank campaign tank_mc --runs 2 --worst 1 --restart -q -o out/campaigns/tank_mc
 ./build/apps/orbitank run --out out "$@"

@@ -10,6 +10,7 @@
 #include <iostream>
 #include <memory>
 
+#include "exit_codes.hpp"
 #include "orbitank/campaign/campaign_runner.hpp"
 #include "orbitank/campaign/mpi_driver.hpp"
 #include "orbitank/campaign/statistics.hpp"
@@ -59,7 +60,31 @@ void PrintSummary(const CampaignSummary& s, const std::string& out) {
             << s.pass_interval.hi << "]; success probability >= " << s.success_90
             << " at 90 % confidence\n";
   if (!s.stop_reason.empty()) std::cout << "  stopped early: " << s.stop_reason << "\n";
+  if (s.requirement.active) std::cout << "  " << RequirementText(s.requirement) << "\n";
   std::cout << "  " << out << "/index.html, summary.json, runs.csv\n";
+}
+
+/// `--require S` or `--require S@C` (C defaults to the spec's, else 0.9).
+void ApplyRequire(const std::string& text, CampaignSpec* spec) {
+  const auto at = text.find('@');
+  char* end = nullptr;
+  const std::string s = text.substr(0, at);
+  spec->require.success = std::strtod(s.c_str(), &end);
+  bool ok = !s.empty() && *end == '\0';
+  if (at != std::string::npos) {
+    const std::string c = text.substr(at + 1);
+    spec->require.confidence = std::strtod(c.c_str(), &end);
+    ok = ok && !c.empty() && *end == '\0';
+  }
+  const auto& q = spec->require;
+  if (!ok || !(q.success > 0.0 && q.success < 1.0) || !(q.confidence > 0.0 && q.confidence < 1.0))
+    throw ConfigError("--require: expected SUCCESS or SUCCESS@CONFIDENCE, each in (0, 1), got '" +
+                      text + "'");
+}
+
+/// The exit code of a finished campaign: 2 when its requirement is not demonstrated.
+int RequirementExitCode(const CampaignSummary& s) {
+  return s.requirement.active && !s.requirement.met ? kExitFailed : kExitOk;
 }
 
 }  // namespace
@@ -79,6 +104,9 @@ CampaignCommand::CampaignCommand(CLI::App& app) {
       ->allow_extra_args(false);
   cmd_->add_option("--print-run", print_run_, "print the resolved scenario of run I and exit");
   cmd_->add_option("--worst", worst_, "override the spec's worst runs kept per metric");
+  cmd_->add_option("--require", require_,
+                   "SUCCESS[@CONFIDENCE]: exit 2 unless the runs demonstrate this success "
+                   "probability (overrides the spec's require)");
   cmd_->add_flag("--retry-failed", retry_, "rerun the logged runs that failed");
   cmd_->add_flag("--restart", restart_, "delete the folder's run log, kept runs and plots first");
   cmd_->add_flag("--mpi", mpi_, "distribute over MPI ranks (automatic under mpirun)");
@@ -107,13 +135,14 @@ int CampaignCommand::Size() const {
 
 int CampaignCommand::Merge() {
   CampaignOutcome out = MergeCampaigns(merge_dirs_, out_);
+  // The shards' spec.yaml carries their `require` (also one given with --require).
   const CampaignSpec spec = LoadCampaignSpec(out_ + "/spec.yaml");
   InstallInterruptHandlers();
   RerunKeptRuns(spec, out_, jobs_, &InterruptFlag(), &out);
   for (const auto& w : WriteCampaignPage(spec, out, out_, !no_plots_))
     std::cout << "warning: " << w << "\n";
   PrintSummary(out.summary, out_);
-  return 0;
+  return RequirementExitCode(out.summary);
 }
 
 int CampaignCommand::RunSpec() {
@@ -134,6 +163,7 @@ int CampaignCommand::RunSpec() {
   CampaignSpec spec = LoadCampaignSpec(spec_, sets_);
   if (runs_ > 0) spec.runs = runs_;
   if (worst_ >= 0) spec.worst_count = static_cast<int>(worst_);
+  if (!require_.empty()) ApplyRequire(require_, &spec);
   if (print_run_ >= 0) {
     if (writer) std::cout << ScenarioToYaml(ResolveRun(spec, PlanRun(spec, print_run_)));
     return 0;
@@ -155,6 +185,13 @@ int CampaignCommand::RunSpec() {
     std::cerr << "orbitank campaign " << spec.name << ": " << spec.total_runs() << " runs"
               << (opt.shard.count > 1 ? " (shard " + shard_ + ")" : "") << ", output in "
               << opt.out_dir << "/\n";
+  if (writer && spec.require.active() &&
+      spec.total_runs() < ZeroFailureRuns(spec.require.success, spec.require.confidence))
+    std::cerr << "warning: " << spec.total_runs() << " runs cannot demonstrate success "
+              << spec.require.success << " at " << spec.require.confidence
+              << " confidence even without a failure ("
+              << ZeroFailureRuns(spec.require.success, spec.require.confidence)
+              << " needed): the requirement will not be met\n";
   CampaignOutcome out = RunCampaign(spec, opt);
   if (!out.writer) return 0;
   for (const auto& w : out.warnings) std::cout << "warning: " << w << "\n";
@@ -166,7 +203,12 @@ int CampaignCommand::RunSpec() {
     const int code = InterruptExitCode();  // 130 SIGINT, 143 SIGTERM
     return code != 0 ? code : 130;
   }
-  return 0;
+  if (opt.shard.count > 1) {
+    if (out.summary.requirement.active)
+      std::cout << "  (one shard: the requirement is judged by `orbitank campaign merge`)\n";
+    return kExitOk;
+  }
+  return RequirementExitCode(out.summary);
 }
 
 int CampaignCommand::Run(const std::string&) {

@@ -148,6 +148,18 @@ void ReadStop(const Reader& r, const YAML::Node& n, StopRule* s) {
     r.Fail(n, "stop.metric_halfwidth", "expected > 0 with stop.metric");
 }
 
+void ReadRequire(const Reader& r, const YAML::Node& n, Requirement* q) {
+  r.Keys(n, "require", {"success", "confidence"});
+  if (!n["success"]) r.Fail(n, "require.success", "missing (the success probability, e.g. 0.99)");
+  q->success = r.Number(n["success"], "require.success");
+  if (n["confidence"]) q->confidence = r.Number(n["confidence"], "require.confidence");
+  if (!(q->success > 0.0 && q->success < 1.0))
+    r.Fail(n["success"], "require.success", "expected a probability in (0, 1)");
+  if (!(q->confidence > 0.0 && q->confidence < 1.0))
+    r.Fail(n["confidence"] ? n["confidence"] : n, "require.confidence",
+           "expected a probability in (0, 1)");
+}
+
 void ReadRates(const Reader& r, const YAML::Node& n, std::vector<RateSpec>* rates) {
   if (!n.IsSequence()) r.Fail(n, "rates", "expected a list of {name, metric, below | above}");
   for (const auto& e : n) {
@@ -189,7 +201,7 @@ void ReadTop(const Reader& r, const YAML::Node& root, const std::string& base_di
              CampaignSpec* s) {
   r.Keys(root, "",
          {"name", "description", "base", "variant", "set", "runs", "seed", "parameters", "grid",
-          "group_by", "worst", "keep_series", "stop", "rates"});
+          "group_by", "worst", "keep_series", "stop", "rates", "require"});
   if (root["name"]) s->name = r.Text(root["name"], "name");
   if (root["description"]) s->description = r.Text(root["description"], "description");
   if (!root["base"]) r.Fail(root, "base", "missing (a built-in scenario name or a file)");
@@ -229,6 +241,7 @@ void ReadTop(const Reader& r, const YAML::Node& root, const std::string& base_di
   }
   if (root["stop"]) ReadStop(r, root["stop"], &s->stop);
   if (root["rates"]) ReadRates(r, root["rates"], &s->rates);
+  if (root["require"]) ReadRequire(r, root["require"], &s->require);
 }
 
 /// Every key the campaign varies must be one the scenario reads: the first run is resolved
@@ -404,13 +417,16 @@ std::string CampaignSpec::ToYaml() const {
       << (r.below ? "below: " + YamlNumber(*r.below) : "above: " + YamlNumber(*r.above)) << "}";
   }
   o << "]\n";
+  if (require.active())
+    o << "require: {success: " << YamlNumber(require.success)
+      << ", confidence: " << YamlNumber(require.confidence) << "}\n";
   return o.str();
 }
 
 std::string CampaignSpec::Hash() const {
   // The results of the runs depend on their definition (RunsYaml) and on the base scenario as
   // this binary resolves it (a changed built-in scenario starts a new log); the summary's
-  // settings (worst, groups, rates, stop) do not, and may change between sessions.
+  // settings (worst, groups, rates, stop, require) do not, and may change between sessions.
   // The version of the sampling rules (sampling.hpp): a change of them starts a new log.
   std::string text = "sampling: 2\nname: " + name + "\n" + RunsYaml();
   for (const auto& sc : LoadScenario(base)) text += ScenarioToYaml(sc);  // sets: in RunsYaml

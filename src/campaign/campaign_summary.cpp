@@ -113,6 +113,16 @@ CampaignSummary Summarize(const CampaignSpec& spec, const std::vector<RunRow>& r
   s.pass_interval = WilsonInterval(s.passed, s.runs);
   s.success_90 = SuccessLowerBound(s.passed, s.runs, 0.90);
   s.success_95 = SuccessLowerBound(s.passed, s.runs, 0.95);
+  if (spec.require.active()) {
+    auto& q = s.requirement;
+    q.active = true;
+    q.success = spec.require.success;
+    q.confidence = spec.require.confidence;
+    q.lower_bound = SuccessLowerBound(s.passed, s.runs, q.confidence);
+    q.zero_failure_runs = ZeroFailureRuns(q.success, q.confidence);
+    // No counted run demonstrates nothing (the bound of 0 of 0 is not a pass).
+    q.met = s.runs > 0 && q.lower_bound >= q.success;
+  }
   for (const auto& name : CampaignMetricNames()) {
     const bool worst = std::find(spec.worst_metrics.begin(), spec.worst_metrics.end(), name) !=
                        spec.worst_metrics.end();
@@ -156,6 +166,15 @@ std::vector<long> KeptRuns(const CampaignSpec& spec, const CampaignSummary& summ
   return kept;
 }
 
+std::string RequirementText(const RequirementSummary& r) {
+  if (!r.active) return "";
+  std::ostringstream o;
+  o << "requirement success >= " << Json(r.success) << " at " << Json(r.confidence)
+    << " confidence: " << (r.met ? "MET" : "NOT MET") << " (demonstrated >= " << Json(r.lower_bound)
+    << "; " << r.zero_failure_runs << " runs without a failure would demonstrate it)";
+  return o.str();
+}
+
 std::string CampaignSummaryJson(const CampaignSummary& s) {
   std::ostringstream o;
   o << "{\n  \"campaign\": " << JsonString(s.name) << ",\n  \"hash\": " << JsonString(s.hash)
@@ -166,7 +185,17 @@ std::string CampaignSummaryJson(const CampaignSummary& s) {
     << ",\n  \"pass_rate\": " << Json(s.runs ? double(s.passed) / s.runs : kNaN)
     << ",\n  \"pass_rate_ci95\": [" << Json(s.pass_interval.lo) << ", " << Json(s.pass_interval.hi)
     << "],\n  \"success_lower_bound\": {\"confidence_90\": " << Json(s.success_90)
-    << ", \"confidence_95\": " << Json(s.success_95) << "},\n  \"rates\": ";
+    << ", \"confidence_95\": " << Json(s.success_95) << "},\n  \"requirement\": ";
+  if (s.requirement.active) {
+    const auto& q = s.requirement;
+    o << "{\"success\": " << Json(q.success) << ", \"confidence\": " << Json(q.confidence)
+      << ", \"lower_bound\": " << Json(q.lower_bound)
+      << ", \"zero_failure_runs\": " << q.zero_failure_runs
+      << ", \"met\": " << (q.met ? "true" : "false") << "}";
+  } else {
+    o << "null";
+  }
+  o << ",\n  \"rates\": ";
   RatesJson(o, s.rates);
   o << ",\n  \"metrics\": {\n";
   for (std::size_t i = 0; i < s.metrics.size(); ++i) {
@@ -204,7 +233,9 @@ std::string CampaignSummaryMarkdown(const CampaignSpec& spec, const CampaignSumm
   o << "- pass rate " << Json(s.runs ? double(s.passed) / s.runs : kNaN) << ", 95 % interval ["
     << Json(s.pass_interval.lo) << ", " << Json(s.pass_interval.hi) << "]\n";
   o << "- success probability >= " << Json(s.success_90)
-    << " at 90 % confidence, >= " << Json(s.success_95) << " at 95 %\n\n";
+    << " at 90 % confidence, >= " << Json(s.success_95) << " at 95 %\n";
+  if (s.requirement.active) o << "- " << RequirementText(s.requirement) << "\n";
+  o << "\n";
   o << "| metric | runs | min | p05 | p50 | p95 | p99 | max | worst runs |\n"
     << "|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& m : s.metrics) {

@@ -26,7 +26,7 @@ const char* kHead =
     "<style>body{font-family:sans-serif;margin:1.5em;max-width:1400px}table{border-collapse:"
     "collapse;font-size:90%;margin:0.5em 0}td,th{border:1px solid #bbb;padding:3px 6px;"
     "text-align:right}td:first-child{text-align:left}img{width:460px;margin:4px;border:1px solid"
-    " #ddd}</style></head><body>\n";
+    " #ddd}.pass{color:#070}.fail{color:#b00;font-weight:bold}</style></head><body>\n";
 
 std::string Num(double v) { return HtmlEscape(JsonNumber(v, 4)); }
 
@@ -56,6 +56,9 @@ void Overview(const CampaignSpec& spec, const CampaignSummary& s, const std::str
     << "</td><td>" << Num(s.runs ? double(s.passed) / s.runs : 0.0) << "</td><td>["
     << Num(s.pass_interval.lo) << ", " << Num(s.pass_interval.hi) << "]</td><td>"
     << Num(s.success_90) << "</td><td>" << Num(s.success_95) << "</td></tr></table>\n";
+  if (s.requirement.active)
+    h << "<p class=\"" << (s.requirement.met ? "pass" : "fail") << "\">"
+      << HtmlEscape(RequirementText(s.requirement)) << "</p>\n";
 }
 
 void Rates(const std::vector<RateSummary>& rates, std::ostream& h) {

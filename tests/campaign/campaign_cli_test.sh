@@ -57,6 +57,24 @@ fi
 "$bin" campaign "$spec" "${slow[@]}" -j 1 -o "$work/term"
 same "$work/ref" "$work/term"
 
+# require: exit 2 when the runs do not demonstrate it (8 of 8 passed: >= 0.75 at 90 %), 0 when
+# they do; a malformed value is bad input (1). The summary says which.
+rc=0; "$bin" campaign "$spec" "${slow[@]}" -j 1 -o "$work/ref" --require 0.99@0.9 || rc=$?
+[[ $rc == 2 ]] || { echo "require 0.99: exit code $rc, expected 2"; exit 1; }
+grep -q '"met": false' "$work/ref/summary.json" || { echo "require 0.99: not in summary"; exit 1; }
+rc=0; "$bin" campaign "$spec" "${slow[@]}" -j 1 -o "$work/ref" --require 0.7 || rc=$?
+[[ $rc == 0 ]] || { echo "require 0.7: exit code $rc, expected 0"; exit 1; }
+rc=0; "$bin" campaign "$spec" "${slow[@]}" -j 1 -o "$work/ref" --require 1.5 2>/dev/null || rc=$?
+[[ $rc == 1 ]] || { echo "require 1.5: exit code $rc, expected 1"; exit 1; }
+# Shards do not judge; their merge does (the shards' spec.yaml carries the requirement).
+for i in 0 1; do
+  "$bin" campaign "$spec" "${slow[@]}" -j 1 -o "$work/shard$i" --shard $i/2 --require 0.99
+done
+rc=0; "$bin" campaign merge "$work/shard0" "$work/shard1" -o "$work/merged" --no-plots \
+  >/dev/null || rc=$?
+[[ $rc == 2 ]] || { echo "merge with require 0.99: exit code $rc, expected 2"; exit 1; }
+"$bin" campaign "$spec" "${slow[@]}" -j 1 -o "$work/ref" >/dev/null  # back to no requirement
+
 if [[ "$mpi" == mpi ]]; then
   export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
   mpirun --oversubscribe -np 2 "$bin" campaign "$spec" "${slow[@]}" -o "$work/mpi"

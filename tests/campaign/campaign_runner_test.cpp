@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -178,6 +179,39 @@ TEST_F(CampaignRunner, EarlyStopIsTheSameForAnyNumberOfJobs) {
   EXPECT_EQ(Read(Path("stop1") / "summary.json"), Read(Path("stop2") / "summary.json"));
 }
 
+TEST_F(CampaignRunner, RequirementIsJudgedOnTheLowerConfidenceBound) {
+  const std::vector<RunRow>& rows = whole_->rows;
+  const long n = static_cast<long>(rows.size());
+  ASSERT_EQ(whole_->summary.passed, n) << "the small campaign is expected to pass every run";
+  CampaignSpec s = *spec_;
+  s.require = {0.7, 0.9};  // all n = 8 passed: bound 0.1^(1/8) = 0.750 >= 0.7
+  CampaignSummary met = Summarize(s, rows, n);
+  EXPECT_TRUE(met.requirement.met);
+  EXPECT_NEAR(met.requirement.lower_bound, std::pow(0.1, 1.0 / n), 1e-9);
+  EXPECT_EQ(met.requirement.zero_failure_runs, 7);  // 0.7^7 = 0.082 <= 0.1 < 0.7^6
+  EXPECT_NE(CampaignSummaryJson(met).find("\"met\": true"), std::string::npos);
+  s.require = {0.76, 0.9};
+  EXPECT_FALSE(Summarize(s, rows, n).requirement.met);
+  // One failure: the bound is the p with P(X >= n - 1 | p) = 0.1, found here by bisection.
+  std::vector<RunRow> one_failed = rows;
+  one_failed[3].passed = false;
+  one_failed[3].status = "failed";
+  double lo = 0.0, hi = 1.0;
+  for (int i = 0; i < 200; ++i) {
+    const double p = 0.5 * (lo + hi);
+    const double tail = std::pow(p, n) + n * std::pow(p, n - 1) * (1.0 - p);
+    (tail < 0.1 ? lo : hi) = p;
+  }
+  s.require = {0.6, 0.9};
+  const CampaignSummary failed = Summarize(s, one_failed, n);
+  EXPECT_NEAR(failed.requirement.lower_bound, lo, 1e-6);
+  EXPECT_EQ(failed.requirement.met, lo >= 0.6);
+  // No counted run demonstrates nothing.
+  EXPECT_FALSE(Summarize(s, {}, n).requirement.met);
+  // Without a requirement: nothing judged, null in the summary.
+  EXPECT_NE(CampaignSummaryJson(whole_->summary).find("\"requirement\": null"), std::string::npos);
+}
+
 TEST(CampaignSpec, ProblemsNameTheFileAndKey) {
   const std::string dir = std::string(ORBITANK_SOURCE_DIR) + "/tests/data/campaign";
   auto error = [&](const std::string& yaml) {
@@ -199,6 +233,16 @@ TEST(CampaignSpec, ProblemsNameTheFileAndKey) {
   EXPECT_NE(error("base: nothere.yaml\n").find("scenario file not found"), std::string::npos);
   EXPECT_NE(error("base: base.yaml\nparameters: {$x: {uniform: [1, 2]}}\n")
                 .find("$x: a variable no `set` value uses"),
+            std::string::npos);
+  EXPECT_NE(error("base: base.yaml\nrequire: {success: 1.0}\n")
+                .find("require.success: expected a probability in (0, 1)"),
+            std::string::npos);
+  EXPECT_NE(error("base: base.yaml\nrequire: {confidence: 0.9}\n").find("require.success: missing"),
+            std::string::npos);
+  EXPECT_NE(error("base: base.yaml\nrequire: {success: 0.9, confidence: 0}\n")
+                .find("require.confidence: expected a probability in (0, 1)"),
+            std::string::npos);
+  EXPECT_NE(error("base: base.yaml\nrequire: {success: 0.9, level: 0.9}\n").find("unknown key"),
             std::string::npos);
   // A key the scenario does not have fails when the spec is loaded (run 0 is resolved).
   const std::string bad = dir + "/bad_key.yaml";

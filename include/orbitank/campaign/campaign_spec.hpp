@@ -22,6 +22,7 @@
 //   keep_series: worst_and_failing   # none | worst | worst_and_failing
 //   stop: {pass_rate_halfwidth: 0.03, min_runs: 100, every: 50}
 //   rates: [{name: violation, metric: interval_margin, below: -0.001}]
+//   require: {success: 0.99, confidence: 0.9}   # exit code 2 unless demonstrated
 //
 // A varied name starting with `$` is a variable, not a key: its value replaces `${name}` in the
 // `set` values (to vary a value inside a list, e.g. one wrench: `wrenches: "[{..., wrench: [0,
@@ -70,6 +71,15 @@ struct RateSpec {
   std::optional<double> below, above;
 };
 
+/// What the campaign must demonstrate for exit code 0: the one-sided lower confidence bound on
+/// the success probability (Clopper-Pearson, from passed of counted runs) at `confidence` is at
+/// least `success`. With no failure that takes ZeroFailureRuns(success, confidence) runs.
+struct Requirement {
+  double success = 0.0;  ///< 0 = no requirement
+  double confidence = 0.9;
+  bool active() const { return success > 0.0; }
+};
+
 enum class KeepSeries { kNone, kWorst, kWorstAndFailing };
 
 struct CampaignSpec {
@@ -88,6 +98,7 @@ struct CampaignSpec {
   KeepSeries keep_series = KeepSeries::kWorstAndFailing;
   StopRule stop;
   std::vector<RateSpec> rates;
+  Requirement require;
   std::string source;  ///< spec file or "builtin:NAME"
 
   /// Grid points (1 without a grid).

@@ -36,6 +36,15 @@ struct GroupSummary {
   std::vector<MetricSummary> metrics;  ///< the worst metrics only
 };
 
+/// The spec's `require` judged on the counted runs.
+struct RequirementSummary {
+  bool active = false;
+  double success = 0, confidence = 0;
+  double lower_bound = 0;      ///< SuccessLowerBound(passed, runs, confidence)
+  long zero_failure_runs = 0;  ///< runs without a failure that would demonstrate it
+  bool met = false;
+};
+
 struct CampaignSummary {
   std::string name, hash;
   long planned = 0;  ///< runs of the spec (after an early stop: the stop point)
@@ -48,7 +57,11 @@ struct CampaignSummary {
   std::vector<GroupSummary> groups;
   std::vector<RateSummary> rates;
   std::vector<long> kept;  ///< runs whose time series and replay were kept
+  RequirementSummary requirement;
 };
+
+/// One line on the requirement ("" without one): met or not, the bound, the runs it takes.
+std::string RequirementText(const RequirementSummary& r);
 
 /// rows: sorted by index, only those that count (after an early stop: index < planned).
 CampaignSummary Summarize(const CampaignSpec& spec, const std::vector<RunRow>& rows, long planned);
