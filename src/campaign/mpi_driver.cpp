@@ -84,10 +84,13 @@ void MpiServe(const NextFunction& next, int local_jobs, const RunFunction& run,
     buf.assign(static_cast<std::size_t>(len), '\0');
     MPI_Recv(buf.data(), len, MPI_CHAR, st.MPI_SOURCE, kTagResult, MPI_COMM_WORLD,
              MPI_STATUS_IGNORE);
-    if (!buf.empty()) on_row(RunRowFromJson(buf, "MPI rank " + std::to_string(st.MPI_SOURCE)));
+    // The worker gets its next index before its row is logged (an fdatasync, milliseconds):
+    // it does not wait for the disk. After an early stop this may start one run too many; like
+    // a thread's run in flight, it is logged but not counted (index beyond the stop point).
     long index = next().value_or(-1);
     MPI_Send(&index, 1, MPI_LONG, st.MPI_SOURCE, kTagWork, MPI_COMM_WORLD);
     if (index < 0) --active;
+    if (!buf.empty()) on_row(RunRowFromJson(buf, "MPI rank " + std::to_string(st.MPI_SOURCE)));
   }
   local.join();
 }
