@@ -132,11 +132,11 @@ bool CartesianImpedanceController::ModelFailed() {
   return false;
 }
 
-bool CartesianImpedanceController::Activate() {
+bool CartesianImpedanceController::Activate(bool keep_tank) {
   if (!UpdateModel()) return false;
   if (!gains_.Activate(Lambda_)) return false;
   UpdateModel();  // gains with the fixed R / K_c_const
-  tank_.Reset(Lambda_);
+  tank_.Reset(Lambda_, keep_tank);
   nullspace_.Reset(q_.tail(n_));
   state_.F_c.setZero();
   return true;

@@ -104,4 +104,23 @@ void ControlCascade::Log(double* values) const {
   Put(&p, std::popcount(sup.bridged_joints()) + (sup.navigation_bridged() ? 1 : 0));
 }
 
+void ControlCascade::FillTankDiagnostics(bool flowing) {
+  CascadeDiagnostics& d = diag_;
+  const CartesianImpedanceState& s = impedance_->state();
+  const EnergyTank& tank = impedance_->tank();
+  d.tank_energy = tank.energy();
+  d.tank_state = tank.state();
+  d.tank_inflow = flowing ? tank.last_inflow() : 0.0;
+  d.tank_outflow = flowing ? tank.last_outflow() : 0.0;
+  d.tank_deficit = tank.deficit();
+  d.tank_energy_in = tank.energy_in();
+  d.tank_energy_out = tank.energy_out();
+  d.gamma = tank.last_gamma();
+  d.sigma = tank.last_sigma();
+  d.V1_kinetic = s.V1_kinetic;
+  d.V1_potential = s.V1_potential;
+  d.V1 = s.V1_kinetic + s.V1_potential + (tank.params().enabled ? tank.energy() : 0.0);
+  d.power_applied = s.power_applied;
+}
+
 }  // namespace orbitank

@@ -132,6 +132,7 @@ ControlCascade::ControlCascade(const Robot& robot, const CascadeParams& params)
   integrator_hold_.setConstant(n_, false);
   ik_active_.setConstant(n_, true);
   diag_.mode = mode_;
+  FillTankDiagnostics(false);  // the tank holds T(0) from the start, before any activation
   RequireStablePositionDesign();
 }
 
@@ -190,10 +191,12 @@ void ControlCascade::ActivateFrom(const Measurement& m) {
   ComputeLinkEstimate(m);
   impedance_->UpdateKinematics(q_full_, v_full_);
   gravity_.Update(q_full_);
-  if (!impedance_->Activate()) {
+  // A re-activation after a safe hold keeps the tank: a refill would be energy from nowhere.
+  if (!impedance_->Activate(tank_live_)) {
     need_reactivate_ = true;
     return;
   }
+  tank_live_ = true;
   need_reactivate_ = false;
   DesignPosition();  // at the actual configuration; a joint that fails keeps its home gains
   position_.Reset();
@@ -320,6 +323,7 @@ std::uint32_t ControlCascade::SafeHold(const Measurement& m, double dt, Command*
       kControlBadInput | supervisor_.status_bits() | (saturated_.any() ? kControlSaturated : 0u);
   diag_.supervisor = supervisor_.state();
   diag_.model_updated = false;
+  FillTankDiagnostics(false);  // the tank keeps its energy through the hold: no flow
   return diag_.status;
 }
 
@@ -475,26 +479,7 @@ void ControlCascade::FillDiagnostics(const Measurement& m, double w_pos, bool mo
     d.singularity_measure = s.singularity_measure;
     d.kconst_below_kc = s.kconst_below_kc;
   }
-  FillTankDiagnostics();
-}
-
-void ControlCascade::FillTankDiagnostics() {
-  CascadeDiagnostics& d = diag_;
-  const CartesianImpedanceState& s = impedance_->state();
-  const EnergyTank& tank = impedance_->tank();
-  d.tank_energy = tank.energy();
-  d.tank_state = tank.state();
-  d.tank_inflow = tank.last_inflow();
-  d.tank_outflow = tank.last_outflow();
-  d.tank_deficit = tank.deficit();
-  d.tank_energy_in = tank.energy_in();
-  d.tank_energy_out = tank.energy_out();
-  d.gamma = tank.last_gamma();
-  d.sigma = tank.last_sigma();
-  d.V1_kinetic = s.V1_kinetic;
-  d.V1_potential = s.V1_potential;
-  d.V1 = s.V1_kinetic + s.V1_potential + (tank.params().enabled ? tank.energy() : 0.0);
-  d.power_applied = s.power_applied;
+  FillTankDiagnostics(true);
 }
 
 }  // namespace orbitank

@@ -8,8 +8,8 @@ namespace orbitank {
 
 EnergyTankPort::EnergyTankPort(const EnergyTankParams& params) : tank_(params) {}
 
-void EnergyTankPort::Reset(const Matrix6& Lambda) {
-  tank_.Reset();
+void EnergyTankPort::Reset(const Matrix6& Lambda, bool keep_energy) {
+  if (!keep_energy) tank_.Reset();
   have_prev_ = false;
   p_other_prev_ = 0.0;
   Lambda_ = Lambda_prev_ = Lambda;

@@ -229,5 +229,50 @@ TEST(FaultScenario, OverlappingWindowsApplyInListOrder) {
   ASSERT_GE(csv.Col("fault_5"), 0);
 }
 
+TEST(FaultScenario, ASafeHoldAtTheStartKeepsTheTankInTheBooks) {
+  // A NaN reading from t = 0: nothing to bridge from, so the cascade holds until the reading is
+  // good and activates then. The tank holds T(0) = 2 J throughout; its energy must be in the
+  // books from t = 0 (before: the hold reported T = 0 J, and the true-energy book saw 2 J appear
+  // at the activation: margin -2 J, min T 0, a false FAIL).
+  const Scenario s =
+      Load(std::string(kMove) + "faults: [{kind: nan, joint: 0, start: 0.0, duration: 0.05}]\n");
+  const RunResult r = RunWithLog(s, "nan_at_start");
+  ASSERT_EQ(r.status, RunStatus::kCompleted) << r.message;
+  EXPECT_NEAR(r.metrics.min_tank_energy, 2.0, 0.01);
+  EXPECT_GE(r.passivity.true_energy, -0.005);
+  EXPECT_GE(r.metrics.passivity_margin, -0.005);
+  const Csv csv = ReadCsv(r.csv_path);
+  const int t = csv.Col("t"), T = csv.Col("tank_T"), state = csv.Col("control_status");
+  ASSERT_GE(T, 0);
+  ASSERT_GE(state, 0);
+  bool held = false;
+  for (const auto& row : csv.rows) {
+    if (row[static_cast<std::size_t>(t)] > 0.04) break;
+    EXPECT_NEAR(row[static_cast<std::size_t>(T)], 2.0, 1e-9) << row[static_cast<std::size_t>(t)];
+    held = held || (static_cast<unsigned>(row[static_cast<std::size_t>(state)]) & 4u) != 0u;
+  }
+  EXPECT_TRUE(held) << "the run did not start in the safe hold (kControlBadInput)";
+  EXPECT_TRUE(r.passed()) << r.message;
+}
+
+TEST(FaultScenario, ARecoveryFromAHoldDoesNotRefillTheTank) {
+  // Without the supervisor a NaN reading holds the cascade and a good one re-activates it; the
+  // re-activation used to reset T to T(0): energy from nowhere. tank_depletion drains the 0.3 J
+  // tank to about 0.13 J before the fault at 2.0 s; after the recovery T stays there.
+  const Scenario s =
+      LoadScenarioString(
+          "name: drained\nduration: 2.5\ntrajectory: {kind: step, start: 0.3, position: [0, 0.08, "
+          "0]}\n"
+          "controller: {observer_kind: p, k_const_scale: 0.5, supervisor: {enabled: false},\n"
+          "  tank: {initial_energy: 0.3, epsilon: 0.1, band: 0.1, delta: 0.1}}\n"
+          "faults: [{kind: nan, joint: 0, start: 2.0, duration: 0.05}]\n",
+          "drained.yaml", "", {})
+          .front();
+  const RunResult r = RunWithLog(s, "recovery");
+  ASSERT_EQ(r.status, RunStatus::kCompleted) << r.message;
+  EXPECT_LT(r.metrics.final_tank_energy, 0.2) << "the recovery refilled the tank";
+  EXPECT_GE(r.passivity.true_energy, -0.005);
+}
+
 }  // namespace
 }  // namespace orbitank

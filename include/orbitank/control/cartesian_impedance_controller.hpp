@@ -121,8 +121,9 @@ class CartesianImpedanceController {
   /// Returns false if a model value is not finite (the previous terms are kept). Allocation-free.
   bool UpdateModel();
   /// Activation at the current state: model update, gains fixed at q0 (interpretation.md#table-2),
-  /// tank and null-space reset. Returns false if the model is not usable.
-  bool Activate();
+  /// tank (T = T(0) unless keep_tank) and null-space reset. Returns false if the model is not
+  /// usable.
+  bool Activate(bool keep_tank = false);
   /// The law -> tau_d (size n), tank integration over dt. dq: joint rates (q_hat_dot) for (14).
   /// Returns ControlStatus bits. Allocation-free.
   std::uint32_t Compute(const CartesianReference& ref, ConstRefVectorX q_joints, ConstRefVectorX dq,

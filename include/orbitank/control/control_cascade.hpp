@@ -224,7 +224,7 @@ class ControlCascade : public Controller, public Telemetry {
   void Saturate(double dt, RefVectorX u);
   void Emit(Command* cmd);  // u -> cmd, remembered for the rate limit
   void FillDiagnostics(const Measurement& m, double w_pos, bool model_tick, bool impedance_ran);
-  void FillTankDiagnostics();
+  void FillTankDiagnostics(bool flowing);  // flowing: the tank integrated this tick
   void EnterPosition();
   /// Places the position loop's poles at the current model; false if a joint failed.
   bool DesignPosition();
@@ -249,6 +249,7 @@ class ControlCascade : public Controller, public Telemetry {
   ControlMode mode_ = ControlMode::kImpedance, prev_mode_ = ControlMode::kImpedance;
   double blend_ = 1.0;
   bool active_ = false, need_reactivate_ = false, cartesian_target_ = false;
+  bool tank_live_ = false;  // the tank was activated once: re-activations keep its energy
   bool cart_ref_set_ = false, joint_ref_set_ = false, first_tick_ = true, posture_set_ = false;
   long tick_ = 0;
   int ik_age_ = 0;  // control ticks since the last IK step

@@ -42,8 +42,9 @@ class EnergyTankPort {
   /// Throws ConfigError for invalid tank parameters (EnergyTank).
   explicit EnergyTankPort(const EnergyTankParams& params);
 
-  /// Activation: T = T(0), nothing held, Lambda the task inertia in use.
-  void Reset(const Matrix6& Lambda);
+  /// Activation: T = T(0) (keep_energy: T and its totals as they are - a re-activation after a
+  /// safe hold must not refill the tank), nothing held, Lambda the task inertia in use.
+  void Reset(const Matrix6& Lambda, bool keep_energy = false);
   /// A model update gave the task inertia Lambda (held until the next update); booked as (34)
   /// at the next tick. Call only when the law cancels Phi.
   void InertiaUpdated(const Matrix6& Lambda);
