@@ -40,12 +40,20 @@ struct Fixture {
       v_rec.push_back(plant.state().v);
     }
   }
-  // The next recorded measurement (cycling).
+  // The next recorded measurement (cycling). At the wrap the recording jumps back 0.5 s, which
+  // the fault supervisor rightly reads as implausible (it would latch the safe hold and the
+  // benchmark would time the hold): re-activate there, once per 2000 ticks.
   const Measurement& Next() {
+    if (next == 0) ctrl.Activate(recorded[0]);
     const Measurement& r = recorded[next];
     next = (next + 1) % recorded.size();
     return r;
   }
+  // Counts the ticks that ran the control law (not the safe hold nor a fallback).
+  void Count(std::uint32_t status) {
+    law_ticks += (status & (kControlSafeHold | kControlBadInput | kControlSensorFault)) ? 0 : 1;
+  }
+  double law_ticks = 0.0;
   static constexpr int kRecorded = 2000;
   static CascadeParams Params(int period, CartesianLaw law) {
     CascadeParams p;
@@ -68,20 +76,22 @@ void BM_ControlStepModelTick(benchmark::State& st) {
   Fixture f(1, st.range(0) ? CartesianLaw::kFloatingBase27 : CartesianLaw::kFixedBaseP4_36);
   double sweeps = 0.0;
   for (auto _ : st) {
-    f.ctrl.Update(f.Next(), 2.5e-4, &f.cmd);
+    f.Count(f.ctrl.Update(f.Next(), 2.5e-4, &f.cmd));
     benchmark::DoNotOptimize(f.cmd.u.data());
     sweeps += f.ctrl.impedance_controller().state().eigen_sweeps;
   }
   st.counters["jacobi_sweeps"] = benchmark::Counter(sweeps, benchmark::Counter::kAvgIterations);
+  st.counters["law_ticks"] = benchmark::Counter(f.law_ticks, benchmark::Counter::kAvgIterations);
 }
 BENCHMARK(BM_ControlStepModelTick)->Arg(0)->Arg(1)->ArgName("law27");
 
 void BM_ControlStepHeldTick(benchmark::State& st) {
   Fixture f(100, CartesianLaw::kFixedBaseP4_36);  // period 100: nearly every tick holds the model
   for (auto _ : st) {
-    f.ctrl.Update(f.Next(), 2.5e-4, &f.cmd);
+    f.Count(f.ctrl.Update(f.Next(), 2.5e-4, &f.cmd));
     benchmark::DoNotOptimize(f.cmd.u.data());
   }
+  st.counters["law_ticks"] = benchmark::Counter(f.law_ticks, benchmark::Counter::kAvgIterations);
 }
 BENCHMARK(BM_ControlStepHeldTick);
 

@@ -1,6 +1,7 @@
 #include "orbitank/log/csv_recorder.hpp"
 
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstring>
 
@@ -74,13 +75,14 @@ void CsvRecorder::WriteRow() {
   for (std::size_t i = 0; i < values_.size(); ++i) {
     if (i > 0) *p++ = ',';
     const double v = values_[i];
-    int w;
+    // std::to_chars(general, 9) writes what printf's "%.9g" writes, about 5x faster (this loop
+    // was about 5 % of a run's time). line_ holds 24 characters per number, more than "%.9g" needs.
     if (std::isfinite(v)) {
-      w = std::snprintf(p, static_cast<std::size_t>(end - p), "%.9g", v);
+      p = std::to_chars(p, end, v, std::chars_format::general, 9).ptr;
     } else {
-      w = std::snprintf(p, static_cast<std::size_t>(end - p), "nan");
+      std::memcpy(p, "nan", 3);
+      p += 3;
     }
-    p += w;
   }
   *p++ = '\n';
   const auto size = static_cast<std::size_t>(p - line_.data());

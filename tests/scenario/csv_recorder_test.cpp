@@ -1,7 +1,13 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
+#include <random>
+#include <sstream>
 
 #include "orbitank/common/error.hpp"
 #include "orbitank/log/csv_recorder.hpp"
@@ -39,6 +45,54 @@ TEST(CsvRecorder, WritesHeaderAndRowsWithoutAllocating) {
   while (std::getline(in, line)) ++rows;
   EXPECT_EQ(rows, 100);
   EXPECT_EQ(csv.rows(), 100);
+  std::filesystem::remove(path);
+}
+
+// The row formatter must write what "%.9g" writes (the log's format since the first version),
+// also for the extremes: -0, subnormals, the largest/smallest doubles, ties in the 9th digit,
+// values that round up to the next power of ten; non-finite values as "nan".
+TEST(CsvRecorder, RowsMatchPrintfG9ForAnyDouble) {
+  using L = std::numeric_limits<double>;
+  std::vector<double> values = {0.0, -0.0, 1.0, -1.0, 0.1, 1e-5, 1e-4, 123456789.0, 1234567890.0,
+                                999999999.5, 9.999999995e-5, 0.5e-300, L::denorm_min(),
+                                -L::denorm_min(), L::min(), L::max(), -L::max(), L::epsilon(),
+                                1.0 / 3.0, 2.0 / 3.0, 1e15, 1e16, 1e21, 1e22, 123.4565,
+                                L::infinity(), -L::infinity(), L::quiet_NaN()};
+  std::mt19937_64 rng(7);
+  std::uniform_int_distribution<std::uint64_t> bits;
+  for (int i = 0; i < 4000; ++i) {
+    const std::uint64_t b = bits(rng);
+    double x;
+    std::memcpy(&x, &b, sizeof x);  // any bit pattern: every exponent
+    values.push_back(x);
+  }
+  std::uniform_real_distribution<double> uni(-10.0, 10.0);
+  for (int i = 0; i < 4000; ++i) values.push_back(uni(rng) * std::pow(10.0, i % 40 - 20));
+  const std::string path = (std::filesystem::temp_directory_path() / "orbitank_csv_g9.csv").string();
+  CsvRecorder csv;
+  const int c = csv.AddColumns("x", static_cast<int>(values.size()));
+  csv.Open(path);
+  for (std::size_t i = 0; i < values.size(); ++i) csv.Set(c + static_cast<int>(i), values[i]);
+  csv.WriteRow();
+  csv.Close();
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);  // header
+  std::getline(in, line);
+  std::istringstream row(line);
+  std::string cell;
+  std::size_t i = 0;
+  for (; std::getline(row, cell, ','); ++i) {
+    ASSERT_LT(i, values.size());
+    char expect[64];
+    if (std::isfinite(values[i])) {
+      std::snprintf(expect, sizeof expect, "%.9g", values[i]);
+    } else {
+      std::snprintf(expect, sizeof expect, "nan");
+    }
+    EXPECT_EQ(cell, expect) << "value " << i;
+  }
+  EXPECT_EQ(i, values.size());
   std::filesystem::remove(path);
 }
 
