@@ -3,8 +3,8 @@
 //    (sensors -> u: FK, J, M, reduced dynamics, Lambda, P/Q, K_c, D_c, N, tank, torque loop).
 //  - BM_ControlStepHeldTick: a tick between model updates (model terms held).
 //  - BM_KinematicsAndModelUpdate: CartesianImpedanceController::UpdateKinematics (FK, TCP
-//    Jacobian and twist, needed every tick) + UpdateModel (the model-rate terms); BM_KinematicsOnly:
-//    the first alone, so the model update alone is the difference.
+//    Jacobian and twist, needed every tick) + UpdateModel (the model-rate terms);
+//    BM_KinematicsOnly: the first alone, so the model update alone is the difference.
 // Each iteration feeds the next of 2000 recorded consecutive measurements (0.5 s of a 2 cm
 // Cartesian step response, 4 kHz): the model terms really change from tick to tick, as they do
 // in operation (the eigen-decomposition of Lambda is warm-started from the previous update, so

@@ -3,9 +3,9 @@
 // ForwardDynamics uses: faster than CRBA + LTDL (ForwardDynamicsCrba) for nv = 13
 // (docs/benchmarks.md). Gravity: the uniform field is a fictitious acceleration of every frame,
 // so the root is given a_0 = -a_g (fixed base) or the base result is shifted by +a_g (floating).
+#include "detail.hpp"
 #include "orbitank/dynamics/algorithms.hpp"
 #include "orbitank/spatial/motion.hpp"
-#include "detail.hpp"
 
 namespace orbitank {
 namespace {
@@ -45,19 +45,14 @@ void AddArticulatedToParent(const Pose& X, const Matrix6& Ia, Matrix6& parent) {
   parent.bottomRightCorner<3, 3>() += Cn;
 }
 
-}  // namespace
-
-const VectorX& ForwardDynamicsAba(const Model& model, Data& data, ConstRefVectorX q,
-                                  ConstRefVectorX v, ConstRefVectorX tau) {
-  detail::ComputePlacements(model, data, q);
-  const int nb = model.nbodies;
-  const bool floating = model.floating();
-  std::vector<Matrix6>& IA = data.U_tmp;   // articulated inertias
-  std::vector<Vector6>& pA = data.F_B;     // bias forces
-  std::vector<Vector6>& c = data.A_B;      // velocity-product accelerations, then accelerations
-  // Pass 1: velocities, c_i = v_i x S qd, IA = I, pA = v x* I v.
-  data.V_B[0] = floating ? Vector6(v.head<6>()) : Vector6::Zero();
-  for (int i = 0; i < nb; ++i) {
+/// Pass 1, root to leaves: body velocities V_i, c_i = V_i x S qd, IA_i = I_i,
+/// pA_i = V_i x* I_i V_i.
+void AbaVelocityPass(const Model& model, Data& data, ConstRefVectorX v) {
+  std::vector<Matrix6>& IA = data.U_tmp;  // articulated inertias
+  std::vector<Vector6>& pA = data.F_B;    // bias forces
+  std::vector<Vector6>& c = data.A_B;     // velocity-product accelerations
+  data.V_B[0] = model.floating() ? Vector6(v.head<6>()) : Vector6::Zero();
+  for (int i = 0; i < model.nbodies; ++i) {
     const auto k = static_cast<std::size_t>(i);
     if (i > 0) {
       const auto kp = static_cast<std::size_t>(model.parent[k]);
@@ -88,21 +83,30 @@ const VectorX& ForwardDynamicsAba(const Model& model, Data& data, ConstRefVector
     pA[k].head<3>() = V.tail<3>().cross(hl);
     pA[k].tail<3>() = V.tail<3>().cross(ha) + V.head<3>().cross(hl);
   }
-  // Pass 2: articulated inertias and bias forces, leaves to root.
-  for (int i = nb - 1; i >= 1; --i) {
+}
+
+/// Pass 2, leaves to root: U_i = IA_i S_i, D_i = S_i^T U_i, u_i = tau_i - S_i^T pA_i, and the
+/// articulated inertia and bias force each body passes to its parent.
+void AbaInertiaPass(const Model& model, Data& data, ConstRefVectorX tau) {
+  std::vector<Matrix6>& IA = data.U_tmp;
+  std::vector<Vector6>& pA = data.F_B;
+  const std::vector<Vector6>& c = data.A_B;
+  const bool floating = model.floating();
+  for (int i = model.nbodies - 1; i >= 1; --i) {
     const auto k = static_cast<std::size_t>(i);
     const int idx = model.idx_v[k];
     const Vector3& a = model.axis[k];
+    const bool revolute = model.joint_type[k] == JointType::kRevolute;
     Vector6 Ui;
     double si_pA;
-    if (model.joint_type[k] == JointType::kRevolute) {
+    if (revolute) {
       Ui.noalias() = IA[k].rightCols<3>() * a;
       si_pA = a.dot(pA[k].tail<3>());
     } else {
       Ui.noalias() = IA[k].leftCols<3>() * a;
       si_pA = a.dot(pA[k].head<3>());
     }
-    const double Di = model.joint_type[k] == JointType::kRevolute ? a.dot(Ui.tail<3>()) : a.dot(Ui.head<3>());
+    const double Di = revolute ? a.dot(Ui.tail<3>()) : a.dot(Ui.head<3>());
     const double ui = tau[idx] - si_pA;
     data.aba_U[k] = Ui;
     data.aba_Dinv[idx] = 1.0 / Di;
@@ -118,17 +122,13 @@ const VectorX& ForwardDynamicsAba(const Model& model, Data& data, ConstRefVector
     pA[kp].head<3>() = fl;
     pA[kp].tail<3>() = fa;
   }
-  // Pass 3: accelerations, root to leaves.
-  Vector6 a_g = Vector6::Zero();
-  a_g.head<3>().noalias() = data.X_PB[0].R.transpose() * model.gravity;
-  if (floating) {
-    // a_0 = -IA_0^-1 (pA_0 - f_base); tau[0:6] is a wrench on the base in B.
-    data.llt_Mb.compute(IA[0]);
-    c[0] = data.llt_Mb.solve(Vector6(tau.head<6>() - pA[0]));
-  } else {
-    c[0] = -a_g;
-  }
-  for (int i = 1; i < nb; ++i) {
+}
+
+/// Pass 3, root to leaves: the joint accelerations from the root's acceleration c_0 (on exit
+/// c_i holds the body accelerations).
+void AbaAccelerationPass(const Model& model, Data& data) {
+  std::vector<Vector6>& c = data.A_B;
+  for (int i = 1; i < model.nbodies; ++i) {
     const auto k = static_cast<std::size_t>(i);
     const auto kp = static_cast<std::size_t>(model.parent[k]);
     const int idx = model.idx_v[k];
@@ -149,6 +149,27 @@ const VectorX& ForwardDynamicsAba(const Model& model, Data& data, ConstRefVector
     c[k].head<3>() = al;
     c[k].tail<3>() = aw;
   }
+}
+
+}  // namespace
+
+const VectorX& ForwardDynamicsAba(const Model& model, Data& data, ConstRefVectorX q,
+                                  ConstRefVectorX v, ConstRefVectorX tau) {
+  detail::ComputePlacements(model, data, q);
+  AbaVelocityPass(model, data, v);
+  AbaInertiaPass(model, data, tau);
+  const bool floating = model.floating();
+  std::vector<Vector6>& c = data.A_B;
+  Vector6 a_g = Vector6::Zero();
+  a_g.head<3>().noalias() = data.X_PB[0].R.transpose() * model.gravity;
+  if (floating) {
+    // a_0 = -IA_0^-1 (pA_0 - f_base); tau[0:6] is a wrench on the base in B.
+    data.llt_Mb.compute(data.U_tmp[0]);
+    c[0] = data.llt_Mb.solve(Vector6(tau.head<6>() - data.F_B[0]));
+  } else {
+    c[0] = -a_g;
+  }
+  AbaAccelerationPass(model, data);
   if (floating) data.ddq.head<6>() = c[0] + a_g;
   return data.ddq;
 }

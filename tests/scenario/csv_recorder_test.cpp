@@ -17,7 +17,8 @@ namespace orbitank {
 namespace {
 
 TEST(CsvRecorder, WritesHeaderAndRowsWithoutAllocating) {
-  const std::string path = (std::filesystem::temp_directory_path() / "orbitank_csv_test.csv").string();
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "orbitank_csv_test.csv").string();
   CsvRecorder csv;
   const int t = csv.AddColumn("t");
   const int v = csv.AddColumns("v", 3);
@@ -53,11 +54,34 @@ TEST(CsvRecorder, WritesHeaderAndRowsWithoutAllocating) {
 // values that round up to the next power of ten; non-finite values as "nan".
 TEST(CsvRecorder, RowsMatchPrintfG9ForAnyDouble) {
   using L = std::numeric_limits<double>;
-  std::vector<double> values = {0.0, -0.0, 1.0, -1.0, 0.1, 1e-5, 1e-4, 123456789.0, 1234567890.0,
-                                999999999.5, 9.999999995e-5, 0.5e-300, L::denorm_min(),
-                                -L::denorm_min(), L::min(), L::max(), -L::max(), L::epsilon(),
-                                1.0 / 3.0, 2.0 / 3.0, 1e15, 1e16, 1e21, 1e22, 123.4565,
-                                L::infinity(), -L::infinity(), L::quiet_NaN()};
+  std::vector<double> values = {0.0,
+                                -0.0,
+                                1.0,
+                                -1.0,
+                                0.1,
+                                1e-5,
+                                1e-4,
+                                123456789.0,
+                                1234567890.0,
+                                999999999.5,
+                                9.999999995e-5,
+                                0.5e-300,
+                                L::denorm_min(),
+                                -L::denorm_min(),
+                                L::min(),
+                                L::max(),
+                                -L::max(),
+                                L::epsilon(),
+                                1.0 / 3.0,
+                                2.0 / 3.0,
+                                1e15,
+                                1e16,
+                                1e21,
+                                1e22,
+                                123.4565,
+                                L::infinity(),
+                                -L::infinity(),
+                                L::quiet_NaN()};
   std::mt19937_64 rng(7);
   std::uniform_int_distribution<std::uint64_t> bits;
   for (int i = 0; i < 4000; ++i) {
@@ -68,7 +92,8 @@ TEST(CsvRecorder, RowsMatchPrintfG9ForAnyDouble) {
   }
   std::uniform_real_distribution<double> uni(-10.0, 10.0);
   for (int i = 0; i < 4000; ++i) values.push_back(uni(rng) * std::pow(10.0, i % 40 - 20));
-  const std::string path = (std::filesystem::temp_directory_path() / "orbitank_csv_g9.csv").string();
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "orbitank_csv_g9.csv").string();
   CsvRecorder csv;
   const int c = csv.AddColumns("x", static_cast<int>(values.size()));
   csv.Open(path);
@@ -103,7 +128,8 @@ TEST(CsvRecorder, UnwritablePathIsAConfigError) {
     csv.Open("/nonexistent/dir/x.csv");
     ADD_FAILURE();
   } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("/nonexistent/dir/x.csv: cannot create the CSV log"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/dir/x.csv: cannot create the CSV log"),
+              std::string::npos);
   }
 }
 
