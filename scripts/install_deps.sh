@@ -4,7 +4,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 pkgs=(build-essential cmake pkg-config libeigen3-dev libyaml-cpp-dev liburdfdom-dev libcli11-dev
-      libgtest-dev libbenchmark-dev libmujoco-dev libqhull-dev gnuplot-nox chromium
+      libgtest-dev libbenchmark-dev libmujoco-dev libqhull-dev gnuplot-nox pngquant chromium
       python3-dev pybind11-dev python3-numpy python3-pytest python3-matplotlib
       libopenmpi-dev openmpi-bin)
 missing=()

@@ -27,6 +27,7 @@ int CsvRecorder::AddColumn(const std::string& name, const std::string& unit) {
   names_.push_back(name);
   units_.push_back(unit);
   values_.push_back(0.0);
+  digits_.push_back(kDigits);
   return static_cast<int>(names_.size()) - 1;
 }
 
@@ -45,6 +46,17 @@ int CsvRecorder::AddColumns(const std::string& name, const std::vector<std::stri
   for (std::size_t i = 0; i < suffixes.size(); ++i)
     AddColumn(name + "_" + suffixes[i], UnitOf(units, i, name));
   return first;
+}
+
+void CsvRecorder::SetDigits(int first_column, int count, int digits) {
+  ORBITANK_THROW_UNLESS(file_ == nullptr, "CsvRecorder: digits set after Open()");
+  ORBITANK_THROW_UNLESS(first_column >= 0 && count >= 0 &&
+                            static_cast<std::size_t>(first_column + count) <= digits_.size(),
+                        "CsvRecorder: digits for columns ", first_column, "..",
+                        first_column + count - 1, " of ", digits_.size());
+  ORBITANK_THROW_UNLESS(digits >= 1 && digits <= kMaxDigits, "CsvRecorder: ", digits,
+                        " significant digits (1..", kMaxDigits, ")");
+  for (int i = 0; i < count; ++i) digits_[static_cast<std::size_t>(first_column + i)] = digits;
 }
 
 std::string CsvRecorder::UnitsCsv() const {
@@ -75,10 +87,10 @@ void CsvRecorder::WriteRow() {
   for (std::size_t i = 0; i < values_.size(); ++i) {
     if (i > 0) *p++ = ',';
     const double v = values_[i];
-    // std::to_chars(general, 9) writes what printf's "%.9g" writes, about 5x faster (this loop
-    // was about 5 % of a run's time). line_ holds 24 characters per number, more than "%.9g" needs.
+    // std::to_chars(general, d) writes what printf's "%.<d>g" writes, about 5x faster (this loop
+    // was about 5 % of a run's time). line_ holds 24 characters per number, as "%.17g" needs.
     if (std::isfinite(v)) {
-      p = std::to_chars(p, end, v, std::chars_format::general, 9).ptr;
+      p = std::to_chars(p, end, v, std::chars_format::general, digits_[i]).ptr;
     } else {
       std::memcpy(p, "nan", 3);
       p += 3;

@@ -17,6 +17,11 @@ bool GnuplotAvailable() {
   return ok;
 }
 
+bool PngquantAvailable() {
+  static const bool ok = std::system("pngquant --version >/dev/null 2>&1") == 0;
+  return ok;
+}
+
 namespace report {
 namespace {
 
@@ -106,9 +111,22 @@ std::string RunGnuplot(const std::string& dir, const std::string& script_path) {
   return "";
 }
 
-/// The plots read a decimated copy of the log (at most ~kPlotRows rows): gnuplot parses the file
-/// once per curve, which for the full log costs more than the simulation.
-constexpr long kPlotRows = 700;
+/// Quantizes the PNGs in dir to a 64-colour palette in place (Debian's pngquant; without it they
+/// stay as gnuplot wrote them): a plot has a few line colours and their antialiasing shades, so
+/// this keeps what it shows at about a third of the size. A PNG pngquant cannot shrink stays.
+void CompactPngs(const std::string& dir, const std::vector<PlotSpec>& plots) {
+  if (!PngquantAvailable() || plots.empty()) return;
+  std::string cmd = "cd " + ShellQuote(dir);
+  cmd.append(" && pngquant --force --skip-if-larger --ext .png --speed 7 64 --");
+  for (const auto& p : plots)  // (appended: GCC 12 warns falsely on " " + std::string&&)
+    if (fs::exists(fs::path(dir) / p.png)) cmd.append(" ").append(ShellQuote(p.png));
+  cmd.append(" >/dev/null 2>&1");
+  [[maybe_unused]] const int rc = std::system(cmd.c_str());  // 98/99: kept as they were
+}
+
+/// The plots of a long log read a decimated copy of it (about kPlotRows rows): gnuplot parses the
+/// file once per curve, which for a full-rate log costs more than the simulation.
+constexpr long kPlotRows = 2000;
 
 }  // namespace
 
@@ -137,6 +155,7 @@ std::string RenderPlots(const std::string& dir, const std::string& script_name,
     for (const auto& p : plots) EmitPlot(gp, dir, p);
   }
   const std::string warn = RunGnuplot(dir, script);
+  CompactPngs(dir, plots);
   for (const auto& p : plots) {
     const std::string path = (fs::path(dir) / p.png).string();  // from here, not from dir
     if (fs::exists(path)) pngs->push_back(path);
@@ -147,7 +166,7 @@ std::string RenderPlots(const std::string& dir, const std::string& script_name,
 namespace {
 
 /// A log of at most 2 kPlotRows rows is plotted as it is (the default 100 Hz log of a run up to
-/// 14 s): a decimated copy would not be smaller by much.
+/// 40 s): a copy would add to the output more than it saves gnuplot.
 bool NeedsPlotCopy(const RunResult& r) { return r.csv_rows >= 2 * kPlotRows; }
 
 }  // namespace

@@ -42,9 +42,9 @@ PlotSpec NormalizedStep(const RunResult& r, const std::string& csv) {
   s.trajectory.position.cwiseAbs().maxCoeff(&axis);
   const double zeta = c != nullptr ? std::min(1.0, c->impedance.gains.damping_ratio[axis]) : 1.0;
   const double wn = IdealRiseTime(zeta) / r.metrics.rise_time;
-  PlotSpec p = Plot("step_normalized.png",
-                    "Normalized step against the ideal 2nd-order response" + Tag(s),
-                    "step along d: (p - p_0) . d / |d|^2");
+  PlotSpec p =
+      Plot("step_normalized.png", "Normalized step against the ideal 2nd-order response" + Tag(s),
+           "step along d: (p - p_0) . d / |d|^2");
   p.xlabel = "time after the step [s]";
   // d = the step of the logged reference (world frame, whatever trajectory.frame is).
   std::string dot;
@@ -65,8 +65,8 @@ PlotSpec NormalizedStep(const RunResult& r, const std::string& csv) {
     const double wd = std::sqrt(std::max(1e-12, 1.0 - zeta * zeta));
     std::ostringstream f;
     f.precision(17);
-    f << "ideal(x) = x <= 0 ? 0 : 1 - exp(-" << zeta * wn << "*x) * (cos(" << wd * wn
-      << "*x) + " << zeta / wd << "*sin(" << wd * wn << "*x))\n";
+    f << "ideal(x) = x <= 0 ? 0 : 1 - exp(-" << zeta * wn << "*x) * (cos(" << wd * wn << "*x) + "
+      << zeta / wd << "*sin(" << wd * wn << "*x))\n";
     p.extra += f.str();
     p.series.push_back({csv, x.str() + ":(ideal" + x.str() + ")", "ideal: " + e.str(),
                         "lines lw 1.2 dt 2 lc rgb 'black'"});
@@ -82,7 +82,8 @@ PlotSpec NormalizedStep(const RunResult& r, const std::string& csv) {
 
 bool Reproduces(const Scenario& s, int number) {
   if (s.figure.find("Fig") == std::string::npos) return false;
-  return std::regex_search(s.figure, std::regex("(^|[^0-9])" + std::to_string(number) + "([^0-9]|$)"));
+  return std::regex_search(s.figure,
+                           std::regex("(^|[^0-9])" + std::to_string(number) + "([^0-9]|$)"));
 }
 
 PlotSpec Plot(const std::string& png, const std::string& title, const std::string& ylabel) {
@@ -105,7 +106,9 @@ void AddTrackingPlots(const RunResult& r, const std::string& csv, std::vector<Pl
   const Scenario& s = r.scenario;
   const bool step = s.trajectory.kind == TrajectoryKind::kStep;
   const bool fig3 = step && Reproduces(s, 3);
-  PlotSpec pos = Plot(fig3 ? "fig3_step_response.png" : step ? "step_response.png" : "tcp_position.png",
+  PlotSpec pos = Plot(fig3   ? "fig3_step_response.png"
+                      : step ? "step_response.png"
+                             : "tcp_position.png",
                       (step ? std::string("Step response of the controller") : "TCP position") +
                           (fig3 ? " (cf. paper Fig. 3)" : "") + Tag(s),
                       "TCP position - start [mm]");
@@ -116,12 +119,11 @@ void AddTrackingPlots(const RunResult& r, const std::string& csv, std::vector<Pl
   }
   plots->push_back(pos);
   if (step && s.trajectory.position.norm() > 0.0) plots->push_back(NormalizedStep(r, csv));
-  if (!step && s.trajectory.kind != TrajectoryKind::kHold) {
-    const bool fig4 = Reproduces(s, 4);
-    PlotSpec des = Plot(fig4 ? "fig4_desired_trajectory.png" : "desired_trajectory.png",
-                        std::string("Desired TCP trajectory") + (fig4 ? " (cf. paper Fig. 4)" : "") +
-                            Tag(s),
-                        "desired TCP position - start [mm]");
+  // The desired path alone is the dashed half of tcp_position.png: drawn again only as Fig. 4.
+  if (!step && s.trajectory.kind != TrajectoryKind::kHold && Reproduces(s, 4)) {
+    PlotSpec des =
+        Plot("fig4_desired_trajectory.png", "Desired TCP trajectory (cf. paper Fig. 4)" + Tag(s),
+             "desired TCP position - start [mm]");
     AddSeries(&des, csv, "p_des_rel_", kXyz, kMm, "x_d ");
     plots->push_back(des);
   }
@@ -134,8 +136,8 @@ void AddTrackingPlots(const RunResult& r, const std::string& csv, std::vector<Pl
   err.series.push_back(
       {csv, TimeSeries("e_p_norm", kMm), "|e|", "lines lw 1.2 dt 3 lc rgb 'black'"});
   plots->push_back(err);
-  PlotSpec rot = Plot("orientation_error.png", "TCP orientation error" + Tag(s),
-                      "rotation R R_d^T [deg]");
+  PlotSpec rot =
+      Plot("orientation_error.png", "TCP orientation error" + Tag(s), "rotation R R_d^T [deg]");
   AddSeries(&rot, csv, "e_rot_", kXyz, kDeg, "about ");
   plots->push_back(rot);
 }

@@ -1,6 +1,8 @@
 #include "run_log.hpp"
 
 #include <cmath>
+#include <initializer_list>
+#include <utility>
 
 #include "orbitank/model/joint_units.hpp"
 
@@ -84,6 +86,13 @@ RunLog::RunLog(const Model& model, const Telemetry* telemetry, const Isometry3& 
   // faults[i] active: fault_<i> (1 or 0)
   if (nfaults_ > 0) c_fault_ = csv_.AddColumns("fault", nfaults_, 0, CsvRecorder::Units{"1"});
   AddChannels(TelemetryGroup::kOther);
+  // 9 digits where 6 would not do: the poses (a 1.3 m position to 1 nm; the replay page and a
+  // forward-kinematics check rebuild the TCP from q and the base), theta against q (the
+  // deflection is 1e-4 of q) and the errors (their maxima are the metrics); the rest has 6.
+  using Block = std::pair<int, int>;  // first column, count
+  for (const Block& b : std::initializer_list<Block>{
+           {c_t_, 1}, {c_pd_, 7}, {c_p_, 7}, {c_ep_, 8}, {c_qj_, n}, {c_th_, n}, {c_bp_, 7}})
+    csv_.SetDigits(b.first, b.second, 9);
 }
 
 void RunLog::AddChannels(TelemetryGroup group) {

@@ -5,12 +5,12 @@
 // and a table of contents.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
-#include <unistd.h>
 #include <vector>
 
 #include "orbitank/report/plots.hpp"
@@ -23,7 +23,6 @@ namespace orbitank {
 namespace {
 
 namespace fs = std::filesystem;
-
 
 std::vector<std::string> Pngs(const RunResult& r) {
   std::vector<std::string> out;
@@ -67,11 +66,11 @@ class RunPlots : public ::testing::Test {
 TEST_F(RunPlots, StepResponseOfThePaper) {
   const RunResult r = Run("step_response/multi_rate", {"duration=0.8"});
   const auto png = Pngs(r);
-  for (const char* p : {"fig3_step_response.png", "step_normalized.png", "tank_energy.png",
-                        "tank_flows.png", "generated_energy.png", "stiffness_eigenvalues.png",
-                        "energy_balance.png", "joint_torques.png", "link_deflection.png",
-                        "friction.png", "joint_motion.png", "base_attitude.png",
-                        "base_translation.png"})
+  for (const char* p :
+       {"fig3_step_response.png", "step_normalized.png", "tank_energy.png", "tank_flows.png",
+        "generated_energy.png", "stiffness_eigenvalues.png", "energy_balance.png",
+        "joint_torques.png", "link_deflection.png", "friction.png", "joint_motion.png",
+        "base_attitude.png", "base_translation.png"})
     EXPECT_TRUE(Has(png, p)) << p;
   const std::string gp = testing::ReadText(fs::path(r.out_dir) / "plots.gp");
   // Epsilon is a curve (inside the autoscaled range) and T is drawn from zero.
@@ -99,7 +98,9 @@ TEST_F(RunPlots, NoTankNoFigureNoTankPlots) {
   EXPECT_FALSE(Has(png, "tank_flows.png"));
   EXPECT_TRUE(Has(png, "generated_energy.png"));
   EXPECT_TRUE(Has(png, "translation_errors.png"));
-  EXPECT_TRUE(Has(png, "desired_trajectory.png"));
+  // The desired path is in tcp_position.png; on its own only as the paper's Fig. 4.
+  EXPECT_TRUE(Has(png, "tcp_position.png"));
+  EXPECT_FALSE(Has(png, "desired_trajectory.png"));
   for (const auto& p : png) EXPECT_FALSE(p.starts_with("fig")) << p;
   const std::string gp = testing::ReadText(fs::path(r.out_dir) / "plots.gp");
   EXPECT_EQ(gp.find("Fig."), std::string::npos);
@@ -110,6 +111,32 @@ TEST_F(RunPlots, NoTankNoFigureNoTankPlots) {
   const RunResult p2p = Run("point_to_point/impedance", {"duration=0.3"});
   EXPECT_TRUE(Has(Pngs(p2p), "fig5_translation_errors.png"));
   EXPECT_TRUE(Has(Pngs(p2p), "fig4_desired_trajectory.png"));
+}
+
+/// The PNG colour type (IHDR byte 25): 3 = palette, 2 = RGB.
+int PngColourType(const fs::path& png) {
+  std::ifstream in(png, std::ios::binary);
+  char head[26] = {};
+  in.read(head, sizeof head);
+  return in ? static_cast<unsigned char>(head[25]) : -1;
+}
+
+// The PNGs are quantized to a palette (pngquant; gnuplot's pngcairo writes RGB, a third larger
+// in size than what it shows needs), and a log of up to 4000 rows is plotted as it is, without
+// the decimated copy plot_data.csv (which doubled the output of a 16 s run).
+TEST_F(RunPlots, CompactPlotsWithoutACopyOfTheLog) {
+  const RunResult r = Run("step_response/multi_rate", {"duration=0.5", "output.log_rate_hz=4000"});
+  ASSERT_EQ(r.csv_rows, 2001);
+  EXPECT_FALSE(fs::exists(fs::path(r.out_dir) / "plot_data.csv"));
+  const std::string gp = testing::ReadText(fs::path(r.out_dir) / "plots.gp");
+  EXPECT_NE(gp.find("'timeseries.csv'"), std::string::npos);
+  ASSERT_FALSE(r.plots.empty());
+  if (!PngquantAvailable()) GTEST_SKIP() << "pngquant not installed: the PNGs stay RGB";
+  for (const auto& p : r.plots) EXPECT_EQ(PngColourType(p), 3) << p;
+  // A longer log is still plotted from a decimated copy.
+  const RunResult full =
+      Run("step_response/multi_rate", {"duration=1.01", "output.log_rate_hz=4000"});
+  EXPECT_TRUE(fs::exists(fs::path(full.out_dir) / "plot_data.csv"));
 }
 
 TEST_F(RunPlots, ScriptsRedrawWhereTheySit) {

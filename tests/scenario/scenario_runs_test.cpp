@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -238,6 +239,47 @@ TEST(Runner, CsvHeaderIsPinned) {
       Lines((fs::path(ORBITANK_SOURCE_DIR) / "tests" / "data" / "timeseries_header.txt").string());
   ASSERT_EQ(pinned.size(), 1u);
   EXPECT_EQ(Lines(r.csv_path).front(), pinned.front());
+}
+
+/// Significant digits of a CSV number ("-1.23456e-05" -> 6, "0.5" -> 1, "0" -> 0).
+int Digits(const std::string& v) {
+  const std::string mantissa = v.substr(0, v.find_first_of("eE"));
+  std::string d;
+  for (char c : mantissa)
+    if (std::isdigit(static_cast<unsigned char>(c))) d += c;
+  const auto first = d.find_first_not_of('0');
+  return first == std::string::npos ? 0 : static_cast<int>(d.size() - first);
+}
+
+// The compact log: 6 significant digits, 9 for the poses, theta and the errors (the replay, the
+// deflection theta - q and the error metrics need them). The old log had 9 everywhere.
+TEST(Runner, LogDigitsPerColumn) {
+  const fs::path dir = fs::temp_directory_path() / "orbitank_runner_test" / "digits";
+  fs::remove_all(dir);
+  RunOptions opt;
+  opt.out_dir = dir.string();
+  const RunResult r = RunScenario(Short(), opt);
+  const auto lines = Lines(r.csv_path);
+  const auto split = [](const std::string& l) {
+    std::vector<std::string> out;
+    std::stringstream ss(l);
+    for (std::string x; std::getline(ss, x, ',');) out.push_back(x);
+    return out;
+  };
+  const auto header = split(lines.front());
+  std::map<std::string, int> most;  // the most digits of each column over the run
+  for (std::size_t i = 1; i < lines.size(); ++i) {
+    const auto v = split(lines[i]);
+    ASSERT_EQ(v.size(), header.size());
+    for (std::size_t c = 0; c < v.size(); ++c)
+      most[header[c]] = std::max(most[header[c]], Digits(v[c]));
+  }
+  for (const char* c : {"p_x", "quat_w", "p_des_y", "e_p_norm", "e_rot_z", "q_1", "theta_7",
+                        "base_p_z", "base_quat_x"})
+    EXPECT_EQ(most.at(c), 9) << c;
+  for (const char* c : {"tau_1", "u_3", "dq_2", "tau_f_hat_4", "F_c_fz", "tank_T", "E_plant",
+                        "ctrl_e_x", "passivity_margin"})
+    EXPECT_EQ(most.at(c), 6) << c;
 }
 
 // The units sidecar names every column of the log, in order, each with a unit; the full-rate log

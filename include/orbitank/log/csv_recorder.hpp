@@ -4,8 +4,10 @@
 // Open(); afterwards Set() + WriteRow() neither allocate nor throw. Every row is written whole
 // (one fwrite of a complete line), so a run stopped at any point (Ctrl-C, divergence) leaves a
 // valid, truncated CSV; Close() (also called by the destructor) flushes it. Each column may carry
-// its unit; UnitsCsv() lists them for the log's sidecar (timeseries_units.csv), so the CSV itself
-// keeps plain names that pandas, MATLAB and PlotJuggler read as they are.
+// its unit and its number of significant digits (6 unless set: 1 ppm, more than any plot or
+// sensor resolves; poses need more, see RunLog); UnitsCsv() lists them for the log's sidecar
+// (timeseries_units.csv), so the CSV itself keeps plain names that pandas, MATLAB and PlotJuggler
+// read as they are.
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -31,6 +33,10 @@ class CsvRecorder {
   int AddColumns(const std::string& name, int count, int first_index = 1, const Units& units = {});
   int AddColumns(const std::string& name, const std::vector<std::string>& suffixes,
                  const Units& units = {});
+
+  /// Significant digits of a column's values: kDigits unless set (only before Open()).
+  static constexpr int kDigits = 6, kMaxDigits = 17;
+  void SetDigits(int first_column, int count, int digits);
 
   /// Creates the file and writes the header; throws ConfigError if it cannot be created.
   void Open(const std::string& path);
@@ -62,6 +68,7 @@ class CsvRecorder {
 
   std::vector<std::string> names_, units_;
   std::vector<double> values_;
+  std::vector<int> digits_;
   std::vector<char> line_;
   std::FILE* file_ = nullptr;
   std::string path_;

@@ -23,6 +23,9 @@ namespace orbitank {
 
 /// True if `gnuplot` can be run (checked once).
 bool GnuplotAvailable();
+/// True if Debian's pngquant is installed: the PNGs are then quantized to a palette (a third of
+/// the size).
+bool PngquantAvailable();
 
 /// Writes the PNGs of one run next to its CSV and stores their paths in result->plots.
 /// Returns "" or a warning (gnuplot missing / failed).
