@@ -8,6 +8,8 @@ void ParamVisitor::Reject(const char* key, const std::string& problem) {
   throw ConfigError(std::string(key) + ": " + problem);
 }
 
+bool ParamVisitor::Applies(const char*, bool applies, const char*) { return applies; }
+
 std::string ParamPath::Name(const std::string& key) const {
   const std::string full = Full(key);
   const std::string where = locate_ ? locate_(full) : std::string();

@@ -221,6 +221,14 @@ void YamlReader::Reject(const char* key, const std::string& problem) {
   Fail(layer_, n.IsDefined() ? n : node_, path_.empty() ? key : path_ + "." + key, problem);
 }
 
+bool YamlReader::Applies(const char* key, bool applies, const char* why) {
+  if (applies) return true;
+  std::string p;
+  const YAML::Node n = Child(key, &p);
+  if (n.IsDefined()) Fail(layer_, n, p, why);
+  return false;
+}
+
 void YamlReader::CheckUnknown() const {
   for (const auto& kv : node_) {
     const std::string key = kv.first.Scalar();

@@ -45,6 +45,7 @@ class YamlReader final : public ParamVisitor {
   void Group(const ParamInfo& info, ParamGroup& group) override;
   void List(const ParamInfo& info, ParamList& list) override;
   [[noreturn]] void Reject(const char* key, const std::string& problem) override;
+  bool Applies(const char* key, bool applies, const char* why) override;
 
   /// Throws on keys that no field consumed.
   void CheckUnknown() const;
@@ -105,6 +106,7 @@ class SchemaLister final : public ParamVisitor {
   void Enum(const ParamInfo& info, const char* const* names, int count, int& index) override;
   void Group(const ParamInfo& info, ParamGroup& group) override;
   void List(const ParamInfo& info, ParamList& list) override;
+  bool Applies(const char*, bool, const char*) override { return true; }  // every key
 
  private:
   std::string Path(const ParamInfo& info) const;

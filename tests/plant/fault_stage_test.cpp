@@ -274,8 +274,8 @@ TEST(FaultStage, SenseAndStepAllocateNothingWithFaults) {
                       FaultKind::kIntermittent, FaultKind::kSaturation}) {
     for (FaultChannel c : {FaultChannel::kTau, FaultChannel::kNavigation, FaultChannel::kWrench}) {
       Fault f = SensorFault(k, c, 0, 0.0, 1.0);
-      f.magnitude = 1.0;
-      f.delay_ticks = 3;
+      if (!f.NotApplicable("magnitude")) f.magnitude = 1.0;  // (where the kind uses it)
+      if (!f.NotApplicable("delay_ticks")) f.delay_ticks = 3;
       f.flag = k == FaultKind::kDropout || k == FaultKind::kIntermittent;
       faults.push_back(f);
     }
@@ -285,7 +285,7 @@ TEST(FaultStage, SenseAndStepAllocateNothingWithFaults) {
     Fault f;
     f.kind = k;
     f.joint = 1 + static_cast<int>(faults.size()) % 7;
-    f.magnitude = 0.5;
+    if (!f.NotApplicable("magnitude")) f.magnitude = 0.5;
     faults.push_back(f);
   }
   Bench b(faults);

@@ -81,6 +81,14 @@ TEST(Events, SchemaErrorsNameTheEventAndKey) {
   ExpectContains(CheckError(base + "events:\n  - {t: 1.0, ramp_time: 0, damping_ratio: [1, 1, 1, "
                                    "1, 1, 1]}\n"),
                  "events[0].ramp_time: must be in (0, 60] s");
+  // ramp_time without a gain to ramp would be ignored: refused (a mode blends over
+  // controller.mode_blend_time).
+  ExpectContains(CheckError(base + "events:\n  - {t: 1.0, mode: position, ramp_time: 0.5}\n"),
+                 "in.yaml:5:41: events[0].ramp_time: applies to stiffness, damping_ratio and "
+                 "nullspace_* changes only");
+  ExpectContains(CheckError(base + "events:\n  - {t: 1.0, wrench: [1, 0, 0, 0, 0, 0], "
+                                   "ramp_time: 0.5}\n"),
+                 "events[0].ramp_time: applies to");
   ExpectContains(CheckError(base + "events:\n  - {t: -0.5, tank: off}\n"),
                  "events[0].t: must be finite and >= 0 s");
   // A NaN never reaches the controller: the reader refuses non-finite numbers.

@@ -126,6 +126,89 @@ TEST(FaultScenario, BadFaultsAreConfigErrorsNamingTheKey) {
   EXPECT_THROW(Load("faults: [{kind: lock, joint: 1, strat: 0.1}]"), ConfigError);
 }
 
+std::string LoadError(const std::string& yaml) {
+  try {
+    Load(yaml);
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// Every key the schema accepts does something: a key that does not apply to the fault's kind
+// (or channel) is refused with its path and line, not silently ignored - whatever its value,
+// the default included (channel: tau is the default channel).
+TEST(FaultScenario, KeysThatDoNotApplyToTheKindAreRefused) {
+  struct Case {
+    const char* fault;
+    const char* key;
+  };
+  const Case cases[] = {
+      {"{kind: lock, joint: 3, channel: tau, start: 0.5}", "channel"},
+      {"{kind: limp, joint: 5, channel: theta, start: 0.5}", "channel"},
+      {"{kind: torque_limit, joint: 2, magnitude: 5, channel: dtau, start: 0.5}", "channel"},
+      {"{kind: lock, joint: 3, magnitude: 2, start: 0.5}", "magnitude"},
+      {"{kind: limp, joint: 3, component: 1, start: 0.5}", "component"},
+      {"{kind: lock, joint: 3, seed: 4, start: 0.5}", "seed"},
+      {"{kind: torque_scale, joint: 1, magnitude: 0.5, probability: 0.5, start: 0.5}",
+       "probability"},
+      {"{kind: nan, channel: tau, joint: 2, magnitude: 3, start: 0.5}", "magnitude"},
+      {"{kind: nan, channel: tau, joint: 2, component: 0, start: 0.5}", "component"},
+      {"{kind: bias, channel: theta, joint: 1, magnitude: 0.1, probability: 0.3, start: 0.5}",
+       "probability"},
+      {"{kind: bias, channel: theta, joint: 1, magnitude: 0.1, seed: 3, start: 0.5}", "seed"},
+      {"{kind: stuck, channel: dtheta, joint: 1, delay_ticks: 3, start: 0.5}", "delay_ticks"},
+      {"{kind: delay, channel: dtheta, joint: 1, delay_ticks: 3, flag: false, start: 0.5}",
+       "flag"},
+      {"{kind: spikes, channel: tau, joint: 1, magnitude: 1, flag: true, start: 0.5}", "flag"},
+      {"{kind: dropout, channel: navigation, joint: 0, start: 0.5}", "joint"},
+      {"{kind: dropout, channel: navigation, component: 2, start: 0.5}", "component"},
+      {"{kind: nan, channel: navigation, component: 1, start: 0.5}", "component"},
+      {"{kind: saturation, channel: wrench, joint: 1, magnitude: 3, start: 0.5}", "joint"},
+  };
+  for (const Case& c : cases) {
+    const std::string error = LoadError(std::string("faults:\n  - ") + c.fault + "\n");
+    EXPECT_NE(error.find(std::string("faults[0].") + c.key), std::string::npos)
+        << c.fault << ": " << error;
+    EXPECT_NE(error.find("faulty.yaml:4:"), std::string::npos) << error;  // the line of the key
+    EXPECT_TRUE(error.find("does not apply") != std::string::npos ||
+                error.find("applies to") != std::string::npos)
+        << error;
+  }
+  // Where they apply, the same keys are read.
+  const Scenario s = Load(
+      "faults:\n"
+      "  - {kind: noise, channel: navigation, component: 2, magnitude: 0.001, seed: 9, "
+      "start: 0.5}\n"
+      "  - {kind: nan, channel: wrench, component: 3, start: 0.5}\n"
+      "  - {kind: intermittent, channel: tau, joint: 4, probability: 0.3, flag: true, seed: 2, "
+      "start: 0.5}\n"
+      "  - {kind: torque_scale, joint: 6, magnitude: 0.4, start: 0.5}\n");
+  EXPECT_EQ(s.faults[0].component, 2);
+  EXPECT_EQ(s.faults[0].seed, 9u);
+  EXPECT_EQ(s.faults[1].component, 3);
+  EXPECT_TRUE(s.faults[2].flag);
+  EXPECT_DOUBLE_EQ(s.faults[3].magnitude, 0.4);
+  // The writer leaves the keys out that do not apply, so a resolved scenario reads back.
+  const std::string yaml = ScenarioToYaml(Load("faults: [{kind: lock, joint: 3, start: 0.5}]"));
+  EXPECT_EQ(yaml.find("channel"), std::string::npos) << yaml;
+  EXPECT_EQ(LoadScenarioString(yaml, "again.yaml", "", {}).front().faults.at(0).joint, 3);
+  // A fault built in code with such a key away from its default is refused by Validate (run).
+  Scenario code = Load(kMove);
+  Fault lock;
+  lock.kind = FaultKind::kLock;
+  lock.joint = 3;
+  lock.start = 0.5;
+  lock.channel = FaultChannel::kTheta;
+  code.faults = {lock};
+  try {
+    RunScenario(code);
+    ADD_FAILURE() << "a lock with a channel ran";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("faults[0].channel"), std::string::npos) << e.what();
+  }
+}
+
 bool AllFinite(const Csv& csv) {
   for (const auto& row : csv.rows)
     for (double v : row)

@@ -90,6 +90,11 @@ class ParamVisitor {
   /// A struct rejects a value while it is visited (e.g. an unknown controller type); the reader
   /// names the file and line of the key.
   [[noreturn]] virtual void Reject(const char* key, const std::string& problem);
+  /// A key that applies only to some values of the keys visited before it (e.g. `channel` to a
+  /// sensor fault, not to a locked joint); returns whether to visit it. The reader refuses the
+  /// key where it does not apply (the problem `why`, with file, line and key path) instead of
+  /// ignoring it, the writer leaves it out, the schema lists it.
+  virtual bool Applies(const char* key, bool applies, const char* why);
 
   template <class T>
   void operator()(const char* key, T& value, const char* unit, const char* doc) {

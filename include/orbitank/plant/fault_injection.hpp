@@ -90,24 +90,15 @@ struct Fault {
 
   bool ActiveAt(double t) const { return t >= start && (!duration || t < start + *duration); }
 
-  void Visit(ParamVisitor& v) {
-    v("kind", kind, "",
-      "nan, dropout, stuck, bias, spikes, noise, delay, intermittent, "
-      "saturation (sensor); lock, limp, torque_limit, torque_scale (actuator)");
-    v("channel", channel, "", "sensor faults: theta, dtheta, tau, dtau, navigation, wrench");
-    v("joint", joint, "", "1-based joint (joint channels, actuator faults); 0 = every joint");
-    v("component", component, "", "navigation position 1..3 / wrench 1..6 (value faults); 0 = all");
-    v("start", start, "s", "onset");
-    v("duration", duration, "s", "length of the window; unset = until the end");
-    v("magnitude", magnitude, "",
-      "bias / spike / noise std / saturation limit (channel units), torque limit [Nm], scale");
-    v("probability", probability, "", "per-sample probability (spikes, intermittent)");
-    v("delay_ticks", delay_ticks, "", "extra delay in control ticks (delay)");
-    v("flag", flag, "", "dropout / intermittent: the measurement flags the held value as stale");
-    v("seed", seed, "", "seed of the fault's random draws");
-  }
-  /// kind and channel consistent, joint in [0, n] (actuator faults: >= 1), component in range,
-  /// finite times with duration > 0, magnitude / probability / delay in range for the kind.
+  /// Every key of the schema; a key that does not apply to the kind (and channel) is refused
+  /// by the reader, left out by the writer (NotApplicable).
+  void Visit(ParamVisitor& v);
+  /// Why `key` does not apply to this kind and channel (e.g. channel of an actuator fault);
+  /// nullptr where it applies.
+  const char* NotApplicable(const char* key) const;
+  /// No key that does not apply to the kind away from its default (for faults built in code),
+  /// joint in [0, n], component in range, finite times with duration > 0, magnitude /
+  /// probability / delay in range for the kind.
   void Validate(const ParamPath& at, const ParamContext& ctx = {}) const;
 };
 

@@ -41,12 +41,18 @@ struct EventConfig {
     a("stiffness", stiffness, "N/m, Nm/rad",
       "new desired Cartesian stiffness [x y z r p y], ramped over ramp_time; empty = keep");
     a("damping_ratio", damping_ratio, "", "new damping ratios D_xi (6), ramped; empty = keep");
-    a("ramp_time", ramp_time, "s",
-      "length of the C^1 ramp of stiffness, damping, null-space gains");
     a("mode", mode, "", "keep, impedance or position (blended over controller.mode_blend_time)");
     a("tank", tank, "", "keep, on or off: the energy tank (32)-(35) from this tick");
     a("nullspace_stiffness", nullspace_stiffness, "Nm/rad", "new K_n of (14), ramped; null = keep");
     a("nullspace_damping", nullspace_damping, "Nm s/rad", "new D_n of (14), ramped; null = keep");
+    // Read after the gains it ramps: without one it has nothing to do.
+    const bool ramps = !stiffness.empty() || !damping_ratio.empty() || nullspace_stiffness ||
+                       nullspace_damping;
+    if (a.Applies("ramp_time", ramps,
+                  "applies to stiffness, damping_ratio and nullspace_* changes only (a mode "
+                  "switch blends over controller.mode_blend_time)"))
+      a("ramp_time", ramp_time, "s",
+        "length of the C^1 ramp of stiffness, damping, null-space gains");
     a("wrench", wrench, "N, Nm",
       "external wrench at the TCP [fx fy fz tx ty tz] (world) from t until the next event with "
       "a wrench; zeros remove it; empty = keep");
