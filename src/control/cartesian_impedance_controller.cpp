@@ -111,6 +111,12 @@ bool CartesianImpedanceController::UpdateModel() {
   return true;
 }
 
+const MatrixX& CartesianImpedanceController::PlantJointInertia() {
+  // (22) from the mass matrix of the last UpdateTaskModel.
+  ComputeReducedDynamics(model_, data_, J_full_, b_theta_, /*compute_lambda=*/false);
+  return data_.M_sigma;
+}
+
 bool CartesianImpedanceController::UpdateTaskInertia() {
   // (24) Lambda = (J M^-1 J^T)^-1, singularity robust (task_inertia.hpp).
   Matrix6 Linv;

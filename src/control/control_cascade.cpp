@@ -351,7 +351,10 @@ bool ControlCascade::UpdateModelTerms(const Measurement& m, double dt) {
     if (have_dq_ik_prev_) ddq_d_ = (ik_->dq_feedforward() - dq_ik_prev_) / dt_ik;
     dq_ik_prev_ = ik_->dq_feedforward();
     have_dq_ik_prev_ = true;
-    tau_ff_pos_.noalias() = impedance_->task_inertia() * ddq_d_;
+    // The plant's inertia, not the law (36)'s fixed-base one: ddq_d contains the IK's base-
+    // reaction term, and M + B_theta over-compensated it into a loop through the base's
+    // reaction, unstable on a light base (docs/interpretation.md#position-inertia).
+    tau_ff_pos_.noalias() = impedance_->PlantJointInertia() * ddq_d_;
   }
   return true;
 }

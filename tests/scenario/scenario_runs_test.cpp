@@ -180,6 +180,24 @@ TEST(PositionMode, BandwidthsOneToFiveHertzAreStable) {
   }
 }
 
+// A light base (10-30 kg against the 800 kg servicer) with the default law (36): the position
+// loop's feed-forward and design use the plant's joint inertia M_sigma (22), not the law's
+// fixed-base M + B_theta. With the latter the feed-forward M ddq_d of the IK's base-reaction
+// term overcompensated the base's reaction: 10.3 mm and 320 Nm saturation at 20 kg.
+TEST(PositionMode, LightBaseWithLaw36TracksWithinTheAccuracyLevel) {
+  for (const char* mass : {"10", "20", "30"}) {
+    const auto runs = LoadBuiltinScenario("point_to_point",
+                                          {"duration=6.5", std::string("model.base_mass=") + mass});
+    for (const Scenario& s : runs) {
+      if (s.variant != "position") continue;
+      const RunResult r = RunScenario(s);
+      ASSERT_EQ(r.status, RunStatus::kCompleted) << mass << " kg: " << Describe(r);
+      EXPECT_LT(r.metrics.max_position_error, 2e-4) << mass << " kg: " << Describe(r);
+      EXPECT_LT(r.metrics.max_motor_torque, 30.0) << mass << " kg: " << Describe(r);
+    }
+  }
+}
+
 /// A short free-motion scenario for the mechanics tests.
 Scenario Short(const std::vector<std::string>& sets = {}) {
   std::vector<std::string> all = {"duration=0.6", "trajectory.start=0.1", "trajectory.duration=0.5",

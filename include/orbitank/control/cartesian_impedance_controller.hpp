@@ -153,8 +153,13 @@ class CartesianImpedanceController {
   const EnergyTankPort& tank_port() const { return tank_; }
   const CartesianLawModel& law() const { return *law_; }
   NullspaceTask& nullspace() { return nullspace_; }
-  const Matrix6X& task_jacobian() const { return J_; }       ///< J_gen (27) or J (36), 6 x n
-  const MatrixX& task_inertia() const { return M_; }         ///< M_sigma (22) or M + B_theta
+  const Matrix6X& task_jacobian() const { return J_; }  ///< J_gen (27) or J (36), 6 x n
+  const MatrixX& task_inertia() const { return M_; }    ///< M_sigma (22) or M + B_theta
+  /// The plant's joint-space inertia with the shaped motor inertia: M_sigma (22) on a floating
+  /// base whatever the law (P.4 simplifies the law (36), not the plant the position loop's
+  /// feed-forward acts on; docs/interpretation.md#position-inertia), M + B_theta on a fixed one.
+  /// At the configuration of the last UpdateModel; not masked. Allocation-free.
+  const MatrixX& PlantJointInertia();
   const MatrixX& nullspace_projector() const { return N_; }  ///< N (23)
   const Data& data() const { return data_; }
   const CartesianImpedanceParams& params() const { return params_; }
