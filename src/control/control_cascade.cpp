@@ -7,7 +7,6 @@
 #include "orbitank/control/smooth_step.hpp"
 
 namespace orbitank {
-
 namespace {
 
 // |q_d_dot| below this [rad/s] on every joint: the reference is at rest.
@@ -346,14 +345,12 @@ bool ControlCascade::UpdateModelTerms(const Measurement& m, double dt) {
     ik_->Step(m.X_WB, cart_ref_.X_WD, cart_ref_.V_D, dt_ik, m.V_B);
     ik_age_ = 0;
     // Inertial feed-forward of the reference's joint acceleration: the difference over one IK
-    // step of the IK's open-loop rate (that of dq_ref would differentiate the navigation noise in
-    // its pose-error feedback: 20 Nm of white torque command at 0.1 mm noise).
+    // step of the IK's open-loop rate (that of dq_ref would differentiate the navigation noise:
+    // 20 Nm of white torque at 0.1 mm), times M_sigma, not (36)'s M + B_theta (unstable on a
+    // light base: docs/interpretation.md#position-inertia).
     if (have_dq_ik_prev_) ddq_d_ = (ik_->dq_feedforward() - dq_ik_prev_) / dt_ik;
     dq_ik_prev_ = ik_->dq_feedforward();
     have_dq_ik_prev_ = true;
-    // The plant's inertia, not the law (36)'s fixed-base one: ddq_d contains the IK's base-
-    // reaction term, and M + B_theta over-compensated it into a loop through the base's
-    // reaction, unstable on a light base (docs/interpretation.md#position-inertia).
     tau_ff_pos_.noalias() = impedance_->PlantJointInertia() * ddq_d_;
   }
   return true;
