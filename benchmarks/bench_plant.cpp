@@ -1,7 +1,9 @@
-// Plant step cost on the built-in CAESAR-like robot: one Step = one 4 kHz control period with
-// its RK4 substeps (2 by default -> 8 RK4 stage evaluations, each a forward kinematics, the
-// frame Jacobians of the wrench sites and a full floating-base forward dynamics).
-// Reports time per Step and simulated seconds per wall-clock second ("x_realtime").
+// Plant step cost on the built-in CAESAR-like robot: one Step = one 4 kHz control period.
+// Default: RK4 of the whole system, 2 substeps (8 kHz): a full forward dynamics at every stage.
+// Multirate_7: 7 RK4 substeps of the stiff part on M_s^-1 and the bias at 3 nodes per period
+// (plant.integrator: multirate); Rk4_8: RK4 at about the multirate step's accuracy.
+// Reports time per Step, simulated seconds per wall-clock second ("x_realtime") and the
+// energy-ledger residual after the timed steps ("residual_J", the integration error).
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -37,6 +39,7 @@ void RunPlant(benchmark::State& st, PlantOptions options) {
   st.counters["x_realtime"] = benchmark::Counter(
       static_cast<double>(st.iterations()) * plant.control_dt(), benchmark::Counter::kIsRate);
   st.counters["substeps"] = options.substeps;
+  st.counters["residual_J"] = plant.energy().Residual();
 }
 
 void BM_PlantStep_Default(benchmark::State& st) { RunPlant(st, PlantOptions{}); }
@@ -49,12 +52,23 @@ void BM_PlantStep_FrictionOff(benchmark::State& st) {
 }
 BENCHMARK(BM_PlantStep_FrictionOff)->Unit(benchmark::kMicrosecond);
 
-void BM_PlantStep_OneSubstep(benchmark::State& st) {
+PlantOptions Rk4(int substeps) {
   PlantOptions o;
-  o.substeps = 1;  // RK4 at 4 kHz
+  o.integrator = PlantIntegrator::kRk4;
+  o.substeps = substeps;
+  return o;
+}
+
+void BM_PlantStep_Multirate_7Substeps(benchmark::State& st) {
+  PlantOptions o;
+  o.integrator = PlantIntegrator::kMultirate;
+  o.substeps = 7;  // meets the 1e-5 rad accuracy target (tests/plant/plant_accuracy_test.cpp)
   RunPlant(st, o);
 }
-BENCHMARK(BM_PlantStep_OneSubstep)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PlantStep_Multirate_7Substeps)->Unit(benchmark::kMicrosecond);
+
+void BM_PlantStep_Rk4_8Substeps(benchmark::State& st) { RunPlant(st, Rk4(8)); }
+BENCHMARK(BM_PlantStep_Rk4_8Substeps)->Unit(benchmark::kMicrosecond);
 
 void BM_PlantStep_WithContactAndTarget(benchmark::State& st) {
   PlantOptions o;

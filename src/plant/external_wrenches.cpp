@@ -32,8 +32,15 @@ double ProfileScale(const ExternalWrenchScript& w, double t) {
   return 0.0;
 }
 
+double ScriptTime(const PlantData& d, double t) {
+  // Inside an RK step the scripts are read strictly inside (t0, t0 + h): a step or pulse edge
+  // that falls on a substep boundary then belongs wholly to one side (exact impulse).
+  if (!d.in_step) return t;
+  return d.t0_step + std::clamp(t - d.t0_step, 1e-9 * d.h_step, (1.0 - 1e-9) * d.h_step);
+}
+
 WrenchPowers ExternalWrenches(const PlantModel& m, const Data& kin, double t, const VectorX& v,
-                              const std::vector<BodyState>& bodies, PlantData* d) {
+                              const std::vector<BodyState>& bodies, PlantData* d, bool scripted) {
   WrenchPowers powers;
   d->contact_potential = 0.0;
   d->contact_active = false;
@@ -43,13 +50,8 @@ WrenchPowers ExternalWrenches(const PlantModel& m, const Data& kin, double t, co
     d->sites[i].F.setZero();
   }
   const PlantOptions& opt = m.options;
-  // Inside an RK step the scripts are read strictly inside (t0, t0 + h): a step or pulse edge
-  // that falls on a substep boundary then belongs wholly to one side (exact impulse).
-  double t_eval = t;
-  if (d->in_step) {
-    t_eval = d->t0_step + std::clamp(t - d->t0_step, 1e-9 * d->h_step, (1.0 - 1e-9) * d->h_step);
-  }
-  for (std::size_t i = 0; i < opt.wrenches.size(); ++i) {
+  const double t_eval = ScriptTime(*d, t);
+  for (std::size_t i = 0; scripted && i < opt.wrenches.size(); ++i) {
     const double scale = ProfileScale(opt.wrenches[i], t_eval);
     if (scale == 0.0) continue;
     SiteWrench& s = d->sites[m.wrench_site[i]];

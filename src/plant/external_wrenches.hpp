@@ -22,7 +22,13 @@ struct WrenchPowers {
 /// Fills d->sites (J, F), d->body_wrench, d->contact_potential and d->contact_active at the
 /// robot kinematics `kin` (frame placements of q done), velocity v and free-body states
 /// `bodies`, at time t. No allocation.
+/// `scripted` = false leaves the scripted wrenches out (the multirate step adds them per stage).
 WrenchPowers ExternalWrenches(const PlantModel& m, const Data& kin, double t, const VectorX& v,
-                              const std::vector<BodyState>& bodies, PlantData* d);
+                              const std::vector<BodyState>& bodies, PlantData* d,
+                              bool scripted = true);
+
+/// The time at which the scripts are read at stage time t: inside an RK step, strictly inside
+/// the substep (an edge on a substep boundary belongs wholly to one side).
+double ScriptTime(const PlantData& d, double t);
 
 }  // namespace orbitank::plant

@@ -62,6 +62,9 @@ Vector6 LocalRate(PoseChart chart, const Vector6& xi, const Vector6& V) {
     // V.
     const Vector6 a1 = AdSe3(xi, V);
     const Vector6 a2 = AdSe3(xi, a1);
+    // |ad_xi| <= |rho| + |phi|: below 2e-4 the ad^4 term is < 1e-17 |V|, under rounding.
+    const double r = xi.head<3>().norm() + xi.tail<3>().norm();
+    if (r < 2e-4) return V + 0.5 * a1 + (1.0 / 12.0) * a2;
     const Vector6 a3 = AdSe3(xi, a2);
     const Vector6 a4 = AdSe3(xi, a3);
     return V + 0.5 * a1 + (1.0 / 12.0) * a2 - (1.0 / 720.0) * a4;
@@ -107,6 +110,13 @@ void LieRk4::Step(OdeSystem& system, double t0, double h) {
   system.Derivative(t0 + h, x_, k_[3]);
   Correct(x_, k_[3]);
   increment_ = (h / 6.0) * (k_[0] + 2.0 * k_[1] + 2.0 * k_[2] + k_[3]);
+}
+
+void LieRk4::Midpoint(OdeSystem& system, double t0, double h, VectorX* x_mid) {
+  system.Derivative(t0 + h, increment_, k_[1]);
+  Correct(increment_, k_[1]);
+  // p(1/2) = (x0 + x1) / 2 + h / 8 (f0 - f1), x0 = 0 (k_[0] is still the rate at x = 0).
+  *x_mid = 0.5 * increment_ + (0.125 * h) * (k_[0] - k_[1]);
 }
 
 }  // namespace orbitank::plant

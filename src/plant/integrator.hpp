@@ -46,6 +46,9 @@ class LieRk4 {
   /// increment(). No allocation.
   void Step(OdeSystem& system, double t0, double h);
   const VectorX& increment() const { return increment_; }
+  /// After Step: the local coordinates at t0 + h / 2 of the cubic Hermite interpolant through
+  /// both ends and their rates (one more evaluation, at the end), error O(h^4). No allocation.
+  void Midpoint(OdeSystem& system, double t0, double h, VectorX* x_mid);
   int dim() const { return static_cast<int>(increment_.size()); }
 
  private:

@@ -25,8 +25,7 @@ double StiffestModalFrequency(const Robot& robot, ConstRefVectorX q_joints) {
     K_tot(a, a) = K_tot(b, b) = K[i];
     K_tot(a, b) = K_tot(b, a) = -K[i];
   }
-  const Eigen::GeneralizedSelfAdjointEigenSolver<MatrixX> eig(K_tot, M_tot,
-                                                              Eigen::EigenvaluesOnly);
+  const Eigen::GeneralizedSelfAdjointEigenSolver<MatrixX> eig(K_tot, M_tot, Eigen::EigenvaluesOnly);
   return std::sqrt(std::max(0.0, eig.eigenvalues().maxCoeff()));
 }
 

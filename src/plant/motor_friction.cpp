@@ -65,6 +65,8 @@ MotorFriction::MotorFriction(const std::vector<JointDrive>& drives, const PlantO
 double MotorFriction::StribeckCurve(int j, double w) const {
   const MotorFrictionParams& p = params_[j];
   const double r = w / p.stribeck_velocity;
+  // Beyond 7 v_s the Stribeck hump is below 1e-21 of itself: skip the exp (hot in every stage).
+  if (r * r > 49.0) return p.coulomb;
   return p.coulomb + (p.stiction - p.coulomb) * std::exp(-r * r);
 }
 

@@ -4,9 +4,11 @@
 //              fault_stage.cpp     injected sensor faults
 //   Step       actuation.cpp       check, saturate, rate-limit and hold u; hold tau_B
 //              fault_stage.cpp     injected actuator faults (limp, limits, brake)
+//              multirate only:     slow_terms.cpp: M_s^-1, bias, contacts at 3 nodes (predictor)
 //              per substep:
 //                actuation.cpp     stick/slip break-away
-//                integration.cpp   RK4 (RKMK) of forward.cpp's eqs. (1)-(3) + free bodies
+//                integration.cpp   RK4 (RKMK) of eqs. (1)-(3) + free bodies: forward.cpp
+//                                  (rk4) or split_forward.cpp on the slow nodes (multirate)
 //                actuation.cpp     stick/slip sticking
 //                check_state.cpp   finite, speed and deflection limits (rollback on failure)
 //              outputs.cpp         kinematics, torques, wrenches, stored energies
@@ -15,7 +17,6 @@
 #include <algorithm>
 
 #include "actuation.hpp"
-#include "check_state.hpp"
 #include "integration.hpp"
 #include "orbitank/common/error.hpp"
 #include "orbitank/dynamics/algorithms.hpp"
@@ -23,6 +24,7 @@
 #include "plant_data.hpp"
 #include "plant_model.hpp"
 #include "sensor_stage.hpp"
+#include "slow_terms.hpp"
 
 namespace orbitank {
 
@@ -111,6 +113,7 @@ void Plant::Reset(const PlantState& s) {
   d.u = st.u;
   d.tau_B.setZero();
   d.tick = 0;
+  d.slow.carry = false;
   d.last_ddq.setZero();
   d.last_ddth.setZero();
   d.status = PlantStatus::kOk;
@@ -127,6 +130,7 @@ void Plant::Reset(const PlantState& s) {
   d.sensed_tick = -1;
   d.backup = st;
   d.backup_ledger = d.ledger;
+  d.predicted_mid = st;  // sized here, so that the step allocates nothing
 }
 
 void Plant::SetFaults(const std::vector<Fault>& faults) {
@@ -152,25 +156,18 @@ PlantStatus Plant::Step(const Command& cmd) {
   d.backup = d.state;
   d.backup_ledger = d.ledger;
 
-  const int substeps = m.options.substeps;
-  const double t_tick = d.state.t;
-  const double h = m.control_dt / substeps;
-  for (int k = 0; k < substeps; ++k) {
-    plant::BreakAway(m, h, &d);
-    const double t0 = t_tick + k * h;
-    plant::Substep(m, t0, h, &d);
-    d.state.t = (k + 1 == substeps) ? t_tick + m.control_dt : t0 + h;
-    plant::StickOrSlip(m, &d);
-    const PlantStatus fail = plant::CheckState(m, k, t0 + h, &d);
-    if (fail != PlantStatus::kOk) {  // keep the last finite state
-      d.state = d.backup;
-      d.ledger = d.backup_ledger;
-      d.status = fail;
-      plant::UpdateOutputs(m, &d);
-      return fail;
-    }
+  if (m.options.integrator == PlantIntegrator::kMultirate) plant::PrepareSlowTerms(m, &d);
+  const PlantStatus fail = plant::Advance(m, m.options.substeps, true, &d);
+  if (fail != PlantStatus::kOk) {  // keep the last finite state
+    d.slow.carry = false;
+    d.state = d.backup;
+    d.ledger = d.backup_ledger;
+    d.status = fail;
+    plant::UpdateOutputs(m, &d);
+    return fail;
   }
   ++d.tick;
+  d.slow.carry = m.options.integrator == PlantIntegrator::kMultirate;
   plant::UpdateOutputs(m, &d);
   return PlantStatus::kOk;
 }

@@ -39,6 +39,9 @@ PlantData::PlantData(const PlantModel& m)
   body_wrench.assign(m.bodies.size(), Vector6::Zero());
   last_ddq.setZero(m.nv);
   last_ddth.setZero(n);
+  SizeSlowTerms(m, &slow);
+  x_mid.setZero(m.layout.dim);
+  site_p.assign(m.sites.size(), Vector3::Zero());
   ideal.Resize(n);
   last_sample.Resize(n);
 }

@@ -17,6 +17,7 @@
 #include "orbitank/plant/plant_state.hpp"
 #include "plant_model.hpp"
 #include "sensors.hpp"
+#include "slow_terms.hpp"
 
 namespace orbitank::plant {
 
@@ -24,6 +25,8 @@ namespace orbitank::plant {
 struct SiteWrench {
   Matrix6X J;                   ///< FrameJacobian, kWorld (6 x nv)
   Vector6 F = Vector6::Zero();  ///< total wrench on the robot at the frame origin, world axes
+  Vector3 p = Vector3::Zero();  ///< multirate stage: the frame origin, world
+  Vector3 v = Vector3::Zero();  ///< multirate stage: its velocity, world
 };
 
 /// The robot's and the free bodies' state at one RK stage (or at the current time).
@@ -58,6 +61,10 @@ struct PlantData {
   VectorX slip;       ///< stick/slip mode during the substep (n)
   bool in_step = false;
   double t0_step = 0.0, h_step = 0.0;
+  SlowTerms slow;               ///< multirate: the rigid-body terms at the nodes of the period
+  PlantState predicted_mid;     ///< multirate: the predictor's state at mid-period
+  VectorX x_mid;                ///< multirate: its local coordinates
+  std::vector<Vector3> site_p;  ///< multirate: wrench sites' origins at the substep start
 
   // --- stage scratch -------------------------------------------------------------------------
   Data stage_data;

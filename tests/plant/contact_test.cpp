@@ -49,9 +49,14 @@ TEST(Contact, WallAtRestGivesStiffnessTimesPenetration) {
   EXPECT_LE(std::abs(plant.energy().Residual()), 1e-6 * plant.energy().actuator_work);
 }
 
-TEST(Contact, FloatingTargetConservesTotalMomentum) {
+// RK4 of the whole system conserves the total momentum to 1e-8; the multirate step
+// (plant.integrator: multirate) to its interpolation floor (O(H^3), docs/plant.md "Integrator";
+// measured 2.6e-8).
+void CheckTargetMomentum(PlantIntegrator integrator, double momentum_tolerance) {
   const Robot robot = LoadBuiltinRobot();
   PlantOptions options;
+  options.integrator = integrator;
+  options.substeps = integrator == PlantIntegrator::kRk4 ? 2 : 7;
   options.friction = false;
   options.joint_damping = false;
   // Find the TCP at the home pose and place the target 5 cm beyond touching, moving towards it.
@@ -95,10 +100,18 @@ TEST(Contact, FloatingTargetConservesTotalMomentum) {
   const Vector3 p_target =
       t.mass * (plant.state().target_attitude * plant.state().target_twist.head<3>());
   EXPECT_GT((p_target - p_target0).norm(), 0.2 * p_target0.norm());
-  EXPECT_LE(max_dh / h0.norm(), 1e-8);
+  EXPECT_LE(max_dh / h0.norm(), momentum_tolerance);
   EXPECT_GT(plant.energy().contact_dissipation, 0.0);
   const double scale = plant.energy().initial_energy;
   EXPECT_LE(std::abs(plant.energy().Residual()), 1e-6 * scale);
+}
+
+TEST(Contact, FloatingTargetConservesTotalMomentumRk4) {
+  CheckTargetMomentum(PlantIntegrator::kRk4, 1e-8);
+}
+
+TEST(Contact, FloatingTargetConservesTotalMomentumMultirate) {
+  CheckTargetMomentum(PlantIntegrator::kMultirate, 1e-7);
 }
 
 TEST(Contact, ScriptedPulseDeliversItsImpulse) {

@@ -136,6 +136,8 @@ TEST(Integrator, PlantConvergesAtFourthOrder) {
     PlantOptions options;
     options.control_rate = 4000.0;
     options.substeps = substeps;
+    options.integrator =
+        PlantIntegrator::kRk4;  // RK4 of the whole system (multirate: accuracy test)
     options.friction = false;
     Plant plant(robot, options);
     PlantState s = plant.RestState(robot.q_home);

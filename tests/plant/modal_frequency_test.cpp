@@ -28,9 +28,9 @@ TEST(ModalFrequency, StifferJointsRaiseTheFrequencyAsTheSquareRoot) {
 }
 
 TEST(ModalFrequency, SubstepsKeepOmegaHInRange) {
-  EXPECT_EQ(SubstepsFor(3200.0, 4000.0, 0.25, 2), 4);   // 3200 / 16000 = 0.2
-  EXPECT_EQ(SubstepsFor(3200.0, 4000.0, 0.5, 2), 2);    // the minimum holds
-  EXPECT_EQ(SubstepsFor(4000.0, 4000.0, 0.25, 1), 4);   // exactly 0.25
+  EXPECT_EQ(SubstepsFor(3200.0, 4000.0, 0.25, 2), 4);  // 3200 / 16000 = 0.2
+  EXPECT_EQ(SubstepsFor(3200.0, 4000.0, 0.5, 2), 2);   // the minimum holds
+  EXPECT_EQ(SubstepsFor(4000.0, 4000.0, 0.25, 1), 4);  // exactly 0.25
 }
 
 }  // namespace

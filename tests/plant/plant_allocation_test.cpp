@@ -19,10 +19,13 @@ class ZeroController final : public Controller {
   const char* name() const override { return "zero"; }
 };
 
-void RunAllocationFree(FrictionModel friction) {
+void RunAllocationFree(FrictionModel friction,
+                       PlantIntegrator integrator = PlantIntegrator::kRk4) {
   const Robot robot = LoadBuiltinRobot();
   PlantOptions o;
   o.friction_model = friction;
+  o.integrator = integrator;
+  if (integrator == PlantIntegrator::kMultirate) o.substeps = 7;
   o.base_attitude_control.enabled = true;
   o.sensors.delay_ticks = 2;
   o.sensors.theta.noise_stddev = 1e-5;
@@ -73,6 +76,10 @@ TEST(PlantAllocation, SenseAndStepAllocateNothingStickSlip) {
 }
 TEST(PlantAllocation, SenseAndStepAllocateNothingLuGre) {
   RunAllocationFree(FrictionModel::kLuGre);
+}
+// The multirate step (slow terms at 3 nodes, the predictor, the contact sites' positions).
+TEST(PlantAllocation, SenseAndStepAllocateNothingMultirate) {
+  RunAllocationFree(FrictionModel::kStickSlip, PlantIntegrator::kMultirate);
 }
 
 }  // namespace

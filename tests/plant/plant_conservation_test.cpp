@@ -131,8 +131,13 @@ TEST(PlantConservation, EnergyBalanceClosesWithSmoothFriction) {
   CheckBalance(FrictionModel::kSmooth, 1.0);
 }
 
-TEST(PlantConservation, FixedBaseWithGravityConservesEnergy) {
+// RK4 of the whole system (2 substeps) conserves the energy to 1e-8 relative over 1 s; the
+// multirate step interpolates g(q) with the other slow terms, O(H^3) (docs/plant.md
+// "Integrator"; measured 4.0e-7).
+void CheckFixedBaseEnergy(PlantIntegrator integrator, double tolerance) {
   PlantOptions options;
+  options.integrator = integrator;
+  options.substeps = integrator == PlantIntegrator::kRk4 ? 2 : 7;
   options.friction = false;
   options.joint_damping = false;
   Plant plant(LoadBuiltinRobot(BaseType::kFixed), options);
@@ -161,7 +166,15 @@ TEST(PlantConservation, FixedBaseWithGravityConservesEnergy) {
   }
   const double scale =
       std::abs(plant.energy().kinetic_links) + std::abs(plant.energy().gravity_potential);
-  EXPECT_LE(max_dE / scale, 1e-8);
+  EXPECT_LE(max_dE / scale, tolerance);
+}
+
+TEST(PlantConservation, FixedBaseWithGravityConservesEnergyRk4) {
+  CheckFixedBaseEnergy(PlantIntegrator::kRk4, 1e-8);
+}
+
+TEST(PlantConservation, FixedBaseWithGravityConservesEnergyMultirate) {
+  CheckFixedBaseEnergy(PlantIntegrator::kMultirate, 1e-6);
 }
 
 }  // namespace

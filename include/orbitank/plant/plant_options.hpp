@@ -32,6 +32,15 @@ constexpr EnumTable<FrictionModel, 4> EnumNamesOf(FrictionModel) {
            {"smooth", FrictionModel::kSmooth}}};
 }
 
+/// How the plant integrates a control period (docs/plant.md, "Integrator").
+enum class PlantIntegrator {
+  kMultirate,  ///< RK4 substeps of the cheap stiff part; M_s^-1 and the bias at 3 nodes per period
+  kRk4,        ///< RK4 substeps of the whole system (a full forward dynamics per stage)
+};
+constexpr EnumTable<PlantIntegrator, 2> EnumNamesOf(PlantIntegrator) {
+  return {{{"multirate", PlantIntegrator::kMultirate}, {"rk4", PlantIntegrator::kRk4}}};
+}
+
 /// Time profile of a scripted external wrench.
 enum class WrenchProfile {
   kStep,   ///< wrench for t >= start (duration ignored)
@@ -250,6 +259,9 @@ struct PlantOptions {
   double control_rate = 4000.0;  ///< [Hz]; Step advances 1 / control_rate
   int substeps = 2;              ///< RK4 steps per control period (2 -> 8 kHz)
   std::uint64_t seed = 42;       ///< seed of the sensor noise and the random perturbation
+  /// What the substeps integrate: the whole system (kRk4, the default) or its stiff part with
+  /// the rigid-body terms interpolated over the period (kMultirate, docs/plant.md "Integrator")
+  PlantIntegrator integrator = PlantIntegrator::kRk4;
 
   // --- drive physics ---------------------------------------------------------------------------
   bool friction = true;  ///< motor friction tau_f of eq. (1)
@@ -286,6 +298,7 @@ struct PlantOptions {
   }
   /// The keys besides timing and seed: what is simulated (the scenario's plant section).
   void VisitPhysics(ParamVisitor& v) {
+    v("integrator", integrator, "", "rk4 (whole system per substep) or multirate (docs/plant.md)");
     v("friction", friction, "", "simulate motor friction (parameters of the robot file)");
     v("friction_model", friction_model, "", "from_robot, stick_slip, lugre or smooth");
     v("smooth_friction_velocity", smooth_friction_velocity, "rad/s", "v_eps of the smooth law");
