@@ -6,6 +6,24 @@
 
 namespace orbitank::plant {
 
+void StageBodiesAndFlows(const PlantModel& m, PlantData& d, double p_base, const WrenchPowers& p,
+                         double p_fric, VectorX& dx) {
+  const StateLayout& l = m.layout;
+  const StageState& s = d.stage;
+  for (std::size_t b = 0; b < m.bodies.size(); ++b) {
+    m.bodies[b].Rates(s.bodies[b], d.body_wrench[b], m.model().gravity, dx,
+                      l.body(static_cast<int>(b)));
+  }
+  double* flow = dx.data() + l.flows;
+  flow[EnergyLedger::kActuator] = d.u.dot(s.dtheta);
+  flow[EnergyLedger::kBaseControl] = p_base;
+  flow[EnergyLedger::kExternal] = p.external;
+  flow[EnergyLedger::kFriction] = p_fric;
+  flow[EnergyLedger::kDamping] = m.joint.DampingPower(s.dtheta, s.v.tail(m.n));
+  flow[EnergyLedger::kContact] = p.contact_dissipation;
+  d.last_ddth = d.ddth_s;
+}
+
 void PlantOde::Compose(const VectorX& x) {
   const StateLayout& l = m_.layout;
   const StageState& o = d_.origin;
@@ -56,20 +74,8 @@ void PlantOde::Derivative(double t, const VectorX& x, VectorX& dx) {
   for (int j = 0; j < m_.n; ++j) dx[l.theta + j] = s.dtheta[j];
   dx.segment(l.dtheta, m_.n) = d_.ddth_s;
   dx.segment(l.z, m_.n) = d_.zdot_s;
-  for (std::size_t b = 0; b < m_.bodies.size(); ++b) {
-    m_.bodies[b].Rates(s.bodies[b], d_.body_wrench[b], model.gravity, dx,
-                       l.body(static_cast<int>(b)));
-  }
-  // Energy flows (integrated with the same quadrature as the state).
-  double* flow = dx.data() + l.flows;
-  flow[EnergyLedger::kActuator] = d_.u.dot(s.dtheta);
-  flow[EnergyLedger::kBaseControl] = p_base;
-  flow[EnergyLedger::kExternal] = p.external;
-  flow[EnergyLedger::kFriction] = p_fric;
-  flow[EnergyLedger::kDamping] = m_.joint.DampingPower(s.dtheta, dqj);
-  flow[EnergyLedger::kContact] = p.contact_dissipation;
+  StageBodiesAndFlows(m_, d_, p_base, p, p_fric, dx);
   d_.last_ddq = ddq;
-  d_.last_ddth = d_.ddth_s;
 }
 
 }  // namespace orbitank::plant

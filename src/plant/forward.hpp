@@ -3,11 +3,17 @@
 // of the step (integrator.hpp). Like MuJoCo's mj_forward, positions -> velocities -> forces ->
 // accelerations: compose the stage state, then the transmission (3), the actuation (1), the
 // external wrenches, the multibody dynamics (2), the free bodies, and the energy flows.
+#include "external_wrenches.hpp"
 #include "integrator.hpp"
 #include "plant_data.hpp"
 #include "plant_model.hpp"
 
 namespace orbitank::plant {
+
+/// The stage's tail, shared by both integrators (forward.cpp, split_forward.cpp): the free
+/// bodies' rates and the energy flows into dx, integrated with the same quadrature as the state.
+void StageBodiesAndFlows(const PlantModel& m, PlantData& d, double p_base, const WrenchPowers& p,
+                         double p_fric, VectorX& dx);
 
 class PlantOde final : public OdeSystem {
  public:

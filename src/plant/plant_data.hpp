@@ -50,9 +50,9 @@ struct PlantData {
   std::array<char, 512> error{};
 
   // --- held inputs of the control period -----------------------------------------------------
-  VectorX u;                        ///< applied motor torque (n)
+  VectorX u;                         ///< applied motor torque (n)
   std::vector<std::uint8_t> locked;  ///< per joint: the motor brake is engaged (fault)
-  Vector3 tau_B = Vector3::Zero();  ///< base attitude control torque, base axes
+  Vector3 tau_B = Vector3::Zero();   ///< base attitude control torque, base axes
   BaseAttitudeControl attitude;
 
   // --- the RK step ---------------------------------------------------------------------------

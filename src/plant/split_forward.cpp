@@ -3,6 +3,7 @@
 #include "actuation.hpp"
 #include "contact.hpp"
 #include "external_wrenches.hpp"
+#include "forward.hpp"
 
 namespace orbitank::plant {
 
@@ -133,18 +134,7 @@ void SplitOde::Derivative(double t, const VectorX& x, VectorX& dx) {
     out[l.dtheta + j] = d_.ddth_s[j];
     out[l.z + j] = d_.zdot_s[j];
   }
-  for (std::size_t b = 0; b < m_.bodies.size(); ++b) {
-    m_.bodies[b].Rates(s.bodies[b], d_.body_wrench[b], m_.model().gravity, dx,
-                       l.body(static_cast<int>(b)));
-  }
-  double* flow = dx.data() + l.flows;
-  flow[EnergyLedger::kActuator] = d_.u.dot(s.dtheta);
-  flow[EnergyLedger::kBaseControl] = p_base;
-  flow[EnergyLedger::kExternal] = p_wrench.external;
-  flow[EnergyLedger::kFriction] = p_fric;
-  flow[EnergyLedger::kDamping] = m_.joint.DampingPower(s.dtheta, dqj);
-  flow[EnergyLedger::kContact] = p_wrench.contact_dissipation;
-  d_.last_ddth = d_.ddth_s;
+  StageBodiesAndFlows(m_, d_, p_base, p_wrench, p_fric, dx);
 }
 
 }  // namespace orbitank::plant

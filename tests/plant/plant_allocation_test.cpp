@@ -19,8 +19,7 @@ class ZeroController final : public Controller {
   const char* name() const override { return "zero"; }
 };
 
-void RunAllocationFree(FrictionModel friction,
-                       PlantIntegrator integrator = PlantIntegrator::kRk4) {
+void RunAllocationFree(FrictionModel friction, PlantIntegrator integrator = PlantIntegrator::kRk4) {
   const Robot robot = LoadBuiltinRobot();
   PlantOptions o;
   o.friction_model = friction;
