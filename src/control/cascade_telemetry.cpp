@@ -53,6 +53,10 @@ std::vector<TelemetryChannel> ControlCascade::Channels() const {
   // Eigenvalues of the 6x6 K_c, whose blocks are in N/m, N/rad and Nm/rad.
   for (const char* k : {"Kc_eig_min", "Kc_eig_max", "Kc_minus_Kconst_min_eig"})
     c.push_back({k, 1, {}, G::kStiffness, {"N/m or Nm/rad"}});
+  // Principal values of the translation and rotation blocks of K_c(q) (7), ascending: the axes
+  // of the stiffness ellipsoids (the blocks alone; their coupling is in the 6x6 eigenvalues).
+  c.push_back({"Kc_trans", 3, {"1", "2", "3"}, G::kStiffness, {"N/m"}});
+  c.push_back({"Kc_rot", 3, {"1", "2", "3"}, G::kStiffness, {"Nm/rad"}});
   // The fault supervisor (docs/controllers.md#supervisor): its state (0 nominal, 1 degraded,
   // 2 safe hold), the failed drives (bit j-1 for joint j) and the readings bridged this tick.
   c.push_back({"supervisor_state", 1, {}, G::kOther, {"1"}});
@@ -96,6 +100,9 @@ void ControlCascade::Log(double* values) const {
   Put(&p, eig_K.eigenvalues()[0]);
   Put(&p, eig_K.eigenvalues()[5]);
   Put(&p, eig_dK.eigenvalues()[0]);
+  const Matrix3 K_t = d.K_c.topLeftCorner<3, 3>(), K_r = d.K_c.bottomRightCorner<3, 3>();
+  Put(&p, Eigen::SelfAdjointEigenSolver<Matrix3>(K_t, Eigen::EigenvaluesOnly).eigenvalues(), 3);
+  Put(&p, Eigen::SelfAdjointEigenSolver<Matrix3>(K_r, Eigen::EigenvaluesOnly).eigenvalues(), 3);
   const FaultSupervisor& sup = supervisor_;
   Put(&p, static_cast<double>(sup.state()));
   double failed = 0.0;

@@ -1,5 +1,6 @@
 // Energy plots of one run: the tank (32)-(35) with its flows and valves, the cumulative
-// generated energy (the balance (39)), the stiffness K_c(q) the tank pays for, and the plant's own energy balance.
+// generated energy (the balance (39)), the stiffness K_c(q) the tank pays for, and the plant's own
+// energy balance.
 #include <sstream>
 
 #include "orbitank/scenario/cascade_scenario.hpp"
@@ -44,24 +45,32 @@ PlotSpec TankFlows(const Scenario& s, const std::string& csv) {
 /// controller's storage and against the true energy; its largest rise is the worst-interval
 /// margin (docs/controllers.md, "Passivity margins of a run").
 PlotSpec GeneratedEnergy(const Scenario& s, bool tank, const std::string& csv) {
-  PlotSpec p = Plot("generated_energy.png",
-                    "Cumulative generated energy -(W(0,t) - (S(t) - S(0)))" + Tag(s),
-                    "[J] (a rise: energy generated)");
+  PlotSpec p =
+      Plot("generated_energy.png", "Cumulative generated energy -(W(0,t) - (S(t) - S(0)))" + Tag(s),
+           "[J] (a rise: energy generated)");
   p.series.push_back({csv, TimeSeries("passivity_margin", -1.0),
                       tank ? "against V1 (38), with the tank" : "against (31), no tank"});
-  p.series.push_back({csv, TimeSeries("true_energy_margin", -1.0), "against the true energy",
-                      kDashed});
+  p.series.push_back(
+      {csv, TimeSeries("true_energy_margin", -1.0), "against the true energy", kDashed});
   return p;
 }
 
+/// K_c(q) (7): the principal values of its translation and rotation blocks (the stiffness
+/// ellipsoids' axes) and, of the whole 6x6 matrix, the extreme eigenvalues and the smallest of
+/// K_c - K_c_const (>= 0: K_c_const below K_c, so an empty tank makes the robot softer).
 PlotSpec Stiffness(const Scenario& s, const std::string& csv) {
-  PlotSpec p = Plot("stiffness_eigenvalues.png",
-                    "Stiffness K_c(q) (7): eigenvalues of the 6x6 matrix" + Tag(s),
-                    "[N/m, Nm/rad]");
-  p.series.push_back({csv, TimeSeries("Kc_eig_max"), "max eig K_c"});
-  p.series.push_back({csv, TimeSeries("Kc_eig_min"), "min eig K_c"});
-  p.series.push_back({csv, TimeSeries("Kc_minus_Kconst_min_eig"),
-                      "min eig (K_c - K_c_const): < 0 where the tank pays", kDashed});
+  PlotSpec p = Plot("stiffness_eigenvalues.png", "Cartesian stiffness K_c(q) (7)" + Tag(s), "");
+  PlotSpec trans = Plot("", "translation block: principal stiffnesses", "[N/m]");
+  AddSeries(&trans, csv, "Kc_trans_", {"1", "2", "3"}, 1.0, "k_");
+  PlotSpec rot = Plot("", "rotation block: principal stiffnesses", "[Nm/rad]");
+  AddSeries(&rot, csv, "Kc_rot_", {"1", "2", "3"}, 1.0, "k_");
+  PlotSpec whole = Plot("", "6x6 K_c: eigenvalues", "[N/m, Nm/rad]");
+  whole.series.push_back({csv, TimeSeries("Kc_eig_max"), "max eig K_c"});
+  whole.series.push_back({csv, TimeSeries("Kc_eig_min"), "min eig K_c"});
+  whole.series.push_back({csv, TimeSeries("Kc_minus_Kconst_min_eig"),
+                          "min eig (K_c - K_c_const): >= 0, K_c_const below K_c", kDashed});
+  whole.extra = "set key inside right center opaque\n";  // between max and min
+  p.panels = {trans, rot, whole};
   return p;
 }
 

@@ -64,9 +64,29 @@ std::string RelativeTo(const std::string& path, const std::string& dir) {
   return rel.empty() ? path : rel.string();
 }
 
+/// The time marks as vertical lines over the frame's height, labelled at its top if `labels`
+/// (marks outside the frame's x range are not drawn by gnuplot).
+void EmitMarks(std::ostream& gp, const std::vector<TimeMark>& marks, bool labels) {
+  for (const TimeMark& m : marks) {
+    std::ostringstream t;
+    t.precision(10);
+    t << m.t;
+    const char* colour = m.fault ? "'#c0392b'" : "'gray55'";
+    const std::string label = m.label.size() > 40 ? m.label.substr(0, 37) + "..." : m.label;
+    gp << "set arrow from " << t.str() << ", graph 0 to " << t.str()
+       << ", graph 1 nohead back dt 3 lw 1 lc rgb " << colour << "\n";
+    if (!labels) continue;
+    gp << "set label " << Quote(label) << " at " << t.str()
+       << ", graph 0.98 rotate by 90 right offset -0.7,0 font ',8' textcolor rgb " << colour
+       << " front\n";
+  }
+}
+
 /// One frame: title, labels, the plot's own commands and its curves. Settings of the previous
 /// frame (ranges, arrows, labels) are reset first.
-void EmitFrame(std::ostream& gp, const std::string& dir, const PlotSpec& p, bool panel) {
+/// marks: drawn where x is time, labelled unless `panel` is a later panel of a multiplot.
+void EmitFrame(std::ostream& gp, const std::string& dir, const PlotSpec& p, bool panel,
+               const std::vector<TimeMark>& marks, bool labels = true) {
   gp << "unset arrow\nunset label\nset autoscale\n"
      << (panel ? "set key inside right top opaque\n" : "set key outside right top\n");
   gp << "set title " << Quote(p.title) << "\n";
@@ -75,6 +95,7 @@ void EmitFrame(std::ostream& gp, const std::string& dir, const PlotSpec& p, bool
     gp << "stats " << Quote(RelativeTo(c.file, dir)) << " using (" << Column(c.column) << ")"
        << (c.first_row ? " every ::0::0" : "") << " name " << Quote(c.var) << " nooutput\n";
   gp << p.extra;
+  if (p.time_axis) EmitMarks(gp, marks, labels);
   gp << "plot ";
   for (std::size_t i = 0; i < p.series.size(); ++i) {
     const Series& s = p.series[i];
@@ -84,17 +105,20 @@ void EmitFrame(std::ostream& gp, const std::string& dir, const PlotSpec& p, bool
   gp << "\n";
 }
 
-void EmitPlot(std::ostream& gp, const std::string& dir, const PlotSpec& p) {
+void EmitPlot(std::ostream& gp, const std::string& dir, const PlotSpec& p,
+              const std::vector<TimeMark>& marks) {
   const int rows = static_cast<int>((p.panels.size() + 1) / 2);
   gp << "set terminal " << (p.panels.empty() ? Terminal(960, 540) : Terminal(1280, 300 * rows))
      << "\n";
   gp << "set output " << Quote(p.png) << "\n";
   if (p.panels.empty()) {
-    EmitFrame(gp, dir, p, false);
+    EmitFrame(gp, dir, p, false, marks);
     return;
   }
   gp << "set multiplot layout " << rows << ",2 title " << Quote(p.title) << "\n";
-  for (const PlotSpec& panel : p.panels) EmitFrame(gp, dir, panel, true);
+  const std::vector<TimeMark> none;  // labels in the first panel only
+  for (const PlotSpec& panel : p.panels)
+    EmitFrame(gp, dir, panel, true, p.time_axis ? marks : none, &panel == &p.panels.front());
   gp << "unset multiplot\n";
 }
 
@@ -146,13 +170,14 @@ void AddSeries(PlotSpec* plot, const std::string& csv, const std::string& prefix
 }
 
 std::string RenderPlots(const std::string& dir, const std::string& script_name,
-                        const std::vector<PlotSpec>& plots, std::vector<std::string>* pngs) {
+                        const std::vector<PlotSpec>& plots, std::vector<std::string>* pngs,
+                        const std::vector<TimeMark>& marks) {
   const std::string script = (fs::path(dir) / script_name).string();
   {
     std::ofstream gp(script);
     if (!gp) return "cannot write " + script;
     gp << "# gnuplot " << script_name << " (in this folder) redraws the plots.\n" << kHeader;
-    for (const auto& p : plots) EmitPlot(gp, dir, p);
+    for (const auto& p : plots) EmitPlot(gp, dir, p, marks);
   }
   const std::string warn = RunGnuplot(dir, script);
   CompactPngs(dir, plots);

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "orbitank/scenario/runner.hpp"
+#include "time_marks.hpp"
 
 namespace orbitank::report {
 
@@ -30,6 +31,7 @@ struct PlotSpec {
   /// Non-empty: one PNG of these panels (two columns; png and title from this spec, its series
   /// are not drawn).
   std::vector<PlotSpec> panels;
+  bool time_axis = true;  ///< x is the run's time: the time marks are drawn (RenderPlots)
 };
 
 /// gnuplot using expression "t : scale * column(y)".
@@ -47,8 +49,11 @@ void AddSeries(PlotSpec* plot, const std::string& csv, const std::string& prefix
 /// Writes the plots as one gnuplot script dir/script_name, runs it in dir and appends the PNGs
 /// that exist afterwards to *pngs. Returns "" or a warning. Every path in the script is relative
 /// to dir, so `cd dir && gnuplot script_name` redraws the plots where they sit.
+/// marks: vertical lines (red for faults) with their labels on every frame whose x is the
+/// run's time.
 std::string RenderPlots(const std::string& dir, const std::string& script_name,
-                        const std::vector<PlotSpec>& plots, std::vector<std::string>* pngs);
+                        const std::vector<PlotSpec>& plots, std::vector<std::string>* pngs,
+                        const std::vector<TimeMark>& marks = {});
 
 /// What the plots read: the log itself, or for a long log its decimated copy plot_data.csv.
 std::string PlotDataPath(const RunResult& r);

@@ -13,6 +13,7 @@
 #include "orbitank/common/json_text.hpp"
 #include "orbitank/scenario/cascade_scenario.hpp"
 #include "orbitank/scenario/run_summary.hpp"
+#include "time_marks.hpp"
 
 namespace orbitank {
 namespace {
@@ -41,63 +42,8 @@ std::string PoseJson(const Isometry3& X) {
          Num(q.z()) + "," + Num(q.w()) + "]";
 }
 
-/// The decimated log: one vector per CSV column that the page uses.
-struct Samples {
-  std::map<std::string, std::vector<double>> columns;
-  const std::vector<double>& operator[](const std::string& name) const { return columns.at(name); }
-  std::size_t size() const { return columns.at("t").size(); }
-};
-
-std::vector<std::string> SplitComma(const std::string& line) {
-  std::vector<std::string> out;
-  std::stringstream ss(line);
-  std::string cell;
-  while (std::getline(ss, cell, ',')) out.push_back(cell);
-  return out;
-}
-
-/// Reads the columns `wanted` of the CSV, keeping rows at most 1/kReplayMaxRateHz apart
-/// (and the last row, where a run ended or stopped).
-Samples ReadSamples(const std::string& csv, const std::vector<std::string>& wanted) {
-  std::ifstream in(csv);
-  ORBITANK_THROW_UNLESS(static_cast<bool>(in), csv, ": cannot read the run's log");
-  std::string line;
-  ORBITANK_THROW_UNLESS(static_cast<bool>(std::getline(in, line)), csv, ": empty log");
-  const std::vector<std::string> header = SplitComma(line);
-  std::vector<std::pair<std::size_t, std::vector<double>*>> picks;
-  Samples s;
-  for (const auto& name : wanted) {
-    std::size_t i = 0;
-    while (i < header.size() && header[i] != name) ++i;
-    ORBITANK_THROW_UNLESS(i < header.size(), csv, ": no column '", name, "'");
-    picks.emplace_back(i, &s.columns[name]);
-  }
-  const double min_dt = 1.0 / kReplayMaxRateHz - 1e-9;
-  double t_kept = -1e300;
-  std::vector<double> row, last;
-  while (std::getline(in, line)) {
-    row.clear();
-    const char* p = line.c_str();
-    while (*p != '\0') {
-      char* end = nullptr;
-      row.push_back(std::strtod(p, &end));
-      p = (*end == ',') ? end + 1 : end;
-      if (end == p && *p != '\0') break;  // malformed cell: stop the row
-    }
-    if (row.size() < header.size()) continue;
-    if (row[picks.front().first] - t_kept >= min_dt) {
-      t_kept = row[picks.front().first];
-      for (auto& [i, col] : picks) col->push_back(row[i]);
-      last.clear();
-    } else {
-      last = row;
-    }
-  }
-  if (!last.empty())
-    for (auto& [i, col] : picks) col->push_back(last[i]);
-  ORBITANK_THROW_UNLESS(s.size() >= 1, csv, ": the log holds no sample");
-  return s;
-}
+using report::LogColumns;
+using Samples = LogColumns;
 
 std::vector<std::string> ColumnNames(int njoints) {
   std::vector<std::string> c = {"t"};
@@ -179,48 +125,11 @@ std::string SceneJson(const Scenario& sc, const Samples& s) {
   return o;
 }
 
-struct Event {
-  double t;
-  std::string label;
-};
-
-/// Onsets and ends of contact: where |F_ext| crosses 0.5 N (at most 20 marks).
-void ContactEvents(const Samples& s, std::vector<Event>* events) {
-  bool on = false;
-  int marks = 0;
-  for (std::size_t i = 0; i < s.size() && marks < 20; ++i) {
-    const double f = std::hypot(s["F_ext_fx"][i], s["F_ext_fy"][i], s["F_ext_fz"][i]);
-    if (std::isfinite(f) && (f > 0.5) != on) {
-      on = !on;
-      events->push_back({s["t"][i], on ? "contact force on" : "contact force off"});
-      ++marks;
-    }
-  }
-}
-
 std::string EventsJson(const RunResult& r, const Samples& s) {
-  const Scenario& sc = r.scenario;
-  std::vector<Event> ev;
-  if (sc.trajectory.kind != TrajectoryKind::kHold) {
-    ev.push_back({sc.trajectory.start, "trajectory start"});
-    if (r.trajectory_end > sc.trajectory.start) ev.push_back({r.trajectory_end, "trajectory end"});
-  }
-  for (const ExternalWrenchScript& w : sc.plant.options.wrenches) {
-    ev.push_back({w.start, std::string("wrench ") + EnumName(w.kind) + " on"});
-    if (w.kind == WrenchProfile::kPulse) ev.push_back({w.start + w.duration, "wrench off"});
-  }
-  ContactEvents(s, &ev);
-  if (const EnergyTankParams* tank = ActiveTank(sc)) {
-    for (std::size_t i = 0; i < s.size(); ++i) {
-      if (s["tank_T"][i] <= tank->epsilon) {
-        ev.push_back({s["t"][i], "tank at epsilon"});
-        break;
-      }
-    }
-  }
-  if (!r.message.empty()) ev.push_back({s["t"].back(), "stopped: " + r.message});
+  const std::vector<report::TimeMark> ev = report::TimeMarks(r, s);
   return JsonList(ev.size(), ",\n", [&](std::size_t i) {
-    return "{\"t\":" + Num(ev[i].t) + ",\"label\":" + JsonString(ev[i].label) + "}";
+    return "{\"t\":" + Num(ev[i].t) + ",\"label\":" + JsonString(ev[i].label) +
+           (ev[i].fault ? ",\"fault\":true}" : "}");
   });
 }
 
@@ -228,7 +137,14 @@ std::string EventsJson(const RunResult& r, const Samples& s) {
 
 std::string ReplayDataScript(const RunResult& run, const Robot& robot, const std::string& urdf) {
   const int n = robot.model.njoints;
-  const Samples s = ReadSamples(run.csv_path, ColumnNames(n));
+  std::vector<std::string> optional = report::OptionalTimeMarkColumns();
+  const std::vector<std::string> target_p = {"target_p_x", "target_p_y", "target_p_z"},
+                                 target_quat = {"target_quat_x", "target_quat_y", "target_quat_z",
+                                                "target_quat_w"};
+  optional.insert(optional.end(), target_p.begin(), target_p.end());
+  optional.insert(optional.end(), target_quat.begin(), target_quat.end());
+  const Samples s =
+      report::ReadLogColumns(run.csv_path, ColumnNames(n), optional, 1.0 / kReplayMaxRateHz);
   std::vector<std::string> q;
   for (int i = 1; i <= n; ++i) q.push_back("q_" + std::to_string(i));
   auto xyz = [](const std::string& p) {
@@ -251,7 +167,11 @@ std::string ReplayDataScript(const RunResult& run, const Robot& robot, const std
     << ",\n\"F_ext\":" << GroupJson(s, {"F_ext_fx", "F_ext_fy", "F_ext_fz"}, 6)
     << ",\n\"e_p_norm\":" << SeriesJson(s, "e_p_norm", 6)
     << ",\n\"tank_T\":" << SeriesJson(s, "tank_T", 6)
-    << ",\n\"passivity_margin\":" << SeriesJson(s, "passivity_margin", 6) << "}};\n";
+    << ",\n\"passivity_margin\":" << SeriesJson(s, "passivity_margin", 6);
+  if (s.has("target_quat_w"))  // the floating target's logged pose
+    o << ",\n\"target_p\":" << GroupJson(s, target_p, 9)
+      << ",\n\"target_quat\":" << GroupJson(s, target_quat, 9);
+  o << "}};\n";
   return o.str();
 }
 

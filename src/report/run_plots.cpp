@@ -1,7 +1,8 @@
-// The PNGs of one run (run_plot_sets.hpp: tracking, energy, joints, base) and the overlays of a
-// scenario's variants.
+// The PNGs of one run (run_plot_sets.hpp: tracking, energy, joints, base), with the run's time
+// marks (time_marks.hpp) on their time axes, and the overlays of a scenario's variants.
 #include <filesystem>
 
+#include "orbitank/common/error.hpp"
 #include "orbitank/report/plots.hpp"
 #include "orbitank/scenario/cascade_scenario.hpp"
 #include "run_plot_sets.hpp"
@@ -29,7 +30,13 @@ std::string WriteRunPlots(RunResult* r) {
   report::AddEnergyPlots(*r, csv, &plots);
   report::AddJointPlots(*r, csv, &plots);
   report::AddBasePlots(*r, csv, &plots);
-  return report::RenderPlots(r->out_dir, "plots.gp", plots, &r->plots);
+  std::vector<report::TimeMark> marks;
+  try {
+    marks = report::TimeMarks(*r, report::ReadLogColumns(csv, report::TimeMarkColumns(),
+                                                         report::OptionalTimeMarkColumns()));
+  } catch (const ConfigError&) {  // an unreadable log has been reported; plots without marks
+  }
+  return report::RenderPlots(r->out_dir, "plots.gp", plots, &r->plots, marks);
 }
 
 std::vector<std::string> WriteComparisonPlots(const std::vector<const RunResult*>& variants,
@@ -70,10 +77,11 @@ std::vector<std::string> WriteComparisonPlots(const std::vector<const RunResult*
       "Cumulative generated energy against the controller's storage, variants",
       "[J] (a rise: energy generated)", TimeSeries("passivity_margin", -1.0), impedance,
       [](const RunResult& r) {
-        return r.scenario.variant + (ActiveTank(r.scenario) ? " (V1 (38), tank)" : " ((31), no tank)");
+        return r.scenario.variant +
+               (ActiveTank(r.scenario) ? " (V1 (38), tank)" : " ((31), no tank)");
       });
-  add("compare_tank_energy.png", "Tank energy T, variants with a tank", "[J]",
-      TimeSeries("tank_T"), tank, variant);
+  add("compare_tank_energy.png", "Tank energy T, variants with a tank", "[J]", TimeSeries("tank_T"),
+      tank, variant);
   if (any_env)
     add("compare_contact_force.png", "Contact force |F_ext| (force part), variants", "[N]",
         report::TimeExpr(report::ForceNorm()), all, variant);

@@ -46,6 +46,7 @@ PlotSpec NormalizedStep(const RunResult& r, const std::string& csv) {
       Plot("step_normalized.png", "Normalized step against the ideal 2nd-order response" + Tag(s),
            "step along d: (p - p_0) . d / |d|^2");
   p.xlabel = "time after the step [s]";
+  p.time_axis = false;  // shifted by the step's start: no time marks
   // d = the step of the logged reference (world frame, whatever trajectory.frame is).
   std::string dot;
   for (const std::string& ax : kXyz) {

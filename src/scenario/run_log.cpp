@@ -28,7 +28,7 @@ Vector3 RotationVector(const Quaternion& q) {
 }  // namespace
 
 RunLog::RunLog(const Model& model, const Telemetry* telemetry, const Isometry3& X_tcp0,
-               const Quaternion& q_base0, int nfaults)
+               const Quaternion& q_base0, int nfaults, bool target)
     : telemetry_(telemetry),
       n_(model.njoints),
       nfaults_(nfaults),
@@ -69,6 +69,14 @@ RunLog::RunLog(const Model& model, const Telemetry* telemetry, const Isometry3& 
   c_bq_ = csv_.AddColumns("base_quat", kXyzw, kOne);
   c_br_ = csv_.AddColumns("base_rot", kXyz, kRad);
   c_bra_ = csv_.AddColumn("base_rot_angle", "rad");
+  // Linear and angular momentum (about the world origin) of robot + target: constant without an
+  // external wrench (a contact with the target is internal), whatever the arm does.
+  c_h_ = csv_.AddColumns("momentum", kXyz, {"N s"});
+  c_L_ = csv_.AddColumns("angular_momentum", kXyz, {"N m s"});
+  if (target) {  // the floating target's pose (centre and attitude), for the replay
+    c_tp_ = csv_.AddColumns("target_p", kXyz, kM);
+    csv_.AddColumns("target_quat", kXyzw, kOne);
+  }
   AddChannels(TelemetryGroup::kStorage);
   c_V_ = csv_.AddColumn("storage", "J");
   c_W_ = csv_.AddColumn("port_work", "J");
@@ -93,6 +101,7 @@ RunLog::RunLog(const Model& model, const Telemetry* telemetry, const Isometry3& 
   for (const Block& b : std::initializer_list<Block>{
            {c_t_, 1}, {c_pd_, 7}, {c_p_, 7}, {c_ep_, 8}, {c_qj_, n}, {c_th_, n}, {c_bp_, 7}})
     csv_.SetDigits(b.first, b.second, 9);
+  if (c_tp_ >= 0) csv_.SetDigits(c_tp_, 7, 9);
 }
 
 void RunLog::AddChannels(TelemetryGroup group) {
@@ -145,6 +154,14 @@ void RunLog::Write(const RunTick& tick, const Plant& plant, const MetricsAccumul
   const Vector3 br = RotationVector(s.q_base * q_base0_.conjugate());
   csv_.Set(c_br_, br);
   csv_.Set(c_bra_, br.norm());
+  const Vector6 h = plant.TotalMomentum();
+  csv_.Set(c_h_, h.head<3>());
+  csv_.Set(c_L_, h.tail<3>());
+  if (c_tp_ >= 0) {
+    const Isometry3 X = plant.TargetPose();
+    csv_.Set(c_tp_, X.translation());
+    csv_.Set(c_tp_ + 3, Quaternion(X.rotation()).coeffs());
+  }
   csv_.Set(c_V_, s.storage);
   csv_.Set(c_W_, metrics.port_work());
   csv_.Set(c_pm_, tick.has_storage ? metrics.current_margin() : 0.0);

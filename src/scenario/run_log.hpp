@@ -29,8 +29,10 @@ class RunLog {
  public:
   /// Columns for the model's joints and the channels of telemetry (may be null).
   /// X_tcp0: the TCP's start pose (relative positions), q_base0: the base's start attitude.
+  /// target: the plant has a floating target body (its pose gets columns target_p_*,
+  /// target_quat_*).
   RunLog(const Model& model, const Telemetry* telemetry, const Isometry3& X_tcp0,
-         const Quaternion& q_base0, int nfaults = 0);
+         const Quaternion& q_base0, int nfaults = 0, bool target = false);
 
   /// Creates the CSV and writes the header (ConfigError if it cannot be created).
   void Open(const std::string& path) { csv_.Open(path); }
@@ -62,7 +64,7 @@ class RunLog {
   // First column of each group of the row.
   int c_t_, c_pd_, c_qd_, c_pdr_, c_pr_, c_p_, c_q_, c_ep_, c_er_, c_epn_, c_ern_;
   int c_qj_, c_dq_, c_th_, c_dth_, c_tau_, c_u_, c_tf_, c_F_;
-  int c_bp_, c_bq_, c_br_, c_bra_, c_V_, c_W_, c_pm_, c_tm_;
+  int c_bp_, c_bq_, c_br_, c_bra_, c_h_, c_L_, c_tp_ = -1, c_V_, c_W_, c_pm_, c_tm_;
   int c_Etot_, c_Eact_, c_Efr_, c_Eext_, c_Eres_, c_st_, c_ev_, c_ct_, c_fault_ = -1;
 };
 

@@ -90,7 +90,8 @@ class RunLoop {
     controller_.Activate(meas_);
     const Quaternion q_base0(plant_.data().X_WB[0].rotation());
     log_ = std::make_unique<RunLog>(setup.robot.model, telemetry_, setup.X_tcp0, q_base0,
-                                    static_cast<int>(setup.plant->faults().size()));
+                                    static_cast<int>(setup.plant->faults().size()),
+                                    setup.plant->options().target.enabled);
   }
 
   /// The CSV and its units sidecar (timeseries_units.csv next to it).

@@ -99,6 +99,18 @@ function compareState(failures, csv, s, nq) {
   const sign = dot < 0 ? -1 : 1;
   const dq = Math.max(...lq.map((v, k) => Math.abs(sign * v - s.base_quat[k])));
   check(failures, dq <= POS_TOL, `t=${s.t}: base attitude shown ${s.base_quat}, logged ${lq}`);
+  if (csv.header.includes('target_p_x')) {
+    // The floating target where the log has it (it moves when pushed).
+    ['x', 'y', 'z'].forEach((a, k) => {
+      const logged = row[csv.col(`target_p_${a}`)];
+      check(failures, s.target_p && Math.abs(s.target_p[k] - logged) <= POS_TOL,
+        `t=${s.t}: target_p_${a} shown ${s.target_p && s.target_p[k]}, logged ${logged}`);
+    });
+    const tq = ['x', 'y', 'z', 'w'].map((a) => row[csv.col(`target_quat_${a}`)]);
+    const tdot = s.target_quat ? tq.reduce((acc, v, k) => acc + v * s.target_quat[k], 0) : 0;
+    check(failures, Math.abs(Math.abs(tdot) - 1) <= POS_TOL,
+      `t=${s.t}: target attitude shown ${s.target_quat}, logged ${tq}`);
+  }
   const p = ['x', 'y', 'z'].map((a) => row[csv.col(`p_${a}`)]);
   const err = Math.hypot(...p.map((v, k) => v - s.tcp[k]));
   check(failures, err <= TCP_TOL,
@@ -128,6 +140,11 @@ async function testPage(browser, file, shoot) {
   }
   const csv = readCsv(path.join(path.dirname(file), 'timeseries.csv'));
   const times = await page.evaluate(() => window.orbitankReplay.times);
+  // A floating target is logged and shown where it is (compareState), not where it started.
+  const hasTarget = await page.evaluate(() =>
+    window.ORBITANK_REPLAY.scene.contacts.some((c) => c.kind === 'floating_target'));
+  check(failures, !hasTarget || csv.header.includes('target_p_x'),
+    'a floating target without its pose in the log');
   const nq = csv.header.filter((h) => /^q_\d+$/.test(h)).length;
   let worst = 0;
   for (const t of [times[0], times[Math.floor(times.length / 2)], times[times.length - 1]]) {
@@ -164,6 +181,24 @@ async function testPage(browser, file, shoot) {
     const p = ['x', 'y', 'z'].map((a) => row[csv.col(`p_${a}`)]);
     betweenErr = Math.hypot(...p.map((v, k) => v - s.tcp[k]));
     check(failures, betweenErr <= TCP_TOL, `t=${s.t} (interpolated): TCP ${betweenErr} m off`);
+  }
+  // Faults and the supervisor's reactions, as the log has them, are red marks on the timeline:
+  // the first row with fault_<i> = 1 and the first with supervisor_state != 0.
+  const events = await page.evaluate(() => window.ORBITANK_REPLAY.events);
+  const firstRow = (name, pred) =>
+    csv.header.includes(name) ? csv.rows.find((r) => pred(r[csv.col(name)])) : undefined;
+  const expectMarks = csv.header.filter((h) => /^fault_\d+$/.test(h))
+    .map((h) => [h, firstRow(h, (v) => v === 1)])
+    .concat([['supervisor_state', firstRow('supervisor_state', (v) => v !== 0)]])
+    .filter(([, r]) => r !== undefined);
+  for (const [name, r] of expectMarks) {
+    const t = r[csv.col('t')];
+    check(failures, events.some((e) => e.fault && Math.abs(e.t - t) <= 0.0101),
+      `no fault mark at t = ${t} (${name} changes there): ${JSON.stringify(events)}`);
+  }
+  if (expectMarks.length > 0) {
+    const red = await page.$$eval('.orbitank-mark.fault', (m) => m.length);
+    check(failures, red >= 1, 'no red mark on the timeline');
   }
   const view = await page.$('.orbitank-view canvas');
   const full = await coverage(browser, await view.screenshot());

@@ -77,7 +77,12 @@ TEST_F(RunPlots, StepResponseOfThePaper) {
   const std::string tank = Section(gp, "tank_energy.png");
   EXPECT_NE(tank.find("set yrange [0:*]"), std::string::npos) << tank;
   EXPECT_NE(tank.find("title 'epsilon = 0.1 J (35)'"), std::string::npos) << tank;
-  EXPECT_EQ(tank.find("\nset arrow"), std::string::npos) << tank;
+  // Its only arrows are the time marks (vertical, over the frame's height).
+  std::istringstream lines(tank);
+  for (std::string l; std::getline(lines, l);)
+    if (l.starts_with("set arrow")) {
+      EXPECT_NE(l.find(", graph 0 to "), std::string::npos) << l;
+    }
   // The normalized step: the ideal curve of zeta = 0.7 and the 2 % band.
   const std::string step = Section(gp, "step_normalized.png");
   EXPECT_NE(step.find("ideal: zeta = 0.7"), std::string::npos) << step;
@@ -137,6 +142,43 @@ TEST_F(RunPlots, CompactPlotsWithoutACopyOfTheLog) {
   const RunResult full =
       Run("step_response/multi_rate", {"duration=1.01", "output.log_rate_hz=4000"});
   EXPECT_TRUE(fs::exists(fs::path(full.out_dir) / "plot_data.csv"));
+}
+
+// Momentum of robot + target and the principal values of K_c(q)'s blocks (7) are plotted from
+// their columns, with titles that say what changes the momentum; fault and event times are
+// marked on the time axes (red for the fault), not on the normalized step's shifted axis.
+TEST_F(RunPlots, MomentumStiffnessAndTimeMarks) {
+  const RunResult step = Run("step_response/multi_rate", {"duration=0.5"});
+  const std::string gp = testing::ReadText(fs::path(step.out_dir) / "plots.gp");
+  const std::string h = Section(gp, "momentum.png");
+  for (const char* c : {"momentum_x", "momentum_z", "angular_momentum_x", "angular_momentum_z"})
+    EXPECT_NE(h.find(std::string("column(\"") + c + "\")"), std::string::npos) << c;
+  EXPECT_NE(h.find("constant (no external wrench)"), std::string::npos) << h;
+  const std::string k = Section(gp, "stiffness_eigenvalues.png");
+  for (const char* c : {"Kc_trans_1", "Kc_trans_3", "Kc_rot_1", "Kc_rot_3", "Kc_eig_min"})
+    EXPECT_NE(k.find(std::string("column(\"") + c + "\")"), std::string::npos) << c;
+  EXPECT_NE(k.find("[N/m]"), std::string::npos);
+  EXPECT_NE(k.find("[Nm/rad]"), std::string::npos);
+  EXPECT_TRUE(Has(Pngs(step), "momentum.png"));
+  // The step's start (trajectory.start 0.2 s) is marked in time plots, not in the shifted one.
+  EXPECT_NE(Section(gp, "joint_torques.png").find("set arrow from 0.2, graph 0"),
+            std::string::npos);
+  EXPECT_EQ(Section(gp, "step_normalized.png").find("\nset arrow from"), std::string::npos);
+
+  const RunResult wall = Run("interaction/wall_tank", {"duration=0.3"});
+  EXPECT_NE(Section(testing::ReadText(fs::path(wall.out_dir) / "plots.gp"), "momentum.png")
+                .find("changed only by the walls"),
+            std::string::npos);
+
+  const RunResult fault = Run("faults/lock3_impedance",
+                              {"duration=0.4", "faults=[{kind: lock, joint: 3, start: 0.25}]"});
+  const std::string fgp = testing::ReadText(fs::path(fault.out_dir) / "plots.gp");
+  const std::string e = Section(fgp, "translation_errors.png");
+  EXPECT_NE(e.find("set arrow from 0.25, graph 0 to 0.25, graph 1 nohead back dt 3 lw 1 lc rgb "
+                   "'#c0392b'"),
+            std::string::npos)
+      << e;
+  EXPECT_NE(e.find("set label 'fault 0 lock joint 3 on' at 0.25"), std::string::npos) << e;
 }
 
 TEST_F(RunPlots, ScriptsRedrawWhereTheySit) {

@@ -3,6 +3,7 @@
 // scenario reproduces a run exactly. (The report: tests/report/report_test.cpp.)
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cctype>
 #include <cmath>
@@ -13,6 +14,7 @@
 #include <map>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "orbitank/common/error.hpp"
 #include "orbitank/scenario/run_summary.hpp"
@@ -298,6 +300,70 @@ TEST(Runner, LogDigitsPerColumn) {
   for (const char* c : {"tau_1", "u_3", "dq_2", "tau_f_hat_4", "F_c_fz", "tank_T", "E_plant",
                         "ctrl_e_x", "passivity_margin"})
     EXPECT_EQ(most.at(c), 6) << c;
+}
+
+/// A CSV's columns by name.
+std::map<std::string, std::vector<double>> ReadColumns(const std::string& path) {
+  const auto lines = Lines(path);
+  std::vector<std::string> names;
+  std::stringstream hs(lines.front());
+  for (std::string x; std::getline(hs, x, ',');) names.push_back(x);
+  std::map<std::string, std::vector<double>> out;
+  for (std::size_t i = 1; i < lines.size(); ++i) {
+    std::stringstream ss(lines[i]);
+    std::size_t c = 0;
+    for (std::string x; std::getline(ss, x, ',') && c < names.size(); ++c)
+      out[names[c]].push_back(std::stod(x));
+  }
+  return out;
+}
+
+// The momentum of the free-floating robot is conserved without an external wrench while the arm
+// moves the base; K_c(q0) of the nominal gains is Table 2's K_d (800 N/m, 200 Nm/rad) and its
+// principal values move with Lambda(q) afterwards; the floating target's pose is logged only
+// where there is one.
+TEST(Runner, MomentumStiffnessAndTargetColumns) {
+  const fs::path dir = fs::temp_directory_path() / "orbitank_runner_test" / "momentum";
+  fs::remove_all(dir);
+  RunOptions opt;
+  opt.out_dir = (dir / "short").string();
+  const RunResult r = RunScenario(Short(), opt);
+  auto c = ReadColumns(r.csv_path);
+  for (const char* k : {"momentum_x", "angular_momentum_z", "Kc_trans_1", "Kc_rot_3"})
+    ASSERT_EQ(c.count(k), 1u) << k;
+  double h = 0.0, base = 0.0;
+  for (std::size_t i = 0; i < c["t"].size(); ++i) {
+    for (const char* a : {"x", "y", "z"}) {
+      h = std::max({h, std::abs(c[std::string("momentum_") + a][i]),
+                    std::abs(c[std::string("angular_momentum_") + a][i])});
+      base = std::max(
+          base, std::abs(c[std::string("base_p_") + a][i] - c[std::string("base_p_") + a][0]));
+    }
+  }
+  EXPECT_GT(base, 1e-6);  // the base moves...
+  EXPECT_LT(h, 1e-9);     // ...and the momentum stays
+  for (const char* k : {"Kc_trans_1", "Kc_trans_2", "Kc_trans_3"})
+    EXPECT_NEAR(c[k].front(), 800.0, 1e-3) << k;
+  for (const char* k : {"Kc_rot_1", "Kc_rot_2", "Kc_rot_3"})
+    EXPECT_NEAR(c[k].front(), 200.0, 1e-3) << k;
+  EXPECT_LE(c["Kc_trans_1"].back(), c["Kc_trans_2"].back());  // ascending
+  EXPECT_LE(c["Kc_trans_2"].back(), c["Kc_trans_3"].back());
+  EXPECT_GT(c["Kc_trans_3"].back() - c["Kc_trans_1"].back(), 1.0);  // Lambda(q) moved
+  EXPECT_EQ(c.count("target_p_x"), 0u);
+
+  opt.out_dir = (dir / "target").string();
+  Scenario target = LoadScenario("interaction/target_tank",
+                                 {"duration=0.05", "thresholds.allow_unexecutable_motion=true"})
+                        .front();
+  const RunResult t = RunScenario(target, opt);
+  c = ReadColumns(t.csv_path);
+  for (const char* k : {"target_p_x", "target_p_y", "target_p_z", "target_quat_x", "target_quat_y",
+                        "target_quat_z", "target_quat_w"})
+    ASSERT_EQ(c.count(k), 1u) << k;
+  double norm2 = 0.0;
+  for (const char* k : {"target_quat_x", "target_quat_y", "target_quat_z", "target_quat_w"})
+    norm2 += c[k][0] * c[k][0];
+  EXPECT_NEAR(norm2, 1.0, 1e-8);
 }
 
 // The units sidecar names every column of the log, in order, each with a unit; the full-rate log

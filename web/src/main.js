@@ -60,6 +60,7 @@ function markEvents(ui, data) {
     m.style.left = `${(100 * e.t) / t1}%`;
     m.title = `${e.t.toFixed(3)} s: ${e.label}`;
     if (e.label.startsWith('stopped')) m.classList.add('stop');
+    else if (e.fault) m.classList.add('fault');
   }
 }
 
@@ -179,6 +180,8 @@ class Player {
       base_quat: r.base.quaternion.toArray(),
       tcp: tcp.toArray(),
       fallback_links: r.fallbackLinks.slice(),
+      target_p: this.view.target ? this.view.target.position.toArray() : null,
+      target_quat: this.view.target ? this.view.target.quaternion.toArray() : null,
     };
   }
 }

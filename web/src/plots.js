@@ -26,10 +26,10 @@ function eventsPlugin(events) {
       draw: (u) => {
         const ctx = u.ctx;
         ctx.save();
-        ctx.strokeStyle = '#999';
         ctx.setLineDash([4, 4]);
         ctx.lineWidth = 1;
         for (const e of events) {
+          ctx.strokeStyle = e.fault ? '#c0392b' : '#999'; // faults, supervisor, early stop: red
           const x = Math.round(u.valToPos(e.t, 'x', true));
           ctx.beginPath();
           ctx.moveTo(x, u.bbox.top);

@@ -37,10 +37,11 @@ function contactObject(c) {
     color: 0x4fa3a5, transparent: true, opacity: 0.45, side: THREE.DoubleSide, depthWrite: false,
   });
   if (c.kind === 'floating_target') {
-    // Target sphere at its initial position (its later motion is not logged).
+    // Target sphere, moved to its logged pose by show(); its axes show it turning.
     const s = new THREE.Mesh(new THREE.SphereGeometry(c.radius, 32, 24), mat);
     s.position.copy(p).addScaledVector(n, -c.radius);
-    s.name = 'floating target (initial position)';
+    s.name = 'floating target';
+    s.add(new THREE.AxesHelper(0.8 * c.radius));
     return s;
   }
   const wall = new THREE.Mesh(new THREE.PlaneGeometry(0.8, 0.8), mat);
@@ -100,7 +101,11 @@ export class ReplayScene {
     this.extras.add(pathLine(columns(s.p_des, s.t), 0x66dd66, true));
     this.trail = pathLine(columns(s.p, s.t), 0xffcc33, false);
     this.extras.add(this.trail);
-    for (const c of data.scene.contacts) this.extras.add(contactObject(c));
+    for (const c of data.scene.contacts) {
+      const o = contactObject(c);
+      if (c.kind === 'floating_target') this.target = o;
+      this.extras.add(o);
+    }
     const x = new THREE.Vector3(1, 0, 0);
     this.arrow = new THREE.ArrowHelper(x, new THREE.Vector3(), 0.1, 0xff4444);
     this.arrow.visible = false;
@@ -159,9 +164,13 @@ export class ReplayScene {
     this.camera.updateProjectionMatrix();
   }
 
-  /** Shows the state: robot pose, trail up to the sample, force arrow at the TCP. */
+  /** Shows the state: robot and target pose, trail up to the sample, force arrow at the TCP. */
   show(state) {
     poseRobot(this.robot, state);
+    if (this.target && state.target_p) {
+      this.target.position.set(...state.target_p);
+      this.target.quaternion.set(...state.target_quat);
+    }
     this.trail.geometry.setDrawRange(0, state.index + 1);
     const f = new THREE.Vector3(...state.F_ext);
     const mag = f.length();

@@ -70,5 +70,8 @@ export function stateAt(series, time) {
     p_des: lerpGroup(series.p_des, at),
     F_ext: lerpGroup(series.F_ext, at).map((v) => v ?? 0),
     tank_T: lerpColumn(series.tank_T, at),
+    // The floating target's logged pose (absent in runs without one, and in older data files).
+    target_p: series.target_p ? lerpGroup(series.target_p, at) : null,
+    target_quat: series.target_quat ? slerpQuat(series.target_quat, at) : null,
   };
 }
