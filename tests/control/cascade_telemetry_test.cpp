@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <limits>
+#include <utility>
 #include <vector>
 
 #include "orbitank/control/control_cascade.hpp"
@@ -50,7 +51,7 @@ TEST(CascadeTelemetry, LogFillsExactlyTheDeclaredValuesWithoutAllocating) {
   ASSERT_NE(t, nullptr);
   const int total = Total(t->Channels());
   const int n = loop.robot.model.njoints;
-  EXPECT_EQ(total, 6 + 6 + 2 * n + 8 + 6 + 2 + 3 + 3);
+  EXPECT_EQ(total, 6 + 6 + 2 * n + 8 + 6 + 2 + 3 + 6 + 3);
   const double nan = std::numeric_limits<double>::quiet_NaN();
   std::vector<double> values(static_cast<std::size_t>(total) + 4, nan);
   TelemetrySample sample;
@@ -68,12 +69,26 @@ TEST(CascadeTelemetry, LogFillsExactlyTheDeclaredValuesWithoutAllocating) {
   EXPECT_EQ(values[12], d.tau_d[0]);
   EXPECT_EQ(values[12 + 2 * n], d.tank_energy);
   // The stiffness eigenvalues: K_c - lambda I is singular at both ends of the spectrum.
-  const double lo = values[total - 6], hi = values[total - 5];
+  const double lo = values[total - 12], hi = values[total - 11];
   EXPECT_GT(lo, 0.0);
   EXPECT_LE(lo, hi);
   for (double lambda : {lo, hi}) {
     const Matrix6 A = d.K_c - lambda * Matrix6::Identity();
     EXPECT_NEAR(A.determinant() / std::pow(hi, 6), 0.0, 1e-9) << lambda;
+  }
+  // The principal values of the translation and rotation blocks, ascending: each block minus
+  // lambda I is singular, and their sum is the block's trace.
+  for (const auto& [first, block] :
+       {std::pair<int, Matrix3>{total - 9, d.K_c.topLeftCorner<3, 3>()},
+        std::pair<int, Matrix3>{total - 6, d.K_c.bottomRightCorner<3, 3>()}}) {
+    const double k1 = values[first], k2 = values[first + 1], k3 = values[first + 2];
+    EXPECT_GT(k1, 0.0);
+    EXPECT_LE(k1, k2);
+    EXPECT_LE(k2, k3);
+    EXPECT_NEAR(k1 + k2 + k3, block.trace(), 1e-9 * k3);
+    for (double lambda : {k1, k2, k3})
+      EXPECT_NEAR((block - lambda * Matrix3::Identity()).determinant() / std::pow(k3, 3), 0.0, 1e-9)
+          << lambda;
   }
   // The supervisor's columns: nominal, no failed drive, nothing bridged.
   EXPECT_EQ(values[total - 3], static_cast<double>(loop.ctrl.supervisor().state()));
