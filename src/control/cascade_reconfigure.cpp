@@ -1,6 +1,10 @@
 // Reconfiguration of the cascade around failed drives (docs/controllers.md#supervisor).
 #include "orbitank/control/control_cascade.hpp"
 
+#include <algorithm>
+
+#include "orbitank/control/smooth_step.hpp"
+
 namespace orbitank {
 
 void ControlCascade::DeclareJointFailure(int joint, JointFailure kind) {
@@ -29,6 +33,18 @@ void ControlCascade::Reconfigure() {
   // switch would read that as an acceleration (a 50 Nm feed-forward pulse on joint 1 for a lock
   // of joint 3); the feed-forward keeps the last acceleration until the next IK step.
   have_dq_ik_prev_ = false;
+  // Impedance mode: the law with one joint fewer gives the healthy joints another torque at once
+  // (2.0 Nm in one tick on joint 1 for a lock of joint 3, 22x the normal change); it takes
+  // over from the last tick's torque along a C^1 blend instead (BlendAfterReconfigure).
+  tau_d_imp_held_ = tau_d_imp_;
+  reconfigure_blend_ = params_.reconfigure_blend_time > 0.0 ? 0.0 : 1.0;
+}
+
+void ControlCascade::BlendAfterReconfigure(double dt) {
+  if (reconfigure_blend_ >= 1.0) return;
+  reconfigure_blend_ = std::min(1.0, reconfigure_blend_ + dt / params_.reconfigure_blend_time);
+  const double w = SmoothStep(reconfigure_blend_);
+  tau_d_imp_ = w * tau_d_imp_ + (1.0 - w) * tau_d_imp_held_;
 }
 
 void ControlCascade::PreloadAfterReconfigure() {

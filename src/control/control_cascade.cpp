@@ -127,6 +127,7 @@ ControlCascade::ControlCascade(const Robot& robot, const CascadeParams& params)
         &diag_.tau_f_hat}) {
     v->setZero(n_);
   }
+  tau_d_imp_held_.setZero(n_);
   saturated_.setConstant(n_, false);
   integrator_hold_.setConstant(n_, false);
   ik_active_.setConstant(n_, true);
@@ -213,7 +214,7 @@ void ControlCascade::ActivateFrom(const Measurement& m) {
   ik_->Reset(q_hat_);
   torque_.Reset(m.tau);
   friction_.Reset(m.theta, m.dtheta);
-  blend_ = 1.0;
+  blend_ = reconfigure_blend_ = 1.0;
   prev_mode_ = mode_;
   tick_ = 0;
   first_tick_ = true;
@@ -371,8 +372,10 @@ std::uint32_t ControlCascade::OuterLoop(double w_pos, double dt) {
     status |= impedance_->Compute(cart_ref_, q_hat_, dq_hat_, dt, tau_d_imp_);
     // g(q_hat) outside N (gravity_compensation.hpp); the position loop's integrator holds it.
     if (gravity_.active()) tau_d_imp_ += gravity_.torque();
+    BlendAfterReconfigure(dt);
   } else {
     tau_d_imp_.setZero();
+    reconfigure_blend_ = 1.0;  // nothing to blend from: the position loop is preloaded instead
   }
   tau_d_ = w_pos * tau_d_pos_ + (1.0 - w_pos) * tau_d_imp_;
   tau_d_ = tau_d_.cwiseMax(-tau_d_max_).cwiseMin(tau_d_max_);

@@ -110,6 +110,7 @@ void CascadeParams::Validate(const ParamPath& at, const ParamContext& ctx) const
   ik.Validate(at, ctx);
   friction.Validate(at, ctx);
   at.CheckAtLeast("mode_blend_time", mode_blend_time, 0.0);
+  at.CheckAtLeast("reconfigure_blend_time", reconfigure_blend_time, 0.0);
   at.CheckAtLeast("hold_damping", hold_damping, 0.0);
   supervisor.Validate(at / "supervisor", ctx);
   for (const auto& [key, v] : {std::pair{"max_motor_torque", &max_motor_torque},

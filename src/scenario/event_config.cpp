@@ -49,8 +49,17 @@ void EventConfig::Validate(const ParamPath& at, const ParamContext&) const {
     for (std::size_t i = 0; i < 6; ++i)
       at.Check(std::isfinite(wrench[i]), "wrench", "value ", i + 1, " must be finite");
   }
-  at.Check(!ToChange().empty() || !wrench.empty(), "",
-           "changes nothing (set stiffness, damping_ratio, mode, tank, nullspace_* or wrench)");
+  if (!goal.empty()) {
+    at.Check(goal.size() == 3, "goal", "needs 3 values [x y z] (an offset in m), got ",
+             goal.size());
+    for (std::size_t i = 0; i < 3; ++i)
+      at.Check(std::isfinite(goal[i]), "goal", "value ", i + 1, " must be finite");
+    at.Check(std::isfinite(goal_duration) && goal_duration > 0.0 && goal_duration <= 600.0,
+             "goal_duration", "must be in (0, 600] s, got ", goal_duration);
+  }
+  at.Check(!ToChange().empty() || !wrench.empty() || !goal.empty(), "",
+           "changes nothing (set stiffness, damping_ratio, mode, tank, nullspace_*, wrench or "
+           "goal)");
 }
 
 ControllerChange EventConfig::ToChange() const {
@@ -88,6 +97,7 @@ std::string EventConfig::Describe() const {
   if (nullspace_stiffness) part("nullspace_stiffness " + List({*nullspace_stiffness}) + ramp);
   if (nullspace_damping) part("nullspace_damping " + List({*nullspace_damping}) + ramp);
   if (!wrench.empty()) part("wrench " + List(wrench));
+  if (!goal.empty()) part("goal " + List(goal) + " in " + List({goal_duration}) + " s");
   return o.str();
 }
 
@@ -127,6 +137,7 @@ void ValidateEventTimes(const std::vector<EventConfig>& events, double duration,
             std::max(mode_blend_time, 1e-12), "the mode");
       clash(ca.tank != TankRequest::kKeep && cb.tank != TankRequest::kKeep, 1e-12, "the tank");
       clash(!a.wrench.empty() && !b.wrench.empty(), 1e-12, "the wrench");
+      clash(!a.goal.empty() && !b.goal.empty(), 1e-12, "the goal");
     }
   }
 }

@@ -39,7 +39,8 @@ EventSchedule::EventSchedule(const Scenario& s, const Controller& controller, do
     const ParamPath pe = at.Element("events", i);
     Entry entry;
     entry.change = e.ToChange();
-    // (A wrench alone is the plant's: scripted at setup, nothing asked of the controller.)
+    // (A wrench or a goal alone is the plant's / the trajectory's: scripted at setup, nothing
+    // asked of the controller.)
     const std::string problem =
         entry.change.empty() ? std::string() : controller.ChangeProblem(entry.change);
     pe.Check(problem.empty(), "", "controller '", s.controller.type,
@@ -52,6 +53,7 @@ EventSchedule::EventSchedule(const Scenario& s, const Controller& controller, do
     double span = 0.0;
     if (c.set_stiffness || c.set_damping || c.set_nullspace) span = std::max(span, c.ramp_time);
     if (c.mode != ModeRequest::kKeep) span = std::max(span, blend);
+    if (!e.goal.empty()) span = std::max(span, e.goal_duration);  // the whole move
     entry.window_ticks = std::lround((span + kSettle) / dt);
     entries_.push_back(entry);
     EventOutcome o;
@@ -87,7 +89,8 @@ int EventSchedule::Apply(long k, Controller& controller) {
 
 bool EventSchedule::RebasesStorage(long k) const {
   for (const Entry& e : entries_)
-    if (e.tick == k && e.change.tank != TankRequest::kKeep) return true;
+    if (e.tick == k && (e.change.tank != TankRequest::kKeep || e.change.mode != ModeRequest::kKeep))
+      return true;  // a mode switch too: position mode has no storage, it returns with impedance
   return false;
 }
 

@@ -24,7 +24,8 @@ class EventSchedule {
   void Observe(long k, double t, const VectorX& u, const Vector3& e_p);
   /// Events applied so far (the run log's `event` column).
   int applied() const { return applied_; }
-  /// Some event of tick k re-bases the storage (the tank switched: V1 of (38) <-> V of (31)).
+  /// Some event of tick k re-bases the storage (the tank switched: V1 of (38) <-> V of (31); the
+  /// mode switched: position mode has none).
   bool RebasesStorage(long k) const;
   const std::vector<EventOutcome>& outcomes() const { return outcomes_; }
 

@@ -1,6 +1,7 @@
 #include "run_setup.hpp"
 
 #include <Eigen/Cholesky>
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -104,9 +105,22 @@ Trajectory PlanTrajectory(const Scenario& s, const Robot& robot) {
   VectorX q_full0;
   const Isometry3 X_tcp0 = TcpAtRest(robot, &q_full0);
   const VectorX limit = robot.SoftVelocityLimit() * s.trajectory.joint_velocity_scale;
-  return Trajectory::Build(s.trajectory, X_tcp0, [&](const Trajectory& t) {
-    return JointSpeedRatio(robot, q_full0, limit, t);
-  });
+  auto ratio = [&](const Trajectory& t) { return JointSpeedRatio(robot, q_full0, limit, t); };
+  Trajectory traj = Trajectory::Build(s.trajectory, X_tcp0, ratio);
+  // Goal events (docs/scenarios.md#events), in time order, each stretched as a segment is.
+  std::vector<const EventConfig*> goals;
+  for (const EventConfig& e : s.events)
+    if (e.goal.size() == 3) goals.push_back(&e);
+  std::stable_sort(goals.begin(), goals.end(),
+                   [](const EventConfig* a, const EventConfig* b) { return *a->t < *b->t; });
+  for (const EventConfig* e : goals)
+    traj.AddGoal(*e->t, Eigen::Map<const Vector3>(e->goal.data()), e->goal_duration, s.trajectory);
+  for (int iter = 0; iter < 6 && !goals.empty(); ++iter) {
+    const double r = ratio(traj);
+    if (!(r > 1.0)) break;
+    traj.StretchGoals(r * 1.02);
+  }
+  return traj;
 }
 
 std::unique_ptr<Plant> BuildPlant(const Scenario& s, const Robot& robot, RunResult* result) {

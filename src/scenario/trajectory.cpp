@@ -1,4 +1,5 @@
 #include "orbitank/scenario/trajectory.hpp"
+#include <limits>
 
 #include <algorithm>
 #include <cmath>
@@ -186,6 +187,30 @@ double Trajectory::end_time() const {
   return segments_.back().t0 + segments_.back().duration;
 }
 
+void Trajectory::AddGoal(double t, const Vector3& offset, double duration,
+                         const TrajectoryConfig& cfg) {
+  const Matrix3 R_off =
+      cfg.frame == OffsetFrame::kTcp ? Matrix3(X_start_.rotation()) : Matrix3::Identity();
+  PoseReference now;
+  Evaluate(t, &now);
+  // The plan that goes on under the blend ends where the one in progress at t ends.
+  while (!segments_.empty() && segments_.back().t0 > t) segments_.pop_back();
+  PoseReference end;
+  Evaluate(std::numeric_limits<double>::infinity(), &end);
+  Segment s = MakeSegment(t, 0.0, now.p, end.q, X_start_.translation() + R_off * offset, end.q);
+  s.blend = true;
+  // |p1 - p_prev(t')| stays within the distance to the goal plus what the plan still moves.
+  const double L = (s.p1 - now.p).norm() + (end.p - now.p).norm();
+  s.duration = MinDuration(cfg, PeakScaling(scaling_), L, 0.0, duration);
+  segments_.push_back(s);
+}
+
+void Trajectory::StretchGoals(double f) {
+  for (auto& s : segments_) {  // each goal keeps its time (a later one blends from it anyway)
+    if (s.blend) s.duration *= f;
+  }
+}
+
 void Trajectory::Evaluate(double t, PoseReference* out) const {
   out->v.setZero();
   out->a.setZero();
@@ -195,10 +220,38 @@ void Trajectory::Evaluate(double t, PoseReference* out) const {
     return;
   }
   // The segment in progress, or the last one that started.
-  const Segment* seg = &segments_.front();
-  for (const auto& s : segments_) {
-    if (s.t0 <= t) seg = &s;
+  std::size_t i = 0;
+  for (std::size_t k = 0; k < segments_.size(); ++k) {
+    if (segments_[k].t0 <= t) i = k;
   }
+  EvaluateSegment(i, t, out);
+}
+
+void Trajectory::EvaluateSegment(std::size_t i, double t, PoseReference* out) const {
+  const Segment* seg = &segments_[i];
+  if (seg->blend) {
+    // The plan before the goal, continued (before any segment: the start pose at rest).
+    if (i == 0) {
+      out->p = X_start_.translation();
+      out->q = Quaternion(X_start_.rotation());
+      out->v.setZero();
+      out->a.setZero();
+    } else {
+      EvaluateSegment(i - 1, t, out);
+    }
+    const double T = seg->duration;
+    const ScalingValue sv = EvaluateScaling(scaling_, std::min(1.0, (t - seg->t0) / T));
+    const double sd = sv.ds / T, sdd = sv.dds / (T * T);
+    // p = (1 - s) p_prev + s p1 and its derivatives: C^2 at both ends (s' = s'' = 0 there).
+    const Vector3 d = seg->p1 - out->p;
+    const Vector3 v_prev = out->v.head<3>();
+    out->p += sv.s * d;
+    out->a.head<3>() = (1.0 - sv.s) * out->a.head<3>() - 2.0 * sd * v_prev + sdd * d;
+    out->v.head<3>() = (1.0 - sv.s) * v_prev + sd * d;
+    return;
+  }
+  out->v.setZero();
+  out->a.setZero();
   if (seg->duration <= 0.0 || t >= seg->t0 + seg->duration) {
     out->p = seg->p1;
     out->q = seg->q1;

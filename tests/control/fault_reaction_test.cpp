@@ -285,6 +285,35 @@ TEST(FaultReaction, PositionModeReconfigurationSparesTheHealthyJoints) {
   EXPECT_LT(healthy, 2.0) << "nominal " << nominal.max_du;
 }
 
+// Impedance mode: the law with one joint fewer takes over along reconfigure_blend_time, so the
+// healthy joints' commands do not step at the switch (in one tick: 2.0 Nm on joint 1 in
+// faults/lock3_impedance, 22x the normal per-tick change).
+TEST(FaultReaction, ImpedanceModeReconfigurationIsBumpless) {
+  auto healthy_jump = [](const CascadeParams& cp) {
+    const Outcome o = RunFaults({F(FaultKind::kLock, FaultChannel::kTau, 3, 0.6, 0.0)}, 2.0, cp);
+    EXPECT_TRUE(o.finite);
+    EXPECT_EQ(o.failed, 1u << 2);
+    EXPECT_FALSE(o.held);
+    EXPECT_LT(o.final_error, 5e-3);
+    double healthy = 0.0;
+    for (int j = 0; j < 7; ++j) {
+      if (j != 2) healthy = std::max(healthy, o.max_du_joint[j]);
+    }
+    return healthy;
+  };
+  CascadeParams step;
+  step.reconfigure_blend_time = 0.0;
+  const double blended = healthy_jump(CascadeParams{}), stepped = healthy_jump(step);
+  double nominal = 0.0;
+  for (int j = 0; j < 7; ++j) {
+    if (j != 2) nominal = std::max(nominal, Nominal().max_du_joint[j]);
+  }
+  // Largest per-tick change of a healthy joint over the run, measured: 0.19 Nm blended, 1.82 Nm
+  // switched in one tick (fault-free run: 0.13 Nm).
+  EXPECT_GT(stepped, 4.0 * nominal) << "the switch in one tick is not a step any more";
+  EXPECT_LT(blended, 2.0 * nominal) << "stepped " << stepped;
+}
+
 TEST(FaultReaction, LimpJointIsDetected) {
   const Outcome o = RunFaults({F(FaultKind::kLimp, FaultChannel::kTau, 2, 0.6, 0.0)}, 2.0);
   EXPECT_TRUE(o.finite);

@@ -89,6 +89,20 @@ TEST(Events, SchemaErrorsNameTheEventAndKey) {
   ExpectContains(CheckError(base + "events:\n  - {t: 1.0, wrench: [1, 0, 0, 0, 0, 0], "
                                    "ramp_time: 0.5}\n"),
                  "events[0].ramp_time: applies to");
+  // A goal: 3 finite values; its duration only with it; two goals on one tick clash.
+  ExpectContains(CheckError(base + "events:\n  - {t: 1.0, goal: [0.1, 0.0]}\n"),
+                 "events[0].goal: needs 3 values");
+  ExpectContains(CheckError(base + "events:\n  - {t: 1.0, mode: position, goal_duration: 2}\n"),
+                 "events[0].goal_duration: applies to a goal change only");
+  ExpectContains(CheckError(base + "events:\n  - {t: 1.0, goal: [0, 0, 0.01], goal_duration: 0}\n"),
+                 "events[0].goal_duration: must be in (0, 600] s");
+  ExpectContains(CheckError(base + "events:\n  - {t: 1.0, goal: [0, 0, 0.01]}\n"
+                                   "  - {t: 1.0, goal: [0, 0.01, 0]}\n"),
+                 "events[1].t: changes the goal 0 s after events[0]");
+  // A goal the arm cannot reach in the run is refused like a waypoint.
+  ExpectContains(
+      CheckError(base + "events:\n  - {t: 1.0, goal: [0, 0, 0.05], goal_duration: 1.5}\n"),
+      "the motion ends at t = ");
   ExpectContains(CheckError(base + "events:\n  - {t: -0.5, tank: off}\n"),
                  "events[0].t: must be finite and >= 0 s");
   // A NaN never reaches the controller: the reader refuses non-finite numbers.

@@ -22,7 +22,8 @@ TEST(TimeScaling, BoundaryConditionsAndDerivatives) {
     // Derivatives against central differences.
     const double h = 1e-6;
     for (double tau = 0.05; tau < 1.0; tau += 0.1) {
-      const ScalingValue m = EvaluateScaling(k, tau - h), c = EvaluateScaling(k, tau), p = EvaluateScaling(k, tau + h);
+      const ScalingValue m = EvaluateScaling(k, tau - h), c = EvaluateScaling(k, tau),
+                         p = EvaluateScaling(k, tau + h);
       EXPECT_NEAR(c.ds, (p.s - m.s) / (2 * h), 1e-6);
       EXPECT_NEAR(c.dds, (p.ds - m.ds) / (2 * h), 1e-5);
       EXPECT_NEAR(c.ddds, (p.dds - m.dds) / (2 * h), 1e-4);
@@ -63,8 +64,9 @@ TEST(Trajectory, PointToPointReachesTheGoalWithConsistentDerivatives) {
   EXPECT_TRUE(r.p.isApprox(X0.translation(), 1e-14));
   traj.Evaluate(10.0, &r);
   EXPECT_TRUE(r.p.isApprox(X0.translation() + c.position, 1e-12));
-  const Quaternion q_goal = Quaternion(Eigen::AngleAxisd(c.rotation.norm(), c.rotation.normalized())) *
-                            Quaternion(X0.rotation());
+  const Quaternion q_goal =
+      Quaternion(Eigen::AngleAxisd(c.rotation.norm(), c.rotation.normalized())) *
+      Quaternion(X0.rotation());
   EXPECT_NEAR(std::abs(r.q.dot(q_goal)), 1.0, 1e-12);
   EXPECT_TRUE(r.v.isZero(0.0));
   // Velocity and acceleration against finite differences of the pose.
@@ -84,6 +86,71 @@ TEST(Trajectory, PointToPointReachesTheGoalWithConsistentDerivatives) {
   const Eigen::AngleAxisd half(r.q * Quaternion(X0.rotation()).conjugate());
   EXPECT_NEAR(half.angle(), 0.5 * c.rotation.norm(), 1e-12);
   EXPECT_TRUE(r.p.isApprox(X0.translation() + 0.5 * c.position, 1e-12));
+}
+
+// A new goal mid-motion (a goal event): the position blends from the moving reference to the
+// goal without a jump in position, velocity or acceleration; the orientation keeps its plan; the
+// plan after the goal (here the second waypoint) is dropped.
+TEST(Trajectory, NewGoalMidMotionBlendsWithoutAJump) {
+  TrajectoryConfig c;
+  c.kind = TrajectoryKind::kWaypoints;
+  c.start = 0.5;
+  c.max_linear_velocity = 1.0;
+  c.max_angular_velocity = 1.0;
+  c.waypoints.resize(2);
+  c.waypoints[0].position = Vector3(0.1, 0.0, 0.0);
+  c.waypoints[0].rotation = Vector3(0.0, 0.0, 0.3);
+  c.waypoints[0].duration = 4.0;
+  c.waypoints[1].position = Vector3(0.1, 0.1, 0.0);
+  c.waypoints[1].duration = 2.0;
+  const Isometry3 X0 = StartPose();
+  const Trajectory plan = Trajectory::Build(c, X0);
+  Trajectory traj = plan;
+  const Vector3 goal(0.0, -0.05, 0.05);
+  traj.AddGoal(2.0, goal, 3.0, c);  // mid-way through the first waypoint
+  ASSERT_EQ(traj.segments().size(), 2u);
+  EXPECT_DOUBLE_EQ(traj.end_time(), 5.0);
+  PoseReference a, b;
+  for (double t : {1.0, 2.0 - 1e-9}) {  // before the goal: the plan
+    plan.Evaluate(t, &a);
+    traj.Evaluate(t, &b);
+    EXPECT_TRUE(a.p.isApprox(b.p, 1e-12));
+  }
+  // At the goal's time: position, velocity and acceleration continuous.
+  traj.Evaluate(2.0 - 1e-7, &a);
+  traj.Evaluate(2.0 + 1e-7, &b);
+  EXPECT_LT((a.p - b.p).norm(), 1e-7);
+  EXPECT_GT(a.v.head<3>().norm(), 0.01);  // the plan was moving
+  EXPECT_LT((a.v - b.v).norm(), 1e-5);
+  EXPECT_LT((a.a - b.a).norm(), 1e-4);
+  // Derivatives consistent during the blend.
+  const double h = 1e-5;
+  for (double t = 2.05; t < 5.0; t += 0.31) {
+    PoseReference m, p, c0;
+    traj.Evaluate(t - h, &m);
+    traj.Evaluate(t, &c0);
+    traj.Evaluate(t + h, &p);
+    EXPECT_TRUE(c0.v.head<3>().isApprox((p.p - m.p) / (2 * h), 1e-6)) << t;
+    EXPECT_TRUE(c0.a.head<3>().isApprox((p.v.head<3>() - m.v.head<3>()) / (2 * h), 1e-4)) << t;
+  }
+  // At rest at the goal; the orientation is the first waypoint's, the second one is gone.
+  traj.Evaluate(5.0, &b);
+  EXPECT_TRUE(b.p.isApprox(X0.translation() + goal, 1e-12));
+  EXPECT_TRUE(b.v.isZero(1e-12));
+  plan.Evaluate(4.5, &a);
+  EXPECT_NEAR(std::abs(a.q.dot(b.q)), 1.0, 1e-12);
+  traj.Evaluate(20.0, &b);
+  EXPECT_TRUE(b.p.isApprox(X0.translation() + goal, 1e-12));
+  // Too short for the Cartesian limit: stretched; a goal before the motion starts blends from
+  // the start pose at rest.
+  TrajectoryConfig slow = c;
+  slow.max_linear_velocity = 0.01;
+  Trajectory early = Trajectory::Build(c, X0);
+  early.AddGoal(0.2, goal, 1.0, slow);
+  ASSERT_EQ(early.segments().size(), 1u);
+  EXPECT_GT(early.segments()[0].duration, 1.0 * 0.0707 / 0.01);
+  early.Evaluate(0.2, &b);
+  EXPECT_TRUE(b.p.isApprox(X0.translation(), 1e-12));
 }
 
 TEST(Trajectory, LimitsStretchTheDuration) {
@@ -110,7 +177,8 @@ TEST(Trajectory, LimitsStretchTheDuration) {
   // Jerk limit: T >= cbrt(60 L / j_max).
   c.max_linear_velocity = 100;
   c.max_linear_jerk = 0.5;
-  EXPECT_NEAR(Trajectory::Build(c, StartPose()).segments()[0].duration, std::cbrt(60.0 * 0.3 / 0.5), 1e-9);
+  EXPECT_NEAR(Trajectory::Build(c, StartPose()).segments()[0].duration, std::cbrt(60.0 * 0.3 / 0.5),
+              1e-9);
   // Joint speed callback: a ratio of 2 at the requested timing doubles it (plus margin).
   c.max_linear_jerk = 1000;
   int calls = 0;

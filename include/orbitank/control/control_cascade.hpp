@@ -71,13 +71,14 @@ struct CascadeParams {
   int model_update_period = 3;  ///< interpretation.md#rates: 3 = 4/3 kHz at 4 kHz, 1 = every tick
   ControlMode initial_mode = ControlMode::kImpedance;
   LinkEstimate link_estimate = LinkEstimate::kDeflectionCorrected;
-  double mode_blend_time = 0.05;  ///< [s], >= 0
-  double hold_damping = 20.0;     ///< safe reaction gain [Nm s/rad], >= 0
-  VectorX max_motor_torque;       ///< |u| limits; empty: robot drives
-  VectorX max_torque_rate;        ///< |du/dt| limits [Nm/s]; empty: robot drives
-  VectorX max_link_torque;        ///< |tau_d| limits; empty: model effort limits
-  std::string tcp_frame;          ///< empty: model.tcp_frame
-  SupervisorParams supervisor;    ///< plausibility checks, failure detection (docs/controllers.md)
+  double mode_blend_time = 0.05;         ///< [s], >= 0
+  double reconfigure_blend_time = 0.05;  ///< [s], >= 0: impedance law across a failed drive
+  double hold_damping = 20.0;            ///< safe reaction gain [Nm s/rad], >= 0
+  VectorX max_motor_torque;              ///< |u| limits; empty: robot drives
+  VectorX max_torque_rate;               ///< |du/dt| limits [Nm/s]; empty: robot drives
+  VectorX max_link_torque;               ///< |tau_d| limits; empty: model effort limits
+  std::string tcp_frame;                 ///< empty: model.tcp_frame
+  SupervisorParams supervisor;  ///< plausibility checks, failure detection (docs/controllers.md)
 
   /// The keys of `controller:` in a scenario (type cascade), flat as in docs/scenarios.md.
   void Visit(ParamVisitor& v) {
@@ -92,6 +93,9 @@ struct CascadeParams {
     v("link_estimate", link_estimate, "",
       "deflection_corrected (theta - K^-1 tau) or motor (theta)");
     v("mode_blend_time", mode_blend_time, "s", "blend time of a mode switch");
+    v("reconfigure_blend_time", reconfigure_blend_time, "s",
+      "impedance mode: the law's torque blends from the last one before a drive failed to the "
+      "remaining joints' law over this time (0 = switch in one tick)");
     v("hold_damping", hold_damping, "Nm s/rad", "safe-hold damping on bad measurements");
     v("supervisor", supervisor, "", "fault supervisor: plausibility, bridging, failed drives");
   }
@@ -204,6 +208,9 @@ class ControlCascade : public Controller, public Telemetry {
   /// The failed drives leave the task model, the null space and the IK (bumpless).
   void Reconfigure();
   void PreloadAfterReconfigure();
+  /// Impedance mode: tau_d_imp_ from the last torque before the reconfiguration to the law of
+  /// the remaining joints over reconfigure_blend_time (C^1), so u does not step.
+  void BlendAfterReconfigure(double dt);
   /// Zeroes the failed drives' entries of v.
   void MaskFailed(RefVectorX v) const;
   /// Hold with damping (safe reaction); returns the status.
@@ -248,6 +255,7 @@ class ControlCascade : public Controller, public Telemetry {
 
   ControlMode mode_ = ControlMode::kImpedance, prev_mode_ = ControlMode::kImpedance;
   double blend_ = 1.0;
+  double reconfigure_blend_ = 1.0;  // progress of the blend after a reconfiguration (1 = done)
   bool active_ = false, need_reactivate_ = false, cartesian_target_ = false;
   bool tank_live_ = false;  // the tank was activated once: re-activations keep its energy
   bool cart_ref_set_ = false, joint_ref_set_ = false, first_tick_ = true, posture_set_ = false;
@@ -259,7 +267,8 @@ class ControlCascade : public Controller, public Telemetry {
   // Scratch / state.
   VectorX theta_, dtheta_, ddq_d_, dq_ik_prev_, tau_ff_pos_;  // motor state, IK feed-forward
   VectorX q_full_, v_full_, q_hat_, dq_hat_, deflection_rate_, tau_d_pos_, tau_d_imp_, tau_d_, u_,
-      u_c_, u_prev_, kd_term_, u_max_, du_max_, tau_d_max_, posture_;
+      u_c_, u_prev_, kd_term_, u_max_, du_max_, tau_d_max_, posture_,
+      tau_d_imp_held_;  // the impedance torque of the tick before a reconfiguration
   Eigen::Array<bool, Eigen::Dynamic, 1> saturated_, integrator_hold_;
   JointMask ik_active_;  // the IK's active joints: the drives that have not failed
 };

@@ -34,6 +34,8 @@ struct EventConfig {
   std::optional<double> nullspace_stiffness;  ///< [Nm/rad]
   std::optional<double> nullspace_damping;    ///< [Nm s/rad]
   std::vector<double> wrench;  ///< empty = keep; 6 values [N, Nm]: the TCP wrench from t on
+  std::vector<double> goal;    ///< empty = keep; 3 values [m]: a new TCP goal from t on
+  double goal_duration = 2.0;  ///< [s] of the move to the goal (minimum)
 
   template <class A>
   void Visit(A& a) {
@@ -46,8 +48,8 @@ struct EventConfig {
     a("nullspace_stiffness", nullspace_stiffness, "Nm/rad", "new K_n of (14), ramped; null = keep");
     a("nullspace_damping", nullspace_damping, "Nm s/rad", "new D_n of (14), ramped; null = keep");
     // Read after the gains it ramps: without one it has nothing to do.
-    const bool ramps = !stiffness.empty() || !damping_ratio.empty() || nullspace_stiffness ||
-                       nullspace_damping;
+    const bool ramps =
+        !stiffness.empty() || !damping_ratio.empty() || nullspace_stiffness || nullspace_damping;
     if (a.Applies("ramp_time", ramps,
                   "applies to stiffness, damping_ratio and nullspace_* changes only (a mode "
                   "switch blends over controller.mode_blend_time)"))
@@ -56,9 +58,16 @@ struct EventConfig {
     a("wrench", wrench, "N, Nm",
       "external wrench at the TCP [fx fy fz tx ty tz] (world) from t until the next event with "
       "a wrench; zeros remove it; empty = keep");
+    a("goal", goal, "m",
+      "new TCP goal [x y z], an offset from the start as trajectory.position: the plan after t "
+      "is replaced by a move there, blended from the reference at t; empty = keep");
+    if (a.Applies("goal_duration", !goal.empty(), "applies to a goal change only"))
+      a("goal_duration", goal_duration, "s",
+        "duration of the move to the goal (stretched if a limit requires)");
   }
   /// t set, finite and >= 0; stiffness / damping ratio empty or 6 finite values (> 0; ratio <= 5);
-  /// null-space gains >= 0; 0 < ramp_time <= 60 s; at least one change.
+  /// null-space gains >= 0; 0 < ramp_time <= 60 s; goal empty or 3 finite values, 0 <
+  /// goal_duration <= 600 s; at least one change.
   void Validate(const ParamPath& at, const ParamContext& ctx = {}) const;
   /// What the controller is asked to do (a keep field stays unset; the wrench is the plant's).
   ControllerChange ToChange() const;
@@ -75,9 +84,9 @@ struct EventWrench {
 std::vector<EventWrench> EventWrenches(const std::vector<EventConfig>& events);
 
 /// The events against each other and the run: every t within the duration; two events that
-/// change the same quantity (gains, null-space gains, mode, tank, wrench) are at least the earlier
-/// one's ramp (mode: mode_blend_time) apart, so no ramp is cut short. mode_blend_time < 0: not
-/// known (another controller), checked as 0.
+/// change the same quantity (gains, null-space gains, mode, tank, wrench, goal) are at least the
+/// earlier one's ramp (mode: mode_blend_time) apart, so no ramp is cut short. mode_blend_time < 0:
+/// not known (another controller), checked as 0.
 void ValidateEventTimes(const std::vector<EventConfig>& events, double duration,
                         double mode_blend_time, const ParamPath& at);
 
