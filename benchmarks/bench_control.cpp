@@ -2,6 +2,9 @@
 //  - BM_ControlStepModelTick: one full ControlCascade::Update on a model-update tick
 //    (sensors -> u: FK, J, M, reduced dynamics, Lambda, P/Q, K_c, D_c, N, tank, torque loop).
 //  - BM_ControlStepHeldTick: a tick between model updates (model terms held).
+//  - BM_ControlStepModelTickFaults: the model tick with faults active (issue 12): joint 3
+//    declared locked (the reconfigured 6-joint law, null space and task inertia) and the
+//    recorded torque readings with spikes (5 % of the samples of joint 2, bridged).
 //  - BM_KinematicsAndModelUpdate: CartesianImpedanceController::UpdateKinematics (FK, TCP
 //    Jacobian and twist, needed every tick) + UpdateModel (the model-rate terms);
 //    BM_KinematicsOnly: the first alone, so the model update alone is the difference.
@@ -21,12 +24,22 @@ namespace orbitank {
 namespace {
 
 struct Fixture {
-  explicit Fixture(int period, CartesianLaw law)
+  explicit Fixture(int period, CartesianLaw law, bool faults = false)
       : robot(LoadBuiltinRobot()), plant(robot, PlantOptions()), ctrl(robot, Params(period, law)) {
+    if (faults) {
+      Fault spikes;
+      spikes.kind = FaultKind::kSpikes;
+      spikes.channel = FaultChannel::kTau;
+      spikes.joint = 2;
+      spikes.magnitude = 20.0;
+      spikes.probability = 0.05;
+      plant.SetFaults({spikes});
+      failed_joint = 2;  // 0-based: joint 3
+    }
     plant.Reset(plant.RestState(robot.q_home));
     cmd.Resize(robot.model.njoints);
     plant.Sense(&m);
-    ctrl.Activate(m);
+    Activate(m);
     CartesianReference ref;
     ref.X_WD = ctrl.diagnostics().X_WT;
     ref.X_WD.translation().x() += 0.02;
@@ -44,10 +57,14 @@ struct Fixture {
   // the fault supervisor rightly reads as implausible (it would latch the safe hold and the
   // benchmark would time the hold): re-activate there, once per 2000 ticks.
   const Measurement& Next() {
-    if (next == 0) ctrl.Activate(recorded[0]);
+    if (next == 0) Activate(recorded[0]);
     const Measurement& r = recorded[next];
     next = (next + 1) % recorded.size();
     return r;
+  }
+  void Activate(const Measurement& meas) {
+    ctrl.Activate(meas);
+    if (failed_joint >= 0) ctrl.DeclareJointFailure(failed_joint, JointFailure::kLocked);
   }
   // Counts the ticks that ran the control law (not the safe hold nor a fallback).
   void Count(std::uint32_t status) {
@@ -69,6 +86,7 @@ struct Fixture {
   std::vector<Measurement> recorded;
   std::vector<VectorX> q_rec, v_rec;
   std::size_t next = 0;
+  int failed_joint = -1;
 };
 
 void BM_ControlStepModelTick(benchmark::State& st) {
@@ -84,6 +102,19 @@ void BM_ControlStepModelTick(benchmark::State& st) {
   st.counters["law_ticks"] = benchmark::Counter(f.law_ticks, benchmark::Counter::kAvgIterations);
 }
 BENCHMARK(BM_ControlStepModelTick)->Arg(0)->Arg(1)->ArgName("law27");
+
+void BM_ControlStepModelTickFaults(benchmark::State& st) {
+  Fixture f(1, CartesianLaw::kFixedBaseP4_36, true);
+  double failed = 0.0;
+  for (auto _ : st) {
+    f.Count(f.ctrl.Update(f.Next(), 2.5e-4, &f.cmd));
+    benchmark::DoNotOptimize(f.cmd.u.data());
+    failed += f.ctrl.diagnostics().failed_joints != 0 ? 1.0 : 0.0;
+  }
+  st.counters["law_ticks"] = benchmark::Counter(f.law_ticks, benchmark::Counter::kAvgIterations);
+  st.counters["reconfigured"] = benchmark::Counter(failed, benchmark::Counter::kAvgIterations);
+}
+BENCHMARK(BM_ControlStepModelTickFaults);
 
 void BM_ControlStepHeldTick(benchmark::State& st) {
   Fixture f(100, CartesianLaw::kFixedBaseP4_36);  // period 100: nearly every tick holds the model
