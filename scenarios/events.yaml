@@ -28,7 +28,9 @@ variants:
       max_contact_force: 40.0
       min_tank_energy: 0.1
       min_passivity_margin: -0.05
-      min_true_energy_margin: -0.58  # measured -0.52 J: base reaction in contact (P.4)
+      # true energy -0.52 J (base reaction in contact, P.4), with the named ports -0.0117 J: the
+      # tank's residual in contact, as interaction/wall_tank (V1 -0.0135 J), not a named port
+      min_true_energy_margin: -0.013
       max_event_torque_jump: 0.25  # Nm per tick; the same change as a step: 25
       max_event_tcp_jump: 0.001    # the TCP error does not grow at the change
   # A mode switch during motion: point_to_point's 0.27 m move (0.5-5.5 s) starts in impedance

@@ -16,7 +16,7 @@ variants:
     controller: {mode: impedance}
     faults: [{kind: lock, joint: 3, start: 3.0}]
     thresholds: {max_position_error: 0.0015, min_tank_energy: 0.1, min_passivity_margin: -0.05,
-                 min_true_energy_margin: -0.0065, max_torque_jump: 15.0}  # true: -0.0058 J
+                 max_torque_jump: 15.0}
   # Detected after 20 ms; max |e_p| 0.59 mm. Joint 3's command falls by 25 Nm at the detection
   # (the rate limit, so max_torque_jump cannot say more here); the healthy joints change by at
   # most 0.50 Nm per tick (normal: 0.14 Nm).
@@ -38,7 +38,7 @@ variants:
     controller: {mode: impedance, supervisor: {failure_reaction: hold}}
     faults: [{kind: limp, joint: 5, start: 3.0}]
     thresholds: {min_position_error: 0.1, min_tank_energy: 0.1, min_passivity_margin: -0.05,
-                 min_true_energy_margin: -0.006, max_torque_jump: 15.0}  # true: -0.0054 J
+                 max_torque_jump: 15.0}
   # The same with failure_reaction: reconfigure (the default) is NOT safe: the 6-joint law
   # treats the failed joint as fixed, but a limp joint moves (up to 0.44 rad/s); the arm rings
   # at ~7 Hz, the tank fills from 2 to 10 J, V1's margin falls to -8.3 J and the TCP stops 19 mm
@@ -53,7 +53,7 @@ variants:
     controller: {mode: impedance}
     faults: [{kind: nan, channel: tau, joint: 2, start: 3.0, duration: 0.05}]
     thresholds: {max_position_error: 0.001, min_tank_energy: 0.1, min_passivity_margin: -0.05,
-                 min_true_energy_margin: -0.006, max_torque_jump: 0.15}
+                 max_torque_jump: 0.15}
   # 0.5 s without a new navigation sample, not flagged: the held pose stays within the
   # supervisor's 5 mm, so it is used as it is; max |e_p| 1.79 mm, and 4.0 Nm in one tick when
   # fresh samples return.
@@ -61,11 +61,11 @@ variants:
     controller: {mode: impedance}
     faults: [{kind: dropout, channel: navigation, start: 3.0, duration: 0.5}]
     thresholds: {max_position_error: 0.0025, min_tank_energy: 0.1, min_passivity_margin: -0.05,
-                 min_true_energy_margin: -0.006, max_torque_jump: 5.0}
+                 max_torque_jump: 5.0}
   # The same dropout flagged stale by the bus: bridged by extrapolating the base pose with its
   # last twist; the run is as without the fault (0.66 mm).
   navigation_dropout_flagged_impedance:
     controller: {mode: impedance}
     faults: [{kind: dropout, channel: navigation, start: 3.0, duration: 0.5, flag: true}]
     thresholds: {max_position_error: 0.001, min_tank_energy: 0.1, min_passivity_margin: -0.05,
-                 min_true_energy_margin: -0.006, max_torque_jump: 0.5}
+                 max_torque_jump: 0.5}

@@ -6,7 +6,7 @@ description: "point-to-point task with law (27) (full floating base) vs law (36)
 extends: point_to_point
 variants:
   p4_law36:
-    thresholds: {min_true_energy_margin: -0.006}  # measured -0.0054 J (base reaction port)
+    thresholds: {}  # true energy -0.0054 J, -0.0012 J with the named ports
     controller: {mode: impedance, law: p4}
   full_law27:
     controller: {mode: impedance, law: full}

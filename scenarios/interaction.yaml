@@ -29,9 +29,10 @@ thresholds:
   max_contact_force: 40.0
 variants:
   wall_tank:
-    # true energy measured -0.30 J: pressing the wall, law (36)'s spring pushes the bus (base
-    # reaction, P.4: -0.012 J with it as a port)
-    thresholds: {min_tank_energy: 0.1, min_passivity_margin: -0.05, min_true_energy_margin: -0.33}
+    # true energy -0.30 J: pressing the wall, law (36)'s spring pushes the bus (base reaction,
+    # P.4, a named port); with the ports -0.0117 J (8000 N/m: -0.0125, 20000 N/m: -0.0120):
+    # the tank's residual in contact (V1 -0.0147 J; without the tank -0.0001 J), not a port
+    thresholds: {min_tank_energy: 0.1, min_passivity_margin: -0.05, min_true_energy_margin: -0.013}
   wall_no_tank:
     controller: {tank: {enabled: false}}
   target_tank:
@@ -39,8 +40,7 @@ variants:
       walls: []
       target: {enabled: true, anchor: frame_start, position: [0.0, 0.0, -0.23], radius: 0.2,
                mass: 20, inertia: [0.5, 0, 0, 0, 0.5, 0, 0, 0, 0.5], stiffness: 3000, damping: 30}
-    thresholds: {min_tank_energy: 0.1, min_passivity_margin: -0.05, min_contact_force: 1.0,
-                 min_true_energy_margin: -0.010}  # measured -0.009 J
+    thresholds: {min_tank_energy: 0.1, min_passivity_margin: -0.05, min_contact_force: 1.0}
   target_no_tank:
     controller: {tank: {enabled: false}}
     plant:

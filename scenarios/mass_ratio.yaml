@@ -15,38 +15,39 @@ thresholds:
   max_settling_time: 2.5    # 2 % band
   max_overshoot: 0.10
   max_singular_ticks: 0
-# True-energy limits from the measured margins (docs/results.md, "true-energy"); law (36)'s
-# residual is the base reaction that P.4 neglects (a named port, shown in the report).
+# Limits on the true-energy margin with the named ports (docs/results.md, "true-energy"),
+# measured + ~10 %: law (36)'s base reaction that P.4 neglects is a named port (true energy
+# -0.227 J on 40 kg); what remains is not explained by a port (law (27): the same in V1).
 variants:
   law27_40kg:
     model: {base_mass: 40}
     controller: {law: full}
-    thresholds: {min_true_energy_margin: -0.021}  # measured -0.018 J
+    thresholds: {min_true_energy_margin: -0.021}  # with ports -0.0185 J (true -0.018)
   law36_40kg:
     model: {base_mass: 40}
     controller: {law: p4}
-    thresholds: {min_true_energy_margin: -0.25}  # measured -0.227 J
+    thresholds: {min_true_energy_margin: -0.079}  # with ports -0.0717 J (true -0.227)
   law27_100kg:
     model: {base_mass: 100}
     controller: {law: full}
-    thresholds: {min_true_energy_margin: -0.0095}  # measured -0.0084 J
+    thresholds: {min_true_energy_margin: -0.0095}  # with ports -0.0083 J (true -0.0084)
   law36_100kg:
     model: {base_mass: 100}
     controller: {law: p4}
-    thresholds: {min_true_energy_margin: -0.145}  # measured -0.129 J
+    thresholds: {min_true_energy_margin: -0.045}  # with ports -0.0405 J (true -0.129)
   law27_300kg:
     model: {base_mass: 300}
     controller: {law: full}
-    thresholds: {min_true_energy_margin: -0.0085}  # measured -0.0076 J
+    thresholds: {min_true_energy_margin: -0.0075}  # with ports -0.0065 J (true -0.0076)
   law36_300kg:
     model: {base_mass: 300}
     controller: {law: p4}
-    thresholds: {min_true_energy_margin: -0.057}  # measured -0.051 J
+    thresholds: {min_true_energy_margin: -0.0155}  # with ports -0.0139 J (true -0.051)
   law27_800kg:
     model: {base_mass: 800}
     controller: {law: full}
-    thresholds: {min_true_energy_margin: -0.0085}  # measured -0.0073 J
+    thresholds: {min_true_energy_margin: -0.007}  # with ports -0.0060 J (true -0.0073)
   law36_800kg:
     model: {base_mass: 800}
     controller: {law: p4}
-    thresholds: {min_true_energy_margin: -0.021}  # measured -0.019 J
+    thresholds: {min_true_energy_margin: -0.0092}  # with ports -0.0082 J (true -0.019)

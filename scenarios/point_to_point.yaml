@@ -18,9 +18,8 @@ controller:
 variants:
   impedance:
     controller: {mode: impedance}
-    # paper: ~1 cm; true energy measured -0.0054 J (base reaction and torque loop ports)
-    thresholds: {max_position_error: 0.01, min_tank_energy: 0.1, min_passivity_margin: -0.05,
-                 min_true_energy_margin: -0.006}
+    # paper: ~1 cm; true energy measured -0.0054 J, -0.0012 J with the named ports
+    thresholds: {max_position_error: 0.01, min_tank_energy: 0.1, min_passivity_margin: -0.05}
   position:
     controller: {mode: position, observer_kind: pi}
     thresholds: {max_position_error: 0.001}    # target: 1 mm

@@ -35,8 +35,7 @@ variants:
   circle_position: {}
   circle_impedance:
     controller: {mode: impedance, observer_kind: p}
-    thresholds: {max_position_error: 0.01, min_tank_energy: 0.1, min_passivity_margin: -0.05,
-                 min_true_energy_margin: -0.009}  # measured -0.008 J
+    thresholds: {max_position_error: 0.01, min_tank_energy: 0.1, min_passivity_margin: -0.05}
   rotation_position:
     duration: 10.0
     trajectory:

@@ -20,14 +20,17 @@ variants:
   heavy_soft:
     controller: {mode: impedance}
     plant: {perturbation: {link_mass_scale: 1.2, stiffness_scale: 0.8, motor_inertia_scale: 1.2, friction_scale: 1.2}}
-    thresholds: {min_true_energy_margin: -0.012}  # measured -0.0105 J
+    # true energy -0.0105 J, -0.0035 J with the named ports
   light_stiff:
     controller: {mode: impedance}
     plant: {perturbation: {link_mass_scale: 0.8, stiffness_scale: 1.2, motor_inertia_scale: 0.8, friction_scale: 0.8}}
+    # true energy -0.0011 J; with the named ports -0.0050 J over [2.95, 4.97] s: the null-space
+    # port takes out 0.0038 J there (its posture damping through N), not explained further
+    thresholds: {min_true_energy_margin: -0.0056}
   random_20:
     controller: {mode: impedance}
     plant: {perturbation: {random_range: 0.2}}
-    thresholds: {min_true_energy_margin: -0.0066}  # measured -0.0059 J
+    # true energy -0.0059 J, -0.0012 J with the named ports
   position_heavy_soft:
     controller: {mode: position, observer_kind: pi}
     plant: {perturbation: {link_mass_scale: 1.2, stiffness_scale: 0.8, motor_inertia_scale: 1.2, friction_scale: 1.2}}

@@ -42,6 +42,7 @@ CartesianImpedanceController::CartesianImpedanceController(const Model& model, i
   q_ = model.Neutral();
   v_.setZero(model.nv);
   tau_n_.setZero(n_);
+  tau_null_.setZero(n_);
   deflection_rate_.setZero(n_);
   masked_.setConstant(n_, false);  // before the first task model
   ORBITANK_THROW_UNLESS(q_reference.size() == model.nq, "Cartesian impedance: reference pose has ",
@@ -196,6 +197,7 @@ std::uint32_t CartesianImpedanceController::Compute(const CartesianReference& re
   if (s.wrench_clamped) status |= kControlSaturated;
   F = F.cwiseProduct(scale);
   s.F_c = F;
+  s.F_ff = F_ff.cwiseProduct(scale);
   tank_.Report(port, F_damp, s.F_var, F_spring, gamma, scale);
   s.V1_kinetic = 0.5 * s.e_dot.dot(Lambda_ * s.e_dot);
   s.V1_potential = U;
@@ -204,10 +206,11 @@ std::uint32_t CartesianImpedanceController::Compute(const CartesianReference& re
 
   // (13a) tau_d = J^T F_c + N tau_n, (14) tau_n.
   nullspace_.Compute(q_joints, dq, tau_n_);
+  tau_null_.noalias() = N_ * tau_n_;
   tau_d.noalias() = J_.transpose() * F;
-  tau_d.noalias() += N_ * tau_n_;
+  tau_d += tau_null_;
   for (int j = 0; j < n_; ++j) {
-    if (masked_[j]) tau_d[j] = 0.0;
+    if (masked_[j]) tau_d[j] = tau_null_[j] = 0.0;
   }
   return status;
 }

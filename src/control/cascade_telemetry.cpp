@@ -79,6 +79,8 @@ void ControlCascade::Sample(TelemetrySample* out) const {
   // the applied K_c(q) of (31) without.
   out->spring_energy = !impedance ? 0.0 : tank ? d.V1_potential : 0.5 * d.e_x.dot(d.K_c * d.e_x);
   out->task_wrench = d.F_c;
+  out->feedforward_wrench = d.F_ff;
+  out->nullspace_torque = d.tau_null.size() == n_ ? &d.tau_null : nullptr;
   out->desired_torque = d.tau_d.size() == n_ ? &d.tau_d : nullptr;
 }
 

@@ -120,11 +120,11 @@ ControlCascade::ControlCascade(const Robot& robot, const CascadeParams& params)
   q_full_ = model.Neutral();
   v_full_.setZero(model.nv);
   for (VectorX* v :
-       {&q_hat_,         &dq_hat_,     &deflection_rate_, &theta_,      &dtheta_,     &ddq_d_,
-        &dq_ik_prev_,    &tau_ff_pos_, &tau_d_pos_,       &tau_d_imp_,  &tau_d_,      &u_,
-        &u_c_,           &u_prev_,     &kd_term_,         &q_d_,        &dq_d_,       &tau_ff_,
-        &posture_,       &diag_.q_hat, &diag_.dq_hat,     &diag_.q_ref, &diag_.tau_d, &diag_.u,
-        &diag_.tau_f_hat}) {
+       {&q_hat_,         &dq_hat_,        &deflection_rate_, &theta_,      &dtheta_,     &ddq_d_,
+        &dq_ik_prev_,    &tau_ff_pos_,    &tau_d_pos_,       &tau_d_imp_,  &tau_d_,      &u_,
+        &u_c_,           &u_prev_,        &kd_term_,         &q_d_,        &dq_d_,       &tau_ff_,
+        &posture_,       &diag_.q_hat,    &diag_.dq_hat,     &diag_.q_ref, &diag_.tau_d, &diag_.u,
+        &diag_.tau_null, &diag_.tau_f_hat}) {
     v->setZero(n_);
   }
   tau_d_imp_held_.setZero(n_);
@@ -472,6 +472,8 @@ void ControlCascade::FillDiagnostics(const Measurement& m, double w_pos, bool mo
   d.u = u_;
   d.tau_f_hat = friction_.estimate();
   d.F_c = w_pos < 1.0 ? s.F_c : Vector6::Zero();
+  d.F_ff = w_pos < 1.0 ? s.F_ff : Vector6::Zero();
+  d.tau_null = (1.0 - w_pos) * imp.nullspace_torque();  // preallocated: no allocation
   if (model_tick) {
     const ImpedanceGains& g = imp.gains().gains();
     d.K_c = g.K_c;

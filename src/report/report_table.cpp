@@ -42,12 +42,15 @@ const std::vector<Column>& MetricColumns() {
       {"interval margin V1 [J]", [](R r) { return Fmt(r.passivity.ctrl_interval, 1.0, 4); }},
       {"V1 + loop port [J]", [](R r) { return Fmt(r.passivity.ctrl_interval_loop, 1.0, 4); }},
       {"true-energy margin [J]", [](R r) { return Fmt(r.passivity.true_energy, 1.0, 4); }},
-      // The same with the named ports that generate outside every storage (passivity_margin.hpp).
+      // The verdict's margin: the same with the named ports that generate outside every storage
+      // (passivity_margin.hpp), and each port's work over that margin's own worst interval (the
+      // run totals are in summary.json).
       {"true + ports [J]", [](R r) { return Fmt(r.passivity.true_energy_explained, 1.0, 4); }},
-      {"port work loop / base [J]",
+      {"ports in it: loop / base / null [J]",
        [](R r) {
-         return Fmt(r.passivity.torque_loop_work, 1.0, 4) + " / " +
-                Fmt(r.passivity.base_reaction_work, 1.0, 4);
+         const PassivityMargins& p = r.passivity;
+         return Fmt(p.explained_loop, 1.0, 4) + " / " + Fmt(p.explained_base, 1.0, 4) + " / " +
+                Fmt(p.explained_nullspace, 1.0, 4);
        }},
       {"max abs(u) [Nm]", [](R r) { return Fmt(r.metrics.max_motor_torque, 1.0, 1); }},
       {"max abs(tau) [Nm]", [](R r) { return Fmt(r.metrics.max_link_torque, 1.0, 1); }},

@@ -5,16 +5,20 @@
 
 namespace orbitank {
 
-void WorstInterval::Add(double t, double m) {
+void WorstInterval::Add(double t, double m, const double* tags) {
   if (first_ || m > max_m_) {
     first_ = false;
     max_m_ = m;
     t_max_ = t;
+    if (tags)
+      for (int i = 0; i < kTags; ++i) tag_at_max_[i] = tags[i];
   }
   if (m - max_m_ < worst_) {
     worst_ = m - max_m_;
     t1_ = t_max_;
     t2_ = t;
+    if (tags)
+      for (int i = 0; i < kTags; ++i) d_tag_[i] = tags[i] - tag_at_max_[i];
   }
 }
 
@@ -30,6 +34,8 @@ void PassivityBook::Add(const PassivitySample& s) {
     ref_prev_ = s.reference_power;
     base_prev_ = s.base_reaction_power;
     loop_prev_ = s.torque_loop_power;
+    ffb_prev_ = s.feedforward_base_power;
+    null_prev_ = s.nullspace_power;
     true_storage0_ = true_storage_prev_ = true_storage;
     port0_ = s.plant_port_work;
   }
@@ -40,10 +46,14 @@ void PassivityBook::Add(const PassivitySample& s) {
   ref_work_ += 0.5 * dt * (s.reference_power + ref_prev_);
   base_work_ += 0.5 * dt * (s.base_reaction_power + base_prev_);
   loop_work_ += 0.5 * dt * (s.torque_loop_power + loop_prev_);
+  ffb_work_ += 0.5 * dt * (s.feedforward_base_power + ffb_prev_);
+  null_work_ += 0.5 * dt * (s.nullspace_power + null_prev_);
   ctrl_port_prev_ = s.ctrl_port_power;
   ref_prev_ = s.reference_power;
   base_prev_ = s.base_reaction_power;
   loop_prev_ = s.torque_loop_power;
+  ffb_prev_ = s.feedforward_base_power;
+  null_prev_ = s.nullspace_power;
   // A step of x_d puts energy into the storage through the reference, not through a port.
   if (s.reference_jump) {
     ctrl_storage0_ += s.ctrl_storage - ctrl_storage_prev_;
@@ -58,7 +68,8 @@ void PassivityBook::Add(const PassivitySample& s) {
   ctrl_loop_.Add(s.t, m_ctrl + loop_work_);
   true_.Add(s.t, true_now_);
   // The named ports that generate outside every storage (passivity_margin.hpp).
-  explained_.Add(s.t, true_now_ + loop_work_ + base_work_);
+  const double ports[WorstInterval::kTags] = {loop_work_, base_work_, null_work_};
+  explained_.Add(s.t, true_now_ + loop_work_ + base_work_ + null_work_, ports);
   max_residual_ = std::max(max_residual_, std::abs(s.ledger_residual));
 }
 
@@ -75,7 +86,14 @@ PassivityMargins PassivityBook::Result() const {
   r.ctrl_interval_loop = ctrl_loop_.worst();
   r.torque_loop_work = loop_work_;
   r.true_energy_explained = explained_.worst();
+  r.true_energy_explained_t1 = explained_.t_start();
+  r.true_energy_explained_t2 = explained_.t_end();
+  r.explained_loop = explained_.tag_change(0);
+  r.explained_base = explained_.tag_change(1);
+  r.explained_nullspace = explained_.tag_change(2);
   r.base_reaction_work = base_work_;
+  r.feedforward_base_work = ffb_work_;
+  r.nullspace_work = null_work_;
   r.reference_work = ref_work_;
   return r;
 }

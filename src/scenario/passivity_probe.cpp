@@ -52,7 +52,11 @@ PassivitySample PassivityProbe::Sample(double t, const TelemetrySample& ts, cons
     V_base.head<3>() = R * plant.state().v.head<3>() + w.cross(r);
     V_base.tail<3>() = w;
     s.base_reaction_power = -ts.task_wrench.dot(V_base);
+    s.feedforward_base_power = -ts.feedforward_wrench.dot(V_base);
   }
+  // The null-space torque N tau_n of (13a) works on the motors; its posture spring is no
+  // storage through the projector N, so its work is a port (passivity_margin.hpp).
+  if (ts.nullspace_torque) s.nullspace_power = ts.nullspace_torque->dot(dth);
   return s;
 }
 

@@ -76,7 +76,8 @@ std::string MetricsLine(const RunResult& r) {
   const PassivityMargins& p = r.passivity;
   if (std::isfinite(p.ctrl_interval))  // worst intervals (passivity_margin.hpp)
     o << ", margin V1 " << FormatFixed(p.ctrl_interval, 1.0, 4) << " J, true "
-      << FormatFixed(p.true_energy, 1.0, 4) << " J";
+      << FormatFixed(p.true_energy, 1.0, 4) << " J, with ports "
+      << FormatFixed(p.true_energy_explained, 1.0, 4) << " J";
   o << ", max|u| " << FormatFixed(m.max_motor_torque, 1.0, 1) << " Nm, base "
     << FormatFixed(m.base_attitude_drift, kDeg, 3) << " deg, "
     << FormatFixed(m.compute_time_mean, 1e6, 1) << " us/step";
@@ -95,7 +96,14 @@ std::string VerdictJson(const PassivityMargins& p, const StatusCounts& c) {
     << "    \"true_energy_margin_from\": " << Json(p.true_energy_t1) << ",\n"
     << "    \"true_energy_margin_to\": " << Json(p.true_energy_t2) << ",\n"
     << "    \"true_energy_margin_explained\": " << Json(p.true_energy_explained) << ",\n"
+    << "    \"true_energy_margin_explained_from\": " << Json(p.true_energy_explained_t1) << ",\n"
+    << "    \"true_energy_margin_explained_to\": " << Json(p.true_energy_explained_t2) << ",\n"
+    << "    \"ports_over_the_interval\": {\"torque_loop\": " << Json(p.explained_loop)
+    << ", \"base_reaction\": " << Json(p.explained_base)
+    << ", \"nullspace\": " << Json(p.explained_nullspace) << "},\n"
     << "    \"base_reaction_work\": " << Json(p.base_reaction_work) << ",\n"
+    << "    \"feedforward_base_work\": " << Json(p.feedforward_base_work) << ",\n"
+    << "    \"nullspace_work\": " << Json(p.nullspace_work) << ",\n"
     << "    \"reference_work\": " << Json(p.reference_work) << ",\n"
     << "    \"energy_balance_residual\": " << Json(p.energy_balance_residual) << "\n"
     << "  },\n";

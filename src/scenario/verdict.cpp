@@ -26,16 +26,20 @@ void AppendVerdictChecks(const Scenario& s, const PassivityMargins& p, const Sta
     at_least("tank_above_epsilon", m.min_tank_energy, tank->epsilon - kTankEpsilonTolerance);
   if (th.min_interval_margin)
     at_least("interval_passivity_margin", p.ctrl_interval, *th.min_interval_margin);
-  // The tank's promise, judged against physics (passivity_margin.hpp): by default for every run
-  // with a tank; a run that demonstrates an instability is judged by its evidence instead.
+  // The tank's promise, judged against physics (passivity_margin.hpp): the true book with the
+  // named ports (torque loop, base reaction, null space: each generates outside every storage
+  // and is reported), by default for every run with a tank; a run that demonstrates an
+  // instability is judged by its evidence instead.
+  const double margin = p.true_energy_explained;
   if (th.min_true_energy_margin) {
-    at_least("true_energy_margin", p.true_energy, *th.min_true_energy_margin);
+    at_least("true_energy_with_ports", margin, *th.min_true_energy_margin);
   } else if (tank && !unstable) {
-    at_least("true_energy_margin", p.true_energy, kTrueEnergyMarginTarget);
+    at_least("true_energy_with_ports", margin, kTrueEnergyMarginTarget);
   }
-  // A counterexample (e.g. no tank) shows its generation: the margin must reach below the limit.
+  // A counterexample (e.g. no tank) shows its generation beyond the named ports: the margin must
+  // reach below the limit.
   if (th.max_true_energy_margin)
-    at_most("true_energy_violation", p.true_energy, *th.max_true_energy_margin);
+    at_most("true_energy_violation", margin, *th.max_true_energy_margin);
   if (th.max_singular_ticks)
     at_most("singular_ticks", static_cast<double>(c.singular), *th.max_singular_ticks);
 }

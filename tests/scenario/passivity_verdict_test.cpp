@@ -180,9 +180,9 @@ TEST(Verdict, ExpectedInstabilityIsShownOrTheRunFails) {
   RunOptions opt;
   opt.out_dir = dir.string();
   const std::vector<std::string> claim = {
-      "thresholds.max_position_error=~", "thresholds.min_tank_energy=~",
+      "thresholds.max_position_error=~",   "thresholds.min_tank_energy=~",
       "thresholds.min_passivity_margin=~", "thresholds.min_true_energy_margin=~",
-      "thresholds.expect_unstable=true", "thresholds.min_position_error=0.01"};
+      "thresholds.expect_unstable=true",   "thresholds.min_position_error=0.01"};
   std::vector<std::string> delayed = claim;
   delayed.push_back("plant.sensors.delay_ticks=8");
   const RunResult bad = RunScenario(Builtin("point_to_point", "impedance", delayed), opt);
@@ -303,7 +303,9 @@ double TrueMarginWithRefill(double refill_factor) {
     s.tank_energy = 2.0 + refill_factor * 0.01 * s.t;  // booked into the tank
     b.Add(s);
   }
-  return b.Result().true_energy;
+  const PassivityMargins r = b.Result();
+  EXPECT_DOUBLE_EQ(r.true_energy_explained, r.true_energy);  // no named port works here
+  return r.true_energy;
 }
 
 TEST(Verdict, ATankCreditedWithEnergyThePlantDidNotDissipateFails) {
@@ -311,11 +313,11 @@ TEST(Verdict, ATankCreditedWithEnergyThePlantDidNotDissipateFails) {
   ASSERT_FALSE(s.thresholds.min_true_energy_margin.has_value());  // the default limit applies
   for (const double factor : {1.0, 2.0}) {
     PassivityMargins p;
-    p.true_energy = TrueMarginWithRefill(factor);
+    p.true_energy = p.true_energy_explained = TrueMarginWithRefill(factor);
     p.ctrl_interval = 0.0;
     std::vector<Check> checks;
     AppendVerdictChecks(s, p, StatusCounts(), Metrics(), &checks);
-    const Check* c = Find(checks, "true_energy_margin");
+    const Check* c = Find(checks, "true_energy_with_ports");
     ASSERT_NE(c, nullptr);
     EXPECT_DOUBLE_EQ(c->limit, kTrueEnergyMarginTarget);
     if (factor == 1.0) {
@@ -334,13 +336,13 @@ TEST(Verdict, ACounterexampleMustShowItsViolation) {
   ASSERT_TRUE(s.thresholds.max_true_energy_margin.has_value());
   for (const double margin : {-0.18, -0.004}) {
     PassivityMargins p;
-    p.true_energy = margin;
+    p.true_energy = p.true_energy_explained = margin;
     std::vector<Check> checks;
     AppendVerdictChecks(s, p, StatusCounts(), Metrics(), &checks);
     const Check* c = Find(checks, "true_energy_violation");
     ASSERT_NE(c, nullptr);
     EXPECT_EQ(c->pass, margin < -0.1) << margin;
-    EXPECT_EQ(Find(checks, "true_energy_margin"), nullptr);  // no tank: no default limit
+    EXPECT_EQ(Find(checks, "true_energy_with_ports"), nullptr);  // no tank: no default limit
   }
 }
 
@@ -352,6 +354,59 @@ TEST(TrueEnergyBook, TankDepletionStepStaysPassiveAgainstTheTrueEnergy) {
   ASSERT_EQ(r.status, RunStatus::kCompleted) << r.message;
   EXPECT_GE(r.passivity.true_energy, kTrueEnergyMarginTarget);  // was -0.066 J
   EXPECT_GT(r.metrics.min_tank_energy, 0.099);                  // the tank still pays
+}
+
+// The named ports: a loop whose only generation is the base reaction (or the null-space torque,
+// or the torque loop) reads negative in the true book and passive with the ports; each port's
+// work over the worst interval is reported. Generation beyond the ports still shows.
+TEST(TrueEnergyBook, NamedPortsExplainTheirOwnGenerationAndNothingElse) {
+  for (int port = 0; port < 3; ++port) {
+    for (const double extra : {0.0, 0.01}) {  // extra: generation that no port explains [W]
+      PassivityBook b;
+      for (int k = 0; k <= 100; ++k) {
+        PassivitySample s;
+        s.t = 0.01 * k;
+        // 0.1 W generated over 1 s (after 0.5 s of nothing): the plant's energy grows.
+        const double p = s.t > 0.5 ? 0.1 : 0.0;
+        s.plant_energy = 1.0 + 0.1 * std::max(0.0, s.t - 0.5) + extra * s.t;
+        (port == 0   ? s.base_reaction_power
+         : port == 1 ? s.nullspace_power
+                     : s.torque_loop_power) = p;
+        b.Add(s);
+      }
+      const PassivityMargins r = b.Result();
+      EXPECT_NEAR(r.true_energy, -0.05 - extra, 2e-3) << port;
+      EXPECT_NEAR(r.true_energy_explained, -extra, 1e-3) << port << " " << extra;
+      const double in_interval[3] = {r.explained_base, r.explained_nullspace, r.explained_loop};
+      if (extra > 0.0) {
+        EXPECT_NEAR(in_interval[port], 0.05, 2e-3) << port;
+      }
+      const Scenario sc = Builtin("tank_depletion", "small_tank");
+      std::vector<Check> checks;
+      AppendVerdictChecks(sc, r, StatusCounts(), Metrics(), &checks);
+      const Check* c = Find(checks, "true_energy_with_ports");
+      ASSERT_NE(c, nullptr);
+      EXPECT_EQ(c->pass, extra == 0.0) << port << " " << extra;
+    }
+  }
+}
+
+// Found from outside: the wall at 8000 N/m instead of 3000 pushed the bus harder, and the per-run
+// limit on the true margin (-0.33 J) failed a run whose extra "generation" is law (36)'s base
+// reaction (true -0.40 J). Judged with the named ports, the run is judged on what no port explains.
+TEST(Verdict, AStifferWallIsJudgedWithTheBaseReactionAsAPort) {
+  const RunResult r = RunScenario(
+      Builtin("interaction", "wall_tank",
+              {"plant.walls=[{anchor: frame_start, point: [0, 0, -0.03], normal: [0, 0, 1], "
+               "stiffness: 8000, damping: 30, friction: 0.1}]"}));
+  ASSERT_EQ(r.status, RunStatus::kCompleted) << r.message;
+  EXPECT_LT(r.passivity.true_energy, -0.35);  // the base reaction is in the true book
+  EXPECT_GT(r.passivity.base_reaction_work, 0.35);
+  EXPECT_GT(r.passivity.true_energy_explained, -0.013);
+  const Check* c = Find(r.checks, "true_energy_with_ports");
+  ASSERT_NE(c, nullptr);
+  EXPECT_TRUE(c->pass) << c->value;
+  EXPECT_TRUE(r.passed());
 }
 
 }  // namespace

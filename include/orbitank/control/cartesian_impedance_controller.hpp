@@ -92,6 +92,7 @@ struct CartesianImpedanceState {
   PoseError error;                         ///< e_x and its rate map
   Vector6 e_dot = Vector6::Zero();         ///< twist error V - V_D
   Vector6 F_c = Vector6::Zero();           ///< applied wrench (after clamping)
+  Vector6 F_ff = Vector6::Zero();          ///< its feed-forward part Lambda x_dd_d + Phi (clamped)
   Vector6 F_var = Vector6::Zero();         ///< variable-stiffness wrench before the valve
   Matrix6 Lambda = Matrix6::Identity();    ///< (singularity-robust) task inertia in use
   double lambda_inv_min = 0.0;             ///< smallest eigenvalue of the J M^-1 J^T in use
@@ -161,6 +162,8 @@ class CartesianImpedanceController {
   /// At the configuration of the last UpdateModel; not masked. Allocation-free.
   const MatrixX& PlantJointInertia();
   const MatrixX& nullspace_projector() const { return N_; }  ///< N (23)
+  /// N tau_n of (13a) applied at the last Compute (n).
+  const VectorX& nullspace_torque() const { return tau_null_; }
   const Data& data() const { return data_; }
   const CartesianImpedanceParams& params() const { return params_; }
   int frame() const { return frame_; }
@@ -194,7 +197,7 @@ class CartesianImpedanceController {
   Matrix6 Lambda_ = Matrix6::Identity(), Lambda_sqrt_ = Matrix6::Identity();
   Vector6 Phi_ = Vector6::Zero();  // -Lambda x_dd0, held
   // Scratch.
-  VectorX q_, v_, tau_n_, deflection_rate_;
+  VectorX q_, v_, tau_n_, tau_null_, deflection_rate_;
   Matrix6X scratch_;
   Eigen::Array<bool, Eigen::Dynamic, 1> masked_;  // joints left out of the task
 };

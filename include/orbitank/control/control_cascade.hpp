@@ -124,6 +124,8 @@ struct CascadeDiagnostics {
   VectorX tau_d, u, tau_f_hat;
   // Impedance.
   Vector6 F_c = Vector6::Zero();
+  Vector6 F_ff = Vector6::Zero();  ///< the feed-forward part of F_c
+  VectorX tau_null;                ///< N tau_n of (13a), impedance share
   Matrix6 K_c = Matrix6::Zero(), D_c = Matrix6::Zero(), K_c_const = Matrix6::Zero();
   bool kconst_below_kc = true;       ///< K_c - K_c_const positive definite (eigenvalues: log side)
   Vector6 K_w = Vector6::Zero();     ///< natural frequencies [rad/s]

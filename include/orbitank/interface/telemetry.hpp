@@ -47,6 +47,10 @@ struct TelemetrySample {
   double spring_energy = 0.0;  ///< the virtual spring's part of the storage not paid by a tank [J]
   Vector6 task_wrench = Vector6::Zero();    ///< commanded Cartesian wrench F_c (world) [N, Nm]
   const VectorX* desired_torque = nullptr;  ///< tau_d of a joint torque loop (n), or null
+  /// The part of task_wrench that the reference feeds forward (e.g. Lambda x_dd_d) [N, Nm].
+  Vector6 feedforward_wrench = Vector6::Zero();
+  /// The part of desired_torque outside J^T F_c (a null-space torque, n), or null [Nm].
+  const VectorX* nullspace_torque = nullptr;
 };
 
 class Telemetry {

@@ -27,10 +27,14 @@
 
 namespace orbitank {
 
-/// min over t2 of m(t2) - max_{t1 <= t2} m(t1), fed one m(t) per sample.
+/// min over t2 of m(t2) - max_{t1 <= t2} m(t1), fed one m(t) per sample; with tags (kTags
+/// cumulative port works), also each tag's change over the worst interval.
 class WorstInterval {
  public:
-  void Add(double t, double m);
+  static constexpr int kTags = 3;
+  void Add(double t, double m, const double* tags = nullptr);
+  /// Change of tag i over the worst interval [t_start, t_end].
+  double tag_change(int i) const { return d_tag_[i]; }
   double worst() const { return worst_; }
   double t_start() const { return t1_; }  ///< start of the worst interval [s]
   double t_end() const { return t2_; }    ///< end of the worst interval [s]
@@ -38,6 +42,7 @@ class WorstInterval {
  private:
   bool first_ = true;
   double max_m_ = 0.0, t_max_ = 0.0, worst_ = 0.0, t1_ = 0.0, t2_ = 0.0;
+  double tag_at_max_[kTags] = {}, d_tag_[kTags] = {};
 };
 
 /// One control tick for the two books (world frame, ground truth from the plant).
@@ -50,15 +55,17 @@ struct PassivitySample {
   bool reference_jump = false;   ///< x_d stepped since the last sample: its storage jump is removed
   double torque_loop_power = 0.0;  ///< -q_dot^T D_s tau_dot [W]
   // true book
-  double plant_energy = 0.0;         ///< EnergyLedger::Total() [J]
-  double plant_port_work = 0.0;      ///< cumulative external + base control work (ledger) [J]
-  double virtual_spring = 0.0;       ///< 1/2 e^T K e of the controller [J]
-  double tank_energy = 0.0;          ///< T [J] (0 without tank)
-  double gravity_storage = 0.0;      ///< the gravity compensation's storage [J] (0 in orbit)
-  double torque_loop_storage = 0.0;  ///< -1/2 dtheta^T (B - B_theta) dtheta [J]
-  double reference_power = 0.0;      ///< F_c^T V_D [W]
-  double base_reaction_power = 0.0;  ///< -F_c^T V_base,TCP [W]
-  double ledger_residual = 0.0;      ///< EnergyLedger::Residual() [J]
+  double plant_energy = 0.0;            ///< EnergyLedger::Total() [J]
+  double plant_port_work = 0.0;         ///< cumulative external + base control work (ledger) [J]
+  double virtual_spring = 0.0;          ///< 1/2 e^T K e of the controller [J]
+  double tank_energy = 0.0;             ///< T [J] (0 without tank)
+  double gravity_storage = 0.0;         ///< the gravity compensation's storage [J] (0 in orbit)
+  double torque_loop_storage = 0.0;     ///< -1/2 dtheta^T (B - B_theta) dtheta [J]
+  double reference_power = 0.0;         ///< F_c^T V_D [W]
+  double base_reaction_power = 0.0;     ///< -F_c^T V_base,TCP [W]
+  double feedforward_base_power = 0.0;  ///< its feed-forward share -F_ff^T V_base,TCP [W]
+  double nullspace_power = 0.0;         ///< dtheta^T N tau_n [W]
+  double ledger_residual = 0.0;         ///< EnergyLedger::Residual() [J]
 };
 
 struct PassivityMargins {
@@ -69,8 +76,14 @@ struct PassivityMargins {
   double torque_loop_work = kNaN;    ///< int -q_dot^T D_s tau_dot at the end [J]
   double true_energy = kNaN;         ///< worst interval, true book [J]
   double true_energy_t1 = kNaN, true_energy_t2 = kNaN;
-  double true_energy_explained = kNaN;   ///< the same with the torque loop and base ports [J]
+  /// The verdict's margin: the true book with the named ports (torque loop, base reaction,
+  /// null space) [J], and each port's work over its worst interval [J].
+  double true_energy_explained = kNaN;
+  double true_energy_explained_t1 = kNaN, true_energy_explained_t2 = kNaN;
+  double explained_loop = kNaN, explained_base = kNaN, explained_nullspace = kNaN;
   double base_reaction_work = kNaN;      ///< int -F_c^T V_base,TCP at the end [J]
+  double feedforward_base_work = kNaN;   ///< its feed-forward share at the end [J]
+  double nullspace_work = kNaN;          ///< int dtheta^T N tau_n at the end [J]
   double reference_work = kNaN;          ///< int F_c^T V_D at the end [J]
   double energy_balance_residual = 0.0;  ///< max |ledger residual| (plant integration) [J]
 };
@@ -88,6 +101,7 @@ class PassivityBook {
   double ctrl_port_prev_ = 0.0, ctrl_work_ = 0.0, ctrl_storage0_ = 0.0, ctrl_storage_prev_ = 0.0;
   double ref_prev_ = 0.0, ref_work_ = 0.0;
   double base_prev_ = 0.0, base_work_ = 0.0, loop_prev_ = 0.0, loop_work_ = 0.0;
+  double ffb_prev_ = 0.0, ffb_work_ = 0.0, null_prev_ = 0.0, null_work_ = 0.0;
   double true_storage0_ = 0.0, true_storage_prev_ = 0.0, port0_ = 0.0;
   double true_now_ = 0.0;
   bool impedance_ = false;

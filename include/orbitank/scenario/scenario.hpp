@@ -181,32 +181,32 @@ struct TrajectoryConfig {
 
 /// Pass/fail limits; an absent (null) entry is not checked.
 struct ThresholdConfig {
-  std::optional<double> max_position_error;      ///< [m]
-  std::optional<double> min_position_error;      ///< [m] max |p - p_d| must reach it (a failure shown)
-  std::optional<double> rms_position_error;      ///< [m]
-  std::optional<double> max_orientation_error;   ///< [rad]
-  std::optional<double> max_overshoot;           ///< fraction
-  std::optional<double> min_overshoot;           ///< fraction
-  std::optional<double> max_settling_time;       ///< [s]
-  std::optional<double> min_tank_energy;         ///< [J]
-  std::optional<double> min_passivity_margin;    ///< [J] (negative tolerance)
-  std::optional<double> max_motor_torque;        ///< [Nm]
-  std::optional<double> max_torque_jump;         ///< [Nm per control tick]
-  std::optional<double> max_torque_ripple;       ///< [Nm RMS above 20 Hz]
-  std::optional<double> max_base_attitude_drift; ///< [rad]
-  std::optional<double> min_base_attitude_drift; ///< [rad] (to show that the base moves)
-  std::optional<double> max_contact_force;       ///< [N]
-  std::optional<double> min_contact_force;       ///< [N] (to show that contact happened)
-  std::optional<double> min_interval_margin;     ///< [J] worst interval, controller's V1
-  std::optional<double> min_true_energy_margin;  ///< [J] worst interval, true energy
-  std::optional<double> max_true_energy_margin;  ///< [J] ... must fall below (violation shown)
-  std::optional<double> max_singular_ticks;      ///< control ticks with the singularity floor on
-  std::optional<double> max_event_torque_jump;   ///< [Nm per tick] around any timed event
-  std::optional<double> max_event_tcp_jump;      ///< [m] change of the TCP error at an event
-  bool allow_tank_deficit = false;               ///< a tank deficit does not fail the run
-  bool allow_tank_below_epsilon = false;         ///< T < epsilon does not fail the run
-  bool allow_joint_limit = false;                ///< a joint beyond its limit does not fail
-  bool allow_unexecutable_motion = false;        ///< run (and report) a motion that cannot be done
+  std::optional<double> max_position_error;  ///< [m]
+  std::optional<double> min_position_error;  ///< [m] max |p - p_d| must reach it (a failure shown)
+  std::optional<double> rms_position_error;  ///< [m]
+  std::optional<double> max_orientation_error;    ///< [rad]
+  std::optional<double> max_overshoot;            ///< fraction
+  std::optional<double> min_overshoot;            ///< fraction
+  std::optional<double> max_settling_time;        ///< [s]
+  std::optional<double> min_tank_energy;          ///< [J]
+  std::optional<double> min_passivity_margin;     ///< [J] (negative tolerance)
+  std::optional<double> max_motor_torque;         ///< [Nm]
+  std::optional<double> max_torque_jump;          ///< [Nm per control tick]
+  std::optional<double> max_torque_ripple;        ///< [Nm RMS above 20 Hz]
+  std::optional<double> max_base_attitude_drift;  ///< [rad]
+  std::optional<double> min_base_attitude_drift;  ///< [rad] (to show that the base moves)
+  std::optional<double> max_contact_force;        ///< [N]
+  std::optional<double> min_contact_force;        ///< [N] (to show that contact happened)
+  std::optional<double> min_interval_margin;      ///< [J] worst interval, controller's V1
+  std::optional<double> min_true_energy_margin;   ///< [J] worst interval, true energy
+  std::optional<double> max_true_energy_margin;   ///< [J] ... must fall below (violation shown)
+  std::optional<double> max_singular_ticks;       ///< control ticks with the singularity floor on
+  std::optional<double> max_event_torque_jump;    ///< [Nm per tick] around any timed event
+  std::optional<double> max_event_tcp_jump;       ///< [m] change of the TCP error at an event
+  bool allow_tank_deficit = false;                ///< a tank deficit does not fail the run
+  bool allow_tank_below_epsilon = false;          ///< T < epsilon does not fail the run
+  bool allow_joint_limit = false;                 ///< a joint beyond its limit does not fail
+  bool allow_unexecutable_motion = false;         ///< run (and report) a motion that cannot be done
   /// The run demonstrates an instability (e.g. beyond a delay margin): its thresholds are the
   /// evidence, joint limits and the tank are not checked, a divergence confirms it, and the
   /// verdict reads "UNSTABLE (expected)", never PASS. A run that stays stable fails.
@@ -235,10 +235,12 @@ struct ThresholdConfig {
     a("min_interval_margin", min_interval_margin, "J",
       "worst interval min_t [m(t) - max_{s<=t} m(s)] of the V1 margin");
     a("min_true_energy_margin", min_true_energy_margin, "J",
-      "worst interval of the true-energy margin (plant energy + the controller's storages); "
-      "runs with a tank: -0.005 when not set");
+      "worst interval of the true-energy margin with the named ports (torque loop, base "
+      "reaction, null space; plant energy + the controller's storages); runs with a tank: "
+      "-0.005 when not set");
     a("max_true_energy_margin", max_true_energy_margin, "J",
-      "the true-energy margin must fall below this (evidence of a violation shown on purpose)");
+      "the true-energy margin with the named ports must fall below this (evidence of a "
+      "violation shown on purpose)");
     a("max_singular_ticks", max_singular_ticks, "",
       "control ticks with the singularity floor active (status singular)");
     a("max_event_torque_jump", max_event_torque_jump, "Nm",
@@ -299,7 +301,7 @@ struct Scenario {
   ModelConfig model;
   PlantSection plant;
   ControllerSection controller;
-  std::vector<Fault> faults;     ///< injected sensor and actuator faults (plant/fault_injection.hpp)
+  std::vector<Fault> faults;  ///< injected sensor and actuator faults (plant/fault_injection.hpp)
   TrajectoryConfig trajectory;
   std::vector<EventConfig> events;
   MetricsConfig metrics;
