@@ -19,6 +19,9 @@ const POS_TOL = 1e-8; // [m]
 const BACKGROUND = [0x0b, 0x10, 0x20];
 // ORBITANK_EXPECT_FALLBACK=1: the report's robot has no visual geometry (capsules expected).
 const EXPECT_FALLBACK = process.env.ORBITANK_EXPECT_FALLBACK === '1';
+// Set for a run logged at the full rate (`--full-log`): the check between two replay samples
+// has CSV rows there and must run (the default 100 Hz log has none between samples).
+const EXPECT_INTERPOLATION = process.env.ORBITANK_EXPECT_INTERPOLATION === '1';
 
 function findPages(dir) {
   const out = [];
@@ -182,6 +185,9 @@ async function testPage(browser, file, shoot) {
     betweenErr = Math.hypot(...p.map((v, k) => v - s.tcp[k]));
     check(failures, betweenErr <= TCP_TOL, `t=${s.t} (interpolated): TCP ${betweenErr} m off`);
   }
+  // A full-rate log must give the check its rows: skipped there, it would never run at all.
+  check(failures, !EXPECT_INTERPOLATION || !Number.isNaN(betweenErr),
+    `the interpolation between replay samples was not checked (no CSV row at t = ${between})`);
   // Faults and the supervisor's reactions, as the log has them, are red marks on the timeline:
   // the first row with fault_<i> = 1 and the first with supervisor_state != 0.
   const events = await page.evaluate(() => window.ORBITANK_REPLAY.events);

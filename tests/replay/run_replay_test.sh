@@ -34,6 +34,13 @@ fi
 export ORBITANK_WEB_DIR=$src/web
 node "$src/tests/replay/replay_pages_test.mjs" "$tmp/out" "$chromium" $shots
 
+# One run logged at every control tick: the replay page interpolates between its samples, and
+# the CSV has rows in between to check that against (the default 100 Hz log has none).
+"$cli" run point_to_point/impedance --quiet --no-plots --full-log -o "$tmp/full" \
+  >"$tmp/full.log" 2>&1 || { cat "$tmp/full.log"; echo "orbitank run --full-log failed"; exit 1; }
+ORBITANK_EXPECT_INTERPOLATION=1 node "$src/tests/replay/replay_pages_test.mjs" "$tmp/full" \
+  "$chromium"
+
 # The built-in robot without its visual geometry, one link with a mesh (which a file:// page
 # cannot load): every link must be drawn as capsules, the TCP still in place.
 mkdir -p "$tmp/bare"
