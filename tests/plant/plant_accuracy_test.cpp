@@ -1,6 +1,6 @@
 // Accuracy of the plant step on the excited stiff wrist mode (docs/plant.md, "Integrator"): the
 // built-in floating arm with its wrist spring deflected (the ~510 Hz mode, omega h = 0.4 at
-// 8 kHz) and multi-sine motor torques over 2 s, against a fine reference (RK4 of the whole
+// 8 kHz, 0.11 at the default 28 kHz) and multi-sine motor torques over 2 s, against a fine reference (RK4 of the whole
 // system with 64 substeps, omega h = 0.05).
 #include <gtest/gtest.h>
 
@@ -55,24 +55,27 @@ PlantOptions With(PlantIntegrator integrator, int substeps) {
   return o;
 }
 
-// The multirate setting that meets the accuracy target (docs/plant.md, "Integrator").
-constexpr int kMultirateSubsteps = 7;
-
-TEST(PlantAccuracy, MultirateStepResolvesTheExcitedWristMode) {
+// The default step (PlantOptions{}: multirate, 7 substeps, docs/plant.md "Integrator") meets
+// the accuracy target; so does the scenario default (plant.rate_hz 28000 at 4 kHz control).
+TEST(PlantAccuracy, DefaultStepResolvesTheExcitedWristMode) {
   const Robot robot = LoadBuiltinRobot();
   const double T = 2.0;
+  const PlantOptions defaults;
+  ASSERT_EQ(defaults.integrator, PlantIntegrator::kMultirate);
+  ASSERT_EQ(defaults.substeps, 7);
   const Outcome ref = Simulate(robot, With(PlantIntegrator::kRk4, 64), T);
-  const Outcome def = Simulate(robot, With(PlantIntegrator::kMultirate, kMultirateSubsteps), T);
+  const Outcome def = Simulate(robot, defaults, T);
   const double e_def = JointError(robot, def.end, ref.end);
-  std::printf("multirate, %d substeps: q error %.3g rad, residual %.3g J of %.3g J\n",
-              kMultirateSubsteps, e_def, def.residual, def.work);
+  std::printf("default (multirate, %d substeps): q error %.3g rad, residual %.3g J of %.3g J\n",
+              defaults.substeps, e_def, def.residual, def.work);
   EXPECT_LE(e_def, 1e-5);
   // The energy ledger's residual is the integration error of the step (its flows are
   // integrated by the same stages). Measured: multirate x7 3.7e-5 J of 27.4 J of actuator work
-  // (1.4e-6 relative), RK4 x8 1.9e-5 J, RK4 x2 (the default) 1.2e-2 J, the reference 6e-10 J.
+  // (1.4e-6 relative), RK4 x8 1.9e-5 J, RK4 x2 (the former default) 1.2e-2 J, the reference
+  // 6e-10 J.
   EXPECT_LT(std::abs(def.residual), 2e-6 * std::abs(def.work));
-  // The case does excite the mode: RK4 at 8 kHz (the default) misses it by far more.
-  const Outcome rk4 = Simulate(robot, PlantOptions{}, T);
+  // The case does excite the mode: RK4 at 8 kHz (the former default) misses it by far more.
+  const Outcome rk4 = Simulate(robot, With(PlantIntegrator::kRk4, 2), T);
   const double e_rk4 = JointError(robot, rk4.end, ref.end);
   std::printf("rk4, 2 substeps: q error %.3g rad, residual %.3g J\n", e_rk4, rk4.residual);
   EXPECT_GT(std::abs(rk4.residual), 100.0 * std::abs(def.residual));

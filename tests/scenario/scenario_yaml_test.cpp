@@ -87,6 +87,9 @@ TEST(ScenarioYaml, DefaultsAndOverrides) {
   EXPECT_EQ(Cascade(s).impedance.gains.stiffness[0], 800.0);  // Table 2
   EXPECT_EQ(s.controller.rate_hz, 4000.0);
   EXPECT_EQ(Cascade(s).model_update_period, 3);
+  // The accurate plant step by default (docs/plant.md "Integrator"): multirate, 7 substeps.
+  EXPECT_EQ(s.plant.rate_hz, 28000.0);
+  EXPECT_EQ(s.plant.options.integrator, PlantIntegrator::kMultirate);
 
   const auto o = LoadScenarioString(
       "name: a\n", "t.yaml", "",

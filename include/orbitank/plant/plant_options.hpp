@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Configuration of the plant simulator (plant/plant.hpp). Every field has a default, so
-// `PlantOptions{}` is the nominal plant: 4 kHz control, RK4 at 8 kHz, friction from the robot's
+// `PlantOptions{}` is the nominal plant: 4 kHz control, the multirate step with 7 substeps
+// (28 kHz for the stiff part, docs/plant.md "Integrator"), friction from the robot's
 // YAML, ideal sensors, no contact, no attitude control. Each struct lists its keys once in Visit
 // and checks its values once in Validate (common/param_visitor.hpp); Plant's constructor calls
 // PlantOptions::Validate against the robot and throws ConfigError naming the key path.
@@ -257,11 +258,12 @@ struct PlantPerturbation {
 struct PlantOptions {
   // --- timing --------------------------------------------------------------------------------
   double control_rate = 4000.0;  ///< [Hz]; Step advances 1 / control_rate
-  int substeps = 2;              ///< RK4 steps per control period (2 -> 8 kHz)
+  int substeps = 7;              ///< RK4 steps per control period (7 -> 28 kHz)
   std::uint64_t seed = 42;       ///< seed of the sensor noise and the random perturbation
-  /// What the substeps integrate: the whole system (kRk4, the default) or its stiff part with
-  /// the rigid-body terms interpolated over the period (kMultirate, docs/plant.md "Integrator")
-  PlantIntegrator integrator = PlantIntegrator::kRk4;
+  /// What the substeps integrate: the stiff part with the rigid-body terms interpolated over the
+  /// period (kMultirate, the default) or the whole system (kRk4, the former default with 2
+  /// substeps), docs/plant.md "Integrator"
+  PlantIntegrator integrator = PlantIntegrator::kMultirate;
 
   // --- drive physics ---------------------------------------------------------------------------
   bool friction = true;  ///< motor friction tau_f of eq. (1)
@@ -298,7 +300,7 @@ struct PlantOptions {
   }
   /// The keys besides timing and seed: what is simulated (the scenario's plant section).
   void VisitPhysics(ParamVisitor& v) {
-    v("integrator", integrator, "", "rk4 (whole system per substep) or multirate (docs/plant.md)");
+    v("integrator", integrator, "", "multirate (default) or rk4: whole system per substep");
     v("friction", friction, "", "simulate motor friction (parameters of the robot file)");
     v("friction_model", friction_model, "", "from_robot, stick_slip, lugre or smooth");
     v("smooth_friction_velocity", smooth_friction_velocity, "rad/s", "v_eps of the smooth law");

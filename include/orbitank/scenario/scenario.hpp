@@ -75,7 +75,7 @@ struct ModelConfig {
 /// walls, target, wrenches, sensors, perturbation, divergence limits. The control rate is
 /// controller.rate_hz, the seed the scenario's `seed` (MakePlantOptions).
 struct PlantSection {
-  double rate_hz = 8000.0;   ///< RK4 integration rate, integer multiple of controller.rate_hz
+  double rate_hz = 28000.0;  ///< RK4 substep rate, integer multiple of controller.rate_hz
   double max_omega_h = 0.0;  ///< > 0: raise the RK4 rate until omega_max h <= this
   PlantOptions options;      ///< all else (control_rate, substeps and seed are set by the run)
 
