@@ -1,7 +1,8 @@
 // Plant step cost on the built-in CAESAR-like robot: one Step = one 4 kHz control period.
-// Default: RK4 of the whole system, 2 substeps (8 kHz): a full forward dynamics at every stage.
-// Multirate_7: 7 RK4 substeps of the stiff part on M_s^-1 and the bias at 3 nodes per period
-// (plant.integrator: multirate); Rk4_8: RK4 at about the multirate step's accuracy.
+// Default: the multirate step, 7 RK4 substeps of the stiff part on M_s^-1 and the bias at 3 nodes
+// per period (plant.integrator: multirate, docs/plant.md "Integrator"). Rk4_2: RK4 of the whole
+// system with 2 substeps (8 kHz, the former default): a full forward dynamics at every stage;
+// Rk4_8: RK4 at about the multirate step's accuracy.
 // Reports time per Step, simulated seconds per wall-clock second ("x_realtime") and the
 // energy-ledger residual after the timed steps ("residual_J", the integration error).
 #include <benchmark/benchmark.h>
@@ -59,13 +60,8 @@ PlantOptions Rk4(int substeps) {
   return o;
 }
 
-void BM_PlantStep_Multirate_7Substeps(benchmark::State& st) {
-  PlantOptions o;
-  o.integrator = PlantIntegrator::kMultirate;
-  o.substeps = 7;  // meets the 1e-5 rad accuracy target (tests/plant/plant_accuracy_test.cpp)
-  RunPlant(st, o);
-}
-BENCHMARK(BM_PlantStep_Multirate_7Substeps)->Unit(benchmark::kMicrosecond);
+void BM_PlantStep_Rk4_2Substeps(benchmark::State& st) { RunPlant(st, Rk4(2)); }
+BENCHMARK(BM_PlantStep_Rk4_2Substeps)->Unit(benchmark::kMicrosecond);
 
 void BM_PlantStep_Rk4_8Substeps(benchmark::State& st) { RunPlant(st, Rk4(8)); }
 BENCHMARK(BM_PlantStep_Rk4_8Substeps)->Unit(benchmark::kMicrosecond);
@@ -83,6 +79,26 @@ void BM_PlantStep_WithContactAndTarget(benchmark::State& st) {
   RunPlant(st, o);
 }
 BENCHMARK(BM_PlantStep_WithContactAndTarget)->Unit(benchmark::kMicrosecond);
+
+// As scenarios/tank_worth.yaml: 8 ramped wrench scripts on 2 sites (TCP, bus) and the base
+// attitude control (the full M_s^-1 at the nodes, no node carried over between periods).
+void BM_PlantStep_WithWrenchesAndAttitudeControl(benchmark::State& st) {
+  PlantOptions o;
+  o.base_attitude_control.enabled = true;
+  o.base_attitude_control.max_torque = Vector3::Constant(30.0);
+  for (int i = 0; i < 8; ++i) {
+    ExternalWrenchScript w;
+    w.kind = WrenchProfile::kRamp;
+    w.frame = i < 4 ? "" : "satellite_bus";
+    w.start = 0.0;
+    w.duration = 0.5;
+    w.wrench << 16.7, 17.2, 7.2, 0.0, 0.0, 0.0;
+    if (i % 2 == 1) w.wrench = -w.wrench;
+    o.wrenches.push_back(w);
+  }
+  RunPlant(st, o);
+}
+BENCHMARK(BM_PlantStep_WithWrenchesAndAttitudeControl)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

@@ -113,8 +113,10 @@ bool CartesianImpedanceController::UpdateModel() {
 }
 
 const MatrixX& CartesianImpedanceController::PlantJointInertia() {
-  // (22) from the mass matrix of the last UpdateTaskModel.
-  ComputeReducedDynamics(model_, data_, J_full_, b_theta_, /*compute_lambda=*/false);
+  // (22) from the mass matrix of the last UpdateTaskModel; law (27)'s task model formed it
+  // there already (FloatingBaseLaw::TaskModel, the same inputs), so it is reused.
+  if (law_->law() != CartesianLaw::kFloatingBase27)
+    ComputeReducedDynamics(model_, data_, J_full_, b_theta_, /*compute_lambda=*/false);
   return data_.M_sigma;
 }
 

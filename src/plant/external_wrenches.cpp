@@ -39,6 +39,28 @@ double ScriptTime(const PlantData& d, double t) {
   return d.t0_step + std::clamp(t - d.t0_step, 1e-9 * d.h_step, (1.0 - 1e-9) * d.h_step);
 }
 
+void ScriptedWrenches(const PlantModel& m, double t_eval, const VectorX& v, PlantData* d,
+                      WrenchPowers* powers) {
+  const std::vector<ExternalWrenchScript>& wrenches = m.options.wrenches;
+  if (wrenches.empty()) return;
+  // One twist per site (several scripts may share it), not one J v per script; a plain
+  // column loop (Eigen's dynamic GEMV costs more than the 6 x nv arithmetic).
+  const int nv = static_cast<int>(v.size());
+  for (SiteWrench& s : d->sites) {
+    Vector6 V = Vector6::Zero();
+    for (int c = 0; c < nv; ++c) V += s.J.col(c) * v[c];
+    s.V = V;
+  }
+  for (std::size_t i = 0; i < wrenches.size(); ++i) {
+    const double scale = ProfileScale(wrenches[i], t_eval);
+    if (scale == 0.0) continue;
+    SiteWrench& s = d->sites[m.wrench_site[i]];
+    const Vector6 F = scale * wrenches[i].wrench;
+    s.F += F;
+    powers->external += F.dot(s.V);  // F^T V_F with V_F = J_F v (world, frame origin)
+  }
+}
+
 WrenchPowers ExternalWrenches(const PlantModel& m, const Data& kin, double t, const VectorX& v,
                               const std::vector<BodyState>& bodies, PlantData* d, bool scripted) {
   WrenchPowers powers;
@@ -51,14 +73,7 @@ WrenchPowers ExternalWrenches(const PlantModel& m, const Data& kin, double t, co
   }
   const PlantOptions& opt = m.options;
   const double t_eval = ScriptTime(*d, t);
-  for (std::size_t i = 0; scripted && i < opt.wrenches.size(); ++i) {
-    const double scale = ProfileScale(opt.wrenches[i], t_eval);
-    if (scale == 0.0) continue;
-    SiteWrench& s = d->sites[m.wrench_site[i]];
-    const Vector6 F = scale * opt.wrenches[i].wrench;
-    s.F += F;
-    powers.external += F.dot(s.J * v);  // F^T V_F with V_F = J_F v (world, frame origin)
-  }
+  if (scripted) ScriptedWrenches(m, t_eval, v, d, &powers);
   for (std::size_t i = 0; i < opt.walls.size(); ++i) {
     const int site = m.wall_site[i];
     SiteWrench& s = d->sites[site];

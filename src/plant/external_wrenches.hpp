@@ -27,6 +27,11 @@ WrenchPowers ExternalWrenches(const PlantModel& m, const Data& kin, double t, co
                               const std::vector<BodyState>& bodies, PlantData* d,
                               bool scripted = true);
 
+/// Adds the scripted wrenches at script time t_eval to d->sites[].F (their J set) and their
+/// power at velocity v to powers->external. No allocation.
+void ScriptedWrenches(const PlantModel& m, double t_eval, const VectorX& v, PlantData* d,
+                      WrenchPowers* powers);
+
 /// The time at which the scripts are read at stage time t: inside an RK step, strictly inside
 /// the substep (an edge on a substep boundary belongs wholly to one side).
 double ScriptTime(const PlantData& d, double t);

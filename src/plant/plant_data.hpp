@@ -27,6 +27,7 @@ struct SiteWrench {
   Vector6 F = Vector6::Zero();  ///< total wrench on the robot at the frame origin, world axes
   Vector3 p = Vector3::Zero();  ///< multirate stage: the frame origin, world
   Vector3 v = Vector3::Zero();  ///< multirate stage: its velocity, world
+  Vector6 V = Vector6::Zero();  ///< its twist J v, for the scripted wrenches' power
 };
 
 /// The robot's and the free bodies' state at one RK stage (or at the current time).

@@ -57,15 +57,7 @@ WrenchPowers SplitOde::FastForce(double t, const VectorX& x, const double w[3]) 
   }
   for (Vector6& bw : d_.body_wrench) bw.setZero();
   const PlantOptions& opt = m_.options;
-  const double t_eval = ScriptTime(d_, t);
-  for (std::size_t i = 0; i < opt.wrenches.size(); ++i) {
-    const double scale = ProfileScale(opt.wrenches[i], t_eval);
-    if (scale == 0.0) continue;
-    SiteWrench& site = d_.sites[m_.wrench_site[i]];
-    const Vector6 F = scale * opt.wrenches[i].wrench;
-    site.F += F;
-    powers.external += F.dot(site.J * s.v);  // F^T V_F with V_F = J_F v
-  }
+  ScriptedWrenches(m_, ScriptTime(d_, t), s.v, &d_, &powers);
   for (std::size_t i = 0; i < opt.walls.size(); ++i) {
     SiteWrench& site = d_.sites[m_.wall_site[i]];
     const ContactForce c = WallContactForce(opt.walls[i], site.p, site.v);

@@ -46,23 +46,31 @@ TEST_P(ImpedanceOnRobot, TaskModelIsTheChosenLaws) {
   const VectorX bt = ShapedInertia(robot);
   CartesianImpedanceController c(robot.model, robot.model.tcp_frame, bt, p,
                                  robot.HomeConfiguration());
-  const VectorX q = FullConfiguration(robot, robot.q_home);
-  c.UpdateKinematics(q, VectorX::Zero(robot.model.nv));
-  ASSERT_TRUE(c.UpdateModel());
-  EXPECT_EQ(c.law().law(), GetParam());
-  // Independent task models: M_sigma (22) / J_gen for (27), M + B_theta / J_m for (36).
-  Data d(robot.model);
-  const Matrix6X J_full = testing::TcpJacobianAndMassMatrix(robot.model, d, q);
-  const MatrixX Mb = d.M.topLeftCorner(6, 6), Mc = d.M.topRightCorner(6, 7);
-  MatrixX M = d.M.bottomRightCorner(7, 7);
-  M.diagonal() += bt;
-  Matrix6X J = J_full.rightCols(7);
-  if (GetParam() == CartesianLaw::kFloatingBase27) {
-    M -= Mc.transpose() * Mb.inverse() * Mc;
-    J -= J_full.leftCols(6) * Mb.inverse() * Mc;
+  for (int trial = 0; trial < 3; ++trial) {  // home, then two moved poses
+    VectorX joints = robot.q_home;
+    for (int j = 0; j < 7 && trial > 0; ++j) joints[j] += 0.3 * std::sin(1.3 * trial + j);
+    const VectorX q = FullConfiguration(robot, joints);
+    c.UpdateKinematics(q, VectorX::Constant(robot.model.nv, 0.1 * trial));
+    ASSERT_TRUE(c.UpdateModel());
+    EXPECT_EQ(c.law().law(), GetParam());
+    // Independent task models: M_sigma (22) / J_gen for (27), M + B_theta / J_m for (36).
+    Data d(robot.model);
+    const Matrix6X J_full = testing::TcpJacobianAndMassMatrix(robot.model, d, q);
+    const MatrixX Mb = d.M.topLeftCorner(6, 6), Mc = d.M.topRightCorner(6, 7);
+    MatrixX M = d.M.bottomRightCorner(7, 7);
+    M.diagonal() += bt;
+    const MatrixX M_sigma = M - Mc.transpose() * Mb.inverse() * Mc;
+    Matrix6X J = J_full.rightCols(7);
+    if (GetParam() == CartesianLaw::kFloatingBase27) {
+      M = M_sigma;
+      J -= J_full.leftCols(6) * Mb.inverse() * Mc;
+    }
+    EXPECT_LT((c.task_inertia() - M).norm(), 1e-9 * M.norm()) << "trial " << trial;
+    EXPECT_LT((c.task_jacobian() - J).norm(), 1e-9 * J.norm()) << "trial " << trial;
+    // The position loop's plant inertia is M_sigma whatever the law ((27) reuses its task
+    // model's, (36) forms it).
+    EXPECT_LT((c.PlantJointInertia() - M_sigma).norm(), 1e-9 * M_sigma.norm()) << "trial " << trial;
   }
-  EXPECT_LT((c.task_inertia() - M).norm(), 1e-9 * M.norm());
-  EXPECT_LT((c.task_jacobian() - J).norm(), 1e-9 * J.norm());
 }
 
 TEST_P(ImpedanceOnRobot, AtRestTheWrenchIsTheFullSpringWithOrWithoutTank) {
@@ -84,8 +92,7 @@ TEST_P(ImpedanceOnRobot, AtRestTheWrenchIsTheFullSpringWithOrWithoutTank) {
     ref.X_WD = c.state().X_WT;
     ref.X_WD.translation() += Vector3(0.01, -0.005, 0.002);
     VectorX tau(7);
-    const std::uint32_t status =
-        c.Compute(ref, q.tail(7), VectorX::Zero(7), 2.5e-4, tau);
+    const std::uint32_t status = c.Compute(ref, q.tail(7), VectorX::Zero(7), 2.5e-4, tau);
     EXPECT_EQ(status & (kControlTankEmpty | kControlSaturated), 0u);
     // v = 0: no damping, no Phi, no feed-forward: F_c = -A^T K_c(q) e_x.
     const PoseError err = ComputePoseError(c.state().X_WT, ref.X_WD);

@@ -1,7 +1,7 @@
 // Accuracy of the plant step on the excited stiff wrist mode (docs/plant.md, "Integrator"): the
 // built-in floating arm with its wrist spring deflected (the ~510 Hz mode, omega h = 0.4 at
-// 8 kHz, 0.11 at the default 28 kHz) and multi-sine motor torques over 2 s, against a fine reference (RK4 of the whole
-// system with 64 substeps, omega h = 0.05).
+// 8 kHz, 0.11 at the default 28 kHz) and multi-sine motor torques over 2 s, against a fine
+// reference (RK4 of the whole system with 64 substeps, omega h = 0.05).
 #include <gtest/gtest.h>
 
 #include <cmath>
