@@ -1,5 +1,6 @@
 #include "slow_terms.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -34,18 +35,23 @@ bool CholeskyInPlace(MatrixX& A) {
 }
 
 // B := (L L^T)^-1 B for a row-major B (nv x m): the m right-hand sides are updated together, so
-// the inner loops run over contiguous, independent entries.
-void CholeskySolve(const MatrixX& L, RowMatrixX& B) {
+// the inner loops run over contiguous, independent entries. Columns 1.. of B are the unit
+// vectors e_{r0}, e_{r0 + 1}, ...: in L Y = B column c stays zero above row r0 + c - 1, so the
+// forward pass at row k updates only the columns already nonzero (the same numbers: the skipped
+// updates would add zeros).
+void CholeskySolve(const MatrixX& L, int r0, RowMatrixX& B) {
   const int n = static_cast<int>(L.rows());
   const int m = static_cast<int>(B.cols());
   for (int k = 0; k < n; ++k) {  // L Y = B
+    // Column 0 and the units e_{<= k}.
+    const int active = std::clamp(k - r0 + 2, 1, m);
     double* __restrict bk = B.row(k).data();
     const double inv = 1.0 / L(k, k);
-    for (int c = 0; c < m; ++c) bk[c] *= inv;
+    for (int c = 0; c < active; ++c) bk[c] *= inv;
     for (int i = k + 1; i < n; ++i) {
       double* __restrict bi = B.row(i).data();
       const double l = L(i, k);
-      for (int c = 0; c < m; ++c) bi[c] -= l * bk[c];
+      for (int c = 0; c < active; ++c) bi[c] -= l * bk[c];
     }
   }
   for (int k = n - 1; k >= 0; --k) {  // L^T Z = Y
@@ -94,7 +100,7 @@ void EvaluateNode(const PlantModel& m, const PlantState& s, PlantData* d, SlowNo
   B.setZero();
   B.col(0) = tau;
   for (int c = 0; c < cols; ++c) B(c0 + c, 1 + c) = 1.0;
-  CholeskySolve(L, B);
+  CholeskySolve(L, c0, B);
   node->a = B.col(0);
   node->Minv = B.rightCols(cols);
 }
