@@ -40,13 +40,14 @@ variants:
     thresholds: {min_position_error: 0.1, min_tank_energy: 0.1, min_passivity_margin: -0.05,
                  max_torque_jump: 15.0}
   # The same with failure_reaction: reconfigure (the default) is NOT safe: the 6-joint law
-  # treats the failed joint as fixed, but a limp joint moves (up to 0.44 rad/s); the arm rings
-  # at ~7 Hz, the tank fills from 2 to 10 J, V1's margin falls to -8.3 J and the TCP stops 19 mm
-  # off its goal. Shown here as the expected failure (the evidence: the error).
+  # treats the failed joint as fixed, but a limp joint moves; the TCP reaches its goal (2.1 mm
+  # at most, 0.3 mm at the end) but the loop is not passive: the tank fills from 2 to its 10 J
+  # bound, V1's margin falls to -8.1 J and the torques ring (3.2 Nm RMS above 20 Hz). Shown
+  # here as the expected failure (the evidence: V1's margin; docs/results.md#limp-impedance).
   limp5_impedance_reconfigure:
     controller: {mode: impedance}
     faults: [{kind: limp, joint: 5, start: 3.0}]
-    thresholds: {expect_unstable: true, min_position_error: 0.01}
+    thresholds: {expect_unstable: true, max_passivity_margin: -1.0}
   # 50 ms of NaN: bridged (degraded, back to nominal after the window); the run equals the
   # fault-free point_to_point/impedance (0.66 mm, 0.09 Nm per tick).
   nan_tau2_impedance:

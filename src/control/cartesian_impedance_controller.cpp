@@ -99,8 +99,12 @@ bool CartesianImpedanceController::UpdateModel() {
     Phi_.noalias() = -(Lambda_ * drift_.drift());
     tank_.InertiaUpdated(Lambda_);  // (34): the port books 1/2 e_d^T Lambda_dot e_d
   }
-  // (23) dynamically consistent null-space projector.
+  // (23) dynamically consistent null-space projector. With a failed drive the remaining joints
+  // may be no more than the task's 6: then there is no null space, and (23) with a
+  // singularity-damped Lambda is not a projector - the posture torque leaked into the task and
+  // held the TCP tens of mm off its goal (docs/results.md#joint-lock-study).
   ComputeNullspaceProjector(J_, JMinv_, Lambda_, N_, scratch_);
+  if (n_ - masked_.count() <= 6) N_.setZero();
   // (7) gains at the model rate.
   gains_.Update(Lambda_, Lambda_sqrt_);
   // Is K_c_const still a lower bound (K_c - K_c_const PSD)? A Cholesky answers in ~50 ns; the

@@ -185,6 +185,7 @@ std::vector<Check> EvaluateThresholds(const ThresholdConfig& th, const Metrics& 
   upper("settling_time", th.max_settling_time, m.settling_time);
   lower("min_tank_energy", th.min_tank_energy, m.min_tank_energy);
   lower("passivity_margin", th.min_passivity_margin, m.passivity_margin);
+  upper("passivity_margin", th.max_passivity_margin, m.passivity_margin);
   upper("max_motor_torque", th.max_motor_torque, m.max_motor_torque);
   upper("max_torque_jump", th.max_torque_jump, m.max_torque_jump);
   upper("max_torque_ripple", th.max_torque_ripple, m.max_torque_ripple);

@@ -112,10 +112,11 @@ void ThresholdConfig::Validate(const ParamPath& at, const ParamContext&) const {
   if (!expect_unstable) return;
   // Without evidence the claim "unstable" could not fail: require a threshold that a stable
   // run violates (a lower bound).
-  const bool evidence = min_position_error || min_base_attitude_drift || min_overshoot;
+  const bool evidence =
+      min_position_error || min_base_attitude_drift || min_overshoot || max_passivity_margin;
   at.Check(evidence, "expect_unstable",
            "needs at least one threshold that a stable run fails (its evidence), e.g. "
-           "min_position_error, min_base_attitude_drift or min_overshoot");
+           "min_position_error, min_base_attitude_drift, min_overshoot or max_passivity_margin");
 }
 
 /// Each fault (Fault::Validate for the robot), and what relates it to the run: it starts

@@ -208,6 +208,23 @@ Scenario Short(const std::vector<std::string>& sets = {}) {
   return LoadScenarioString("name: short\n", "short.yaml", "", all).front();
 }
 
+// A joint locked at mid-path of point_to_point (faults/lock3_impedance, t = 3 s): the 6 remaining
+// joints still reach the goal in impedance mode, as position mode does (docs/results.md
+// #joint-lock-study). Before, (23) with the singularity-damped Lambda of the 6-joint task was no
+// projector and the posture torque held the TCP off: 51.7 mm (joint 2), 19.4 mm (5), 37.4 mm (7).
+TEST(JointLock, ImpedanceModeKeepsTheTaskWithTheSixRemainingJoints) {
+  for (const int joint : {2, 5, 7}) {
+    const std::string fault =
+        "faults=[{kind: lock, joint: " + std::to_string(joint) + ", start: 3.0}]";
+    for (const Scenario& s : LoadBuiltinScenario("faults", {fault})) {
+      if (s.variant != "lock3_impedance") continue;
+      const RunResult r = RunScenario(s);
+      ASSERT_EQ(r.status, RunStatus::kCompleted) << Describe(r);
+      EXPECT_LT(r.metrics.final_position_error, 1e-3) << "joint " << joint << ": " << Describe(r);
+    }
+  }
+}
+
 std::vector<std::string> Lines(const std::string& path) {
   std::ifstream in(path);
   std::vector<std::string> out;

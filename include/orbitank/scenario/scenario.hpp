@@ -200,6 +200,7 @@ struct ThresholdConfig {
   std::optional<double> min_interval_margin;      ///< [J] worst interval, controller's V1
   std::optional<double> min_true_energy_margin;   ///< [J] worst interval, true energy
   std::optional<double> max_true_energy_margin;   ///< [J] ... must fall below (violation shown)
+  std::optional<double> max_passivity_margin;    ///< [J] V1's margin must fall below (shown)
   std::optional<double> max_singular_ticks;       ///< control ticks with the singularity floor on
   std::optional<double> max_event_torque_jump;    ///< [Nm per tick] around any timed event
   std::optional<double> max_event_tcp_jump;       ///< [m] change of the TCP error at an event
@@ -241,6 +242,9 @@ struct ThresholdConfig {
     a("max_true_energy_margin", max_true_energy_margin, "J",
       "the true-energy margin with the named ports must fall below this (evidence of a "
       "violation shown on purpose)");
+    a("max_passivity_margin", max_passivity_margin, "J",
+      "the controller's own margin (39) must fall below this (evidence of a violation shown on "
+      "purpose)");
     a("max_singular_ticks", max_singular_ticks, "",
       "control ticks with the singularity floor active (status singular)");
     a("max_event_torque_jump", max_event_torque_jump, "Nm",
