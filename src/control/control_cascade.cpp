@@ -10,9 +10,6 @@ namespace orbitank {
 namespace {
 
 // |q_d_dot| below this [rad/s] on every joint: the reference is at rest.
-constexpr double kReferenceAtRest = 1e-6;
-// max |q_d - q_hat| [rad] below which the observer's standstill hold may act (0.08 mm at 0.8 m).
-constexpr double kHoldError = 1e-4;
 
 int ResolveFrame(const Robot& robot, const std::string& name) {
   if (name.empty()) {
@@ -130,6 +127,7 @@ ControlCascade::ControlCascade(const Robot& robot, const CascadeParams& params)
   tau_d_imp_held_.setZero(n_);
   saturated_.setConstant(n_, false);
   integrator_hold_.setConstant(n_, false);
+  observer_hold_.setConstant(n_, false);
   ik_active_.setConstant(n_, true);
   diag_.mode = mode_;
   FillTankDiagnostics(false);  // the tank holds T(0) from the start, before any activation
@@ -386,18 +384,7 @@ std::uint32_t ControlCascade::OuterLoop(double w_pos, double dt) {
 bool ControlCascade::InnerLoop(const Measurement& m, double w_pos, double dt) {
   // Joint level: (11) + friction observer, and -K_D theta_dot in position mode
   // (interpretation.md#table-1).
-  // Standstill hold of the observer (and the integrator): position mode with the reference at
-  // rest (during a commanded motion the observer must help the motor break away).
-  // Only near the goal (every joint within kHoldError): farther off the observer must help the
-  // motors break away to get there.
-  // With a Cartesian target "at rest" is the target's twist: the IK's dq_ref also carries its
-  // pose-error feedback on the (noisy) navigation reading, never exactly 0, so the hold never
-  // engaged and the PI observer hunted against stiction (robustness/position_heavy_soft).
-  const double ref_rate =
-      cartesian_target_ ? cart_ref_.V_D.cwiseAbs().maxCoeff() : dq_d_.cwiseAbs().maxCoeff();
-  friction_.SetStandstillHold(mode_ == ControlMode::kPosition && w_pos >= 1.0 &&
-                              ref_rate < kReferenceAtRest &&
-                              (q_d_ - q_hat_).cwiseAbs().maxCoeff() < kHoldError);
+  UpdateObserverHold(w_pos);
   const VectorX& tau_f_hat = friction_.Estimate(m.theta, m.dtheta);
   torque_.Compute(tau_d_, m.tau, tau_f_hat, u_);
   position_.MotorDamping(m.dtheta, kd_term_);

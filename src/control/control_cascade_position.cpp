@@ -1,14 +1,22 @@
 // ControlCascade, position mode: the pole placement of the joint position controller on each
 // joint's two-mass model at the current model (state_feedback_design.hpp), and its check at the
 // robot's home pose (docs/controllers.md, "Joint position controller"); entering the mode, its
-// blend weight and the IK reference between IK steps.
+// blend weight, the IK reference between IK steps and the friction observer's standstill hold.
 #include <algorithm>
+#include <cmath>
 
 #include "orbitank/common/error.hpp"
 #include "orbitank/control/control_cascade.hpp"
 #include "orbitank/control/smooth_step.hpp"
 
 namespace orbitank {
+
+namespace {
+// max |q_d - q_hat| [rad] below which the observer's standstill hold may act (0.08 mm at 0.8 m).
+constexpr double kHoldError = 1e-4;
+// A joint whose share of the reference's joint rate is below this is not moved by the path.
+constexpr double kRestShare = 0.01;
+}  // namespace
 
 void ControlCascade::RequireStablePositionDesign() {
   // The position loop's poles are placed on the model at the robot's home pose: a bandwidth
@@ -75,6 +83,27 @@ double ControlCascade::PositionWeight(double dt) {
   const double s = SmoothStep(blend_);
   const bool blending = blend_ < 1.0 || s < 1.0;
   return (mode_ == ControlMode::kPosition) ? s : (blending ? 1.0 - s : 0.0);
+}
+
+void ControlCascade::UpdateObserverHold(double w_pos) {
+  // Standstill hold of the observer (and the integrator), per joint: position mode, the joint's
+  // reference at rest and the joint within kHoldError of it. "At rest" is the joint's share of
+  // the reference's open-loop joint rate, J^+ V_D with a Cartesian target: a joint the path does
+  // not move (below kRestShare of the fastest joint; every joint once the reference stops) is
+  // held by stiction, where the observer would only hunt around zero speed (the Coulomb torque
+  // flips with the speed's sign, the estimate follows 15 Hz late: a limit cycle of 10-20 Hz,
+  // docs/controllers.md "Standstill"). A joint the path moves, however slowly at its start or
+  // end, keeps the observer: it must help the motor break away. J^+ V_D holds neither the
+  // pose-error feedback on the noisy navigation reading nor the measured base twist (which
+  // carries the arm's own hunting back into dq_ref).
+  const bool on = mode_ == ControlMode::kPosition && w_pos >= 1.0;
+  const VectorX& rate = cartesian_target_ ? ik_->dq_task() : dq_d_;
+  const double at_rest = kRestShare * rate.cwiseAbs().maxCoeff();
+  for (int j = 0; j < n_; ++j) {
+    observer_hold_[j] =
+        on && std::abs(rate[j]) <= at_rest && std::abs(q_d_[j] - q_hat_[j]) < kHoldError;
+  }
+  friction_.SetStandstillHold(observer_hold_);
 }
 
 }  // namespace orbitank

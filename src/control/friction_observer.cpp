@@ -39,6 +39,7 @@ FrictionObserver::FrictionObserver(ConstRefVectorX B, ConstRefVectorX max_defaul
     v->setZero(n);
   }
   still_.setConstant(n, false);
+  hold_.setConstant(n, true);
 }
 
 void FrictionObserver::Reset(ConstRefVectorX theta, ConstRefVectorX dtheta) {
@@ -72,7 +73,7 @@ void FrictionObserver::Propagate(ConstRefVectorX u_c, ConstRefVectorX tau, doubl
   const double leak = std::exp(-dt / params_.leak_time);
   for (int j = 0; j < theta_n_.size(); ++j) {
     speed_[j] += a * (std::abs(dtheta_[j]) - speed_[j]);
-    still_[j] = hold_ && v_still > 0.0 && speed_[j] < v_still &&
+    still_[j] = hold_[j] && v_still > 0.0 && speed_[j] < v_still &&
                 std::abs(u_c[j] - tau[j]) < params_.standstill_effort;
     if (still_[j]) {
       // Standstill: the estimate moves into the offset (continuous), the nominal motor follows

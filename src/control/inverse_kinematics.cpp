@@ -32,6 +32,7 @@ InverseKinematics::InverseKinematics(const Model& model, ConstRefVectorX default
   q_ref_.setZero(n);
   dq_ref_.setZero(n);
   dq_ff_.setZero(n);
+  dq_task_.setZero(n);
   dq0_.setZero(n);
   scratch_.setZero(n);
   q_posture_ = params.q_posture.size() ? params.q_posture : VectorX::Zero(n);
@@ -186,6 +187,7 @@ const VectorX& InverseKinematics::Step(const Isometry3& X_WB, const Isometry3& X
   // The open-loop part alone (no pose-error feedback, no null-space terms): its rate of change is
   // the joint acceleration the reference asks for, free of the navigation noise in e_x.
   pinv_.Solve(J_, tw_ff, dq_ff_);
+  pinv_.Solve(J_, V_D, dq_task_);  // the task's own share, for the observer's standstill hold
   return q_ref_;
 }
 

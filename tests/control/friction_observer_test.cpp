@@ -158,6 +158,30 @@ TEST(FrictionObserver, BoundedAtStandstillNoWindupToStiction) {
   }
 }
 
+// The hold per joint (the cascade holds only the joints whose reference is at rest): two stuck
+// motors asked the same 0.5 Nm, joint 1 held, joint 2 not. Joint 1's estimate stays 0; joint 2's
+// integrates the effort (the ramp towards breakaway a moving reference needs). With one flag for
+// all joints, a joint the path moves could not keep its observer while another is held.
+TEST(FrictionObserver, StandstillHoldPerJoint) {
+  FrictionObserverParams p;
+  FrictionObserver obs(VectorX::Constant(2, 2.0), VectorX::Constant(2, 15.0), p);
+  const VectorX th = VectorX::Zero(2), dth = VectorX::Zero(2), tau = VectorX::Zero(2);
+  const VectorX uc = VectorX::Constant(2, 0.5);
+  obs.Reset(th, dth);
+  Eigen::Array<bool, Eigen::Dynamic, 1> hold(2);
+  hold << true, false;
+  obs.SetStandstillHold(hold);
+  for (int k = 0; k < 2000; ++k) {  // 0.5 s at 4 kHz
+    obs.Estimate(th, dth);
+    obs.Propagate(uc, tau, 2.5e-4);
+  }
+  const VectorX& est = obs.Estimate(th, dth);
+  EXPECT_LT(std::abs(est[0]), 1e-9);
+  EXPECT_GT(std::abs(est[1]), 5.0);
+  EXPECT_TRUE(obs.still()[0]);
+  EXPECT_FALSE(obs.still()[1]);
+}
+
 TEST(FrictionObserver, RejectsBadParameters) {
   VectorX B = VectorX::Ones(2), m = VectorX::Ones(2);
   FrictionObserverParams p;

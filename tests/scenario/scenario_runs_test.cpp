@@ -109,11 +109,11 @@ TEST_P(BuiltinScenario, RunsAndMeetsItsThresholds) {
     // joint 4 with the printed K_S was 0.35 Nm) in any run, except the runs built to show an
     // instability (expect_unstable) and the known exceedances below, each with its
     // measured value: steps and contacts excite the torque loops (transients, not a sustained
-    // oscillation), and position_heavy_soft (0.055 Nm, was 2.95 Nm before the IK's navigation
-    // filter) has the PI observer hunting at ~25 Hz against stiction in its first second at rest
-    // (docs/controllers.md, "Known limitations").
+    // oscillation). position_heavy_soft (0.054 Nm) and near_limit_position (0.063 Nm) had joints
+    // the path does not move hunting at 10-20 Hz around zero speed, the observer against the
+    // Coulomb torque's sign flips, until the standstill hold became per joint (0.038 / 0.007 Nm,
+    // docs/controllers.md "Standstill").
     static const std::map<std::string, double> known = {
-        {"robustness/position_heavy_soft", 0.06},
         {"tank_depletion/large_tank", 1.7},
         {"tank_depletion/small_tank", 1.7},
         {"step_response/pi_observer", 0.3},
@@ -132,8 +132,7 @@ TEST_P(BuiltinScenario, RunsAndMeetsItsThresholds) {
         {"interaction/wall_tank", 0.07},
         {"interaction/wall_no_tank", 0.07},
         {"events/stiffness_under_contact", 0.08},  // the wall contact of interaction/wall_*
-        {"position_paths/near_limit_position", 0.07},
-        {"faults/lock3_impedance", 0.08},  // the brake stops motor 3 at once: 0.075 Nm
+        {"faults/lock3_impedance", 0.08},          // the brake stops motor 3 at once: 0.075 Nm
         // The safe hold damps the motors, not the links: their elastic swing against the
         // stopped motors rings on (1.93 Nm, docs/controllers.md#supervisor).
         {"faults/limp5_impedance", 2.0}};

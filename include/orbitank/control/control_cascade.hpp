@@ -229,6 +229,7 @@ class ControlCascade : public Controller, public Telemetry {
   /// tau_d of the outer loop(s), blended and clamped; returns status bits.
   std::uint32_t OuterLoop(double w_pos, double dt);
   /// u from tau_d: (11), friction observer, K_D term, saturation; false if not finite.
+  void UpdateObserverHold(double w_pos);
   bool InnerLoop(const Measurement& m, double w_pos, double dt);
   void Saturate(double dt, RefVectorX u);
   void Emit(Command* cmd);  // u -> cmd, remembered for the rate limit
@@ -271,7 +272,7 @@ class ControlCascade : public Controller, public Telemetry {
   VectorX q_full_, v_full_, q_hat_, dq_hat_, deflection_rate_, tau_d_pos_, tau_d_imp_, tau_d_, u_,
       u_c_, u_prev_, kd_term_, u_max_, du_max_, tau_d_max_, posture_,
       tau_d_imp_held_;  // the impedance torque of the tick before a reconfiguration
-  Eigen::Array<bool, Eigen::Dynamic, 1> saturated_, integrator_hold_;
+  Eigen::Array<bool, Eigen::Dynamic, 1> saturated_, integrator_hold_, observer_hold_;
   JointMask ik_active_;  // the IK's active joints: the drives that have not failed
 };
 

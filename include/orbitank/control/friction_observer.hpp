@@ -86,9 +86,14 @@ class FrictionObserver {
   /// Advances the nominal motor B theta_n_dd = u_c - tau over dt (exact for a held u_c, tau);
   /// at standstill synchronizes it to the last measurement and leaks the estimate.
   void Propagate(ConstRefVectorX u_c, ConstRefVectorX tau, double dt);
-  /// Standstill handling on/off at run time (the cascade: on in position mode only; the
-  /// impedance mode keeps the plain observer, whose estimate at rest its tests rely on).
-  void SetStandstillHold(bool on) { hold_ = on; }
+  /// Standstill handling on/off at run time, for every joint.
+  void SetStandstillHold(bool on) { hold_.setConstant(on); }
+  /// Per joint (the cascade: in position mode, the joints whose reference is at rest and that are
+  /// near it; the impedance mode keeps the plain observer, whose estimate at rest its tests rely
+  /// on). A mask of another size than n is ignored (no allocation).
+  void SetStandstillHold(const Eigen::Ref<const Eigen::Array<bool, Eigen::Dynamic, 1>>& hold) {
+    if (hold.size() == hold_.size()) hold_ = hold;
+  }
   /// Joints detected still at the last Propagate.
   const Eigen::Array<bool, Eigen::Dynamic, 1>& still() const { return still_; }
 
@@ -104,8 +109,7 @@ class FrictionObserver {
   VectorX B_, max_;
   double L_v_ = 0.0, L_p_ = 0.0;
   VectorX theta_n_, dtheta_n_, tau_f_hat_, offset_, speed_, theta_, dtheta_;
-  Eigen::Array<bool, Eigen::Dynamic, 1> still_;
-  bool hold_ = true;
+  Eigen::Array<bool, Eigen::Dynamic, 1> still_, hold_;
 };
 
 }  // namespace orbitank

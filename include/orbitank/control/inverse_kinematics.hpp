@@ -93,6 +93,9 @@ class InverseKinematics {
   /// The feed-forward part J^+ (V_D - J_b V_b) of the last dq_ref (no pose-error feedback, no
   /// null-space motion): its difference over one step is the reference's joint acceleration.
   const VectorX& dq_feedforward() const { return dq_ff_; }
+  /// The task's own joint rate J^+ V_D at the last Step (no base reaction, no feedback): which
+  /// joints the path moves (the observer's standstill hold, control_cascade.cpp).
+  const VectorX& dq_task() const { return dq_task_; }
   /// Pose error of the reference configuration at the last Step.
   const Vector6& task_error() const { return task_error_; }
   /// Joints held at a hard limit in the last Step (empty set = none).
@@ -115,7 +118,8 @@ class InverseKinematics {
   InverseKinematicsParams params_;
   Data data_;
   DampedPseudoInverse pinv_;
-  VectorX q_full_, q_ref_, dq_ref_, dq_ff_, dq0_, scratch_, q_posture_, max_rate_, q_lo_, q_hi_;
+  VectorX q_full_, q_ref_, dq_ref_, dq_ff_, dq_task_, dq0_, scratch_, q_posture_, max_rate_, q_lo_,
+      q_hi_;
   Matrix6X J_full_, J_;
   JointMask active_, clamped_, use_;
   Vector6 task_error_ = Vector6::Zero();
