@@ -9,8 +9,6 @@
 namespace orbitank {
 namespace {
 
-// |q_d_dot| below this [rad/s] on every joint: the reference is at rest.
-
 int ResolveFrame(const Robot& robot, const std::string& name) {
   if (name.empty()) {
     ORBITANK_THROW_UNLESS(robot.model.tcp_frame >= 0, "control cascade: robot '", robot.name,

@@ -228,8 +228,9 @@ class ControlCascade : public Controller, public Telemetry {
   double PositionWeight(double dt);
   /// tau_d of the outer loop(s), blended and clamped; returns status bits.
   std::uint32_t OuterLoop(double w_pos, double dt);
-  /// u from tau_d: (11), friction observer, K_D term, saturation; false if not finite.
+  /// The friction observer's standstill hold per joint (position mode, control_cascade_position).
   void UpdateObserverHold(double w_pos);
+  /// u from tau_d: (11), friction observer, K_D term, saturation; false if not finite.
   bool InnerLoop(const Measurement& m, double w_pos, double dt);
   void Saturate(double dt, RefVectorX u);
   void Emit(Command* cmd);  // u -> cmd, remembered for the rate limit
