@@ -6,6 +6,9 @@
 name: events
 description: "timed events: the stiffness doubled while pressing a wall, a mode switch during motion, a new goal"
 duration: 4.0
+# The built-in runs log at 25 Hz: a compact default output (docs/results.md#output-size); the
+# step responses keep 100 Hz, `orbitank run --full-log` logs every control tick.
+output: {log_rate_hz: 25}
 controller:
   observer_kind: p
 variants:

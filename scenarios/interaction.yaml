@@ -10,6 +10,9 @@
 name: interaction
 description: "push a compliant wall / a floating target 1.5 cm deep, slide, retract; tank vs no tank"
 duration: 5.0
+# The built-in runs log at 25 Hz: a compact default output (docs/results.md#output-size); the
+# step responses keep 100 Hz, `orbitank run --full-log` logs every control tick.
+output: {log_rate_hz: 25}
 trajectory:
   kind: waypoints
   start: 0.3

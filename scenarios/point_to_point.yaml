@@ -6,6 +6,9 @@ name: point_to_point
 description: "0.27 m point-to-point move with a 11.5 deg yaw, 5 s; impedance vs position mode"
 figure: "Figs. 4, 5"
 duration: 7.0
+# The built-in runs log at 25 Hz: a compact default output (docs/results.md#output-size); the
+# step responses keep 100 Hz, `orbitank run --full-log` logs every control tick.
+output: {log_rate_hz: 25}
 trajectory:
   kind: point_to_point
   start: 0.5

@@ -7,6 +7,9 @@ name: position_paths
 description: "position mode on an 8 cm circle, a 1 rad + 0.15 m move and a path near a joint limit"
 figure: ""
 duration: 13.0
+# The built-in runs log at 25 Hz: a compact default output (docs/results.md#output-size); the
+# step responses keep 100 Hz, `orbitank run --full-log` logs every control tick.
+output: {log_rate_hz: 25}
 trajectory:
   kind: waypoints
   start: 0.5

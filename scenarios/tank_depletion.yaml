@@ -6,6 +6,9 @@
 name: tank_depletion
 description: "8 cm step with a 0.3 J tank (delta 0.1): fallback to K_c_const without torque jump"
 duration: 4.0
+# The built-in runs log at 25 Hz: a compact default output (docs/results.md#output-size); the
+# step responses keep 100 Hz, `orbitank run --full-log` logs every control tick.
+output: {log_rate_hz: 25}
 trajectory:
   kind: step
   start: 0.3

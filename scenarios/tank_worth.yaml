@@ -10,6 +10,9 @@
 name: tank_worth
 description: "25 N load carried 0.3 m and released, twice: no tank pumps energy, the tank pays"
 duration: 16.0
+# The built-in runs log at 25 Hz: a compact default output (docs/results.md#output-size); the
+# step responses keep 100 Hz, `orbitank run --full-log` logs every control tick.
+output: {log_rate_hz: 25}
 trajectory:
   kind: waypoints
   start: 1.0

@@ -197,7 +197,8 @@ RunCommand::RunCommand(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   cmd_->add_flag("--no-plots", no_plots_, "skip the gnuplot PNGs");
   cmd_->add_flag("--full-log", full_log_,
-                 "log every control tick (default: output.log_rate_hz, 100 Hz)");
+                 "log every control tick (default: output.log_rate_hz; 25 Hz in the built-in "
+                 "scenarios, 100 Hz in the step responses and in yours)");
   cmd_->add_flag("-q,--quiet", quiet_, "no progress output");
 }
 

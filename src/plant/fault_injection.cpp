@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstring>
 
+#include "orbitank/plant/physical_bounds.hpp"
+
 namespace orbitank {
 
 namespace {
@@ -135,6 +137,12 @@ void Fault::Validate(const ParamPath& at, const ParamContext& ctx) const {
   if (kind == FaultKind::kDelay) {
     at.Check(delay_ticks >= 1 && delay_ticks <= 100000, "delay_ticks",
              "must be in [1, 100000], got ", delay_ticks);
+    if (ctx.control_rate_hz > 0.0) {
+      const long most = std::lround(bounds::kMaxFaultDelay * ctx.control_rate_hz);
+      at.Check(delay_ticks <= most, "delay_ticks", "must be at most ", most, " ticks (",
+               bounds::kMaxFaultDelay, " s at ", ctx.control_rate_hz,
+               " Hz; an older reading is a frozen channel: kind stuck), got ", delay_ticks);
+    }
   }
 }
 

@@ -10,6 +10,7 @@
 #include "orbitank/common/error.hpp"
 #include "orbitank/dynamics/algorithms.hpp"
 #include "orbitank/plant/energy_ledger.hpp"
+#include "orbitank/plant/physical_bounds.hpp"
 
 namespace orbitank::plant {
 namespace {
@@ -21,6 +22,15 @@ const PlantOptions& Validated(const Robot& nominal, const PlantOptions& options)
   ctx.njoints = nominal.model.njoints;
   ctx.has_frame = [&](const std::string& f) { return ContactFrame(nominal.model, f) >= 0; };
   options.Validate(ParamPath("plant"), ctx);
+  if (nominal.model.floating()) {  // the lightest perturbed base against the heaviest arm
+    const PlantPerturbation& p = options.perturbation;
+    const double base = nominal.model.inertia[0].mass * p.base_mass_scale;
+    const double arm = bounds::ArmMass(nominal.model) * p.link_mass_scale * (1.0 + p.random_range);
+    ParamPath("plant.perturbation")
+        .Check(base >= bounds::kMinBaseToArmMass * arm, "base_mass_scale", "leaves a base of ",
+               base, " kg for an arm of up to ", arm, " kg: the base must weigh at least ",
+               bounds::kMinBaseToArmMass, " x the arm (lighter, the arm throws it around)");
+  }
   return options;
 }
 

@@ -4,8 +4,11 @@
 #include "orbitank/plant/plant_options.hpp"
 
 #include <cmath>
+#include <iterator>
 
 #include <Eigen/Eigenvalues>
+
+#include "orbitank/plant/physical_bounds.hpp"
 
 namespace orbitank {
 namespace {
@@ -77,24 +80,49 @@ void SensorChannel::Validate(const ParamPath& at, const ParamContext&) const {
 void SensorOptions::Validate(const ParamPath& at, const ParamContext& ctx) const {
   at.Check(delay_ticks >= 0 && delay_ticks <= 100000, "delay_ticks", "must be in [0, 100000], got ",
            delay_ticks);
-  for (const auto& [key, c] :
-       {std::pair{"theta", &theta}, std::pair{"dtheta", &dtheta}, std::pair{"tau", &tau},
-        std::pair{"dtau", &dtau}, std::pair{"base_position", &base_position},
-        std::pair{"base_attitude", &base_attitude},
-        std::pair{"base_linear_velocity", &base_linear_velocity},
-        std::pair{"base_angular_velocity", &base_angular_velocity},
-        std::pair{"ft_force", &ft_force}, std::pair{"ft_torque", &ft_torque}})
-    c->Validate(at / key, ctx);
+  if (ctx.control_rate_hz > 0.0) {
+    const long most = std::lround(bounds::kMaxSensorDelay * ctx.control_rate_hz);
+    at.Check(delay_ticks <= most, "delay_ticks", "must be at most ", most, " ticks (",
+             bounds::kMaxSensorDelay * 1e3, " ms at ", ctx.control_rate_hz,
+             " Hz: ten times the torque loops' smallest delay margin), got ", delay_ticks);
+  }
+  const SensorChannel* channels[] = {&theta,
+                                     &dtheta,
+                                     &tau,
+                                     &dtau,
+                                     &base_position,
+                                     &base_attitude,
+                                     &base_linear_velocity,
+                                     &base_angular_velocity,
+                                     &ft_force,
+                                     &ft_torque};
+  static_assert(std::size(channels) == std::size(bounds::kMaxSensorNoise));
+  for (std::size_t i = 0; i < std::size(channels); ++i) {
+    const ParamPath c = at / bounds::kMaxSensorNoise[i].channel;
+    channels[i]->Validate(c, ctx);
+    const double max = bounds::kMaxSensorNoise[i].max;
+    for (const auto& [key, v] : {std::pair{"noise_stddev", channels[i]->noise_stddev},
+                                 std::pair{"quantum", channels[i]->quantum}})
+      c.Check(v <= max, key, "must be <= ", max,
+              " (the channel would no longer measure the task's motion), got ", v);
+  }
 }
 
 void PlantPerturbation::Validate(const ParamPath& at, const ParamContext&) const {
+  constexpr double kMax = bounds::kMaxPerturbationScale;
   for (const auto& [key, v] : {std::pair{"link_mass_scale", link_mass_scale},
                                std::pair{"base_mass_scale", base_mass_scale},
                                std::pair{"stiffness_scale", stiffness_scale},
                                std::pair{"motor_inertia_scale", motor_inertia_scale}})
-    at.CheckPositive(key, v);
-  at.CheckAtLeast("friction_scale", friction_scale, 0.0);
-  at.CheckAtLeast("damping_scale", damping_scale, 0.0);
+    at.Check(std::isfinite(v) && v >= 1.0 / kMax && v <= kMax, key, "must be in [", 1.0 / kMax,
+             ", ", kMax,
+             "] (a perturbation of the robot file; beyond it is another robot: write its file), "
+             "got ",
+             v);
+  for (const auto& [key, v] :
+       {std::pair{"friction_scale", friction_scale}, std::pair{"damping_scale", damping_scale}})
+    at.Check(std::isfinite(v) && v >= 0.0 && v <= kMax, key, "must be in [0, ", kMax,
+             "] (0 = none; beyond it is another robot: write its file), got ", v);
   at.Check(random_range >= 0.0 && random_range < 0.9, "random_range", "must be in [0, 0.9), got ",
            random_range);
 }
@@ -111,7 +139,9 @@ void PlantOptions::Validate(const ParamPath& at, const ParamContext& ctx) const 
     wrenches[i].Validate(at.Element("wrenches", i), ctx);
   for (std::size_t i = 0; i < walls.size(); ++i) walls[i].Validate(at.Element("walls", i), ctx);
   target.Validate(at / "target", ctx);
-  sensors.Validate(at / "sensors", ctx);
+  ParamContext timed = ctx;  // a scenario's rate (controller.rate_hz), else the plant's own
+  if (timed.control_rate_hz <= 0.0) timed.control_rate_hz = control_rate;
+  sensors.Validate(at / "sensors", timed);
   perturbation.Validate(at / "perturbation", ctx);
 }
 

@@ -156,7 +156,9 @@ void RunLoop::Run(const RunOptions& options, Clock::time_point wall0) {
     Book();
     CheckDivergence(t);
     const bool stopped = result_->status != RunStatus::kCompleted;
-    if (log_->is_open() && (k % log_every == 0 || stopped)) log_->Write(tick_, plant_, metrics_);
+    // The last tick too: the log ends at the duration whatever the log's rate.
+    if (log_->is_open() && (k % log_every == 0 || k == ticks || stopped))
+      log_->Write(tick_, plant_, metrics_);
     if (stopped) break;
     if (options.progress && k % progress_every == 0)
       options.progress({t, s_.duration, Seconds(Clock::now() - wall0)});

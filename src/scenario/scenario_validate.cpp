@@ -127,8 +127,8 @@ void Scenario::ValidateFaults(const ParamPath& at, const ParamContext& ctx) cons
     const Fault& f = faults[i];
     const ParamPath fi = at.Element("faults", i);
     f.Validate(fi, ctx);
-    fi.Check(f.start < duration, "start", "must be before the end of the run (duration ",
-             duration, " s), or the fault never acts; got ", f.start);
+    fi.Check(f.start < duration, "start", "must be before the end of the run (duration ", duration,
+             " s), or the fault never acts; got ", f.start);
     fi.Check(IsActuatorFault(f.kind) || f.channel != FaultChannel::kWrench ||
                  plant.options.sensors.wrist_ft,
              "channel", "a wrench fault needs the F/T sensor (plant.sensors.wrist_ft: true)");
@@ -154,11 +154,13 @@ void Scenario::Validate(const ParamPath& at, const ParamContext& ctx) const {
   at.Check(IsIntegerRatio(plant.rate_hz, rate), "plant.rate_hz",
            "must be an integer multiple of controller.rate_hz (", rate, " Hz), got ",
            plant.rate_hz);
-  plant.Validate(at / "plant", ctx);
+  ParamContext timed = ctx;  // the plant's delays are in ticks of the control rate
+  timed.control_rate_hz = rate;
+  plant.Validate(at / "plant", timed);
   at.Check(output.log_rate_hz > 0.0 && IsIntegerRatio(rate, output.log_rate_hz),
            "output.log_rate_hz", "must divide controller.rate_hz (", rate,
            " Hz) into an integer, got ", output.log_rate_hz);
-  ValidateFaults(at, ctx);
+  ValidateFaults(at, timed);
   trajectory.Validate(at / "trajectory", ctx);
   for (std::size_t i = 0; i < events.size(); ++i) events[i].Validate(at.Element("events", i), ctx);
   const CascadeParams* cascade = CascadeOf(*this);

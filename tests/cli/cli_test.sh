@@ -35,6 +35,29 @@ expect_rc 1 "$cli" show                     # missing argument
 expect_rc 1 "$cli" check nowhere.yaml
 expect_rc 0 "$cli" run --help
 
+# --- every exit code of --help holds (3, 130, 143: below) -------------------------------------
+printf "name: hold_ok\nduration: 0.1\ntrajectory: {kind: hold}\nthresholds: {max_position_error: 0.01}\n" >ok.yaml
+quiet=(--no-plots --quiet)
+expect_rc 0 "$cli" check ok.yaml
+expect_rc 0 "$cli" run ok.yaml -o rc0 "${quiet[@]}"
+contains "$tmp/last.log" "PASS hold_ok"
+expect_rc 2 "$cli" run ok.yaml -o rc2 "${quiet[@]}" --set thresholds.max_position_error=1e-12
+contains "$tmp/last.log" "threshold failed: max_position_error"
+# Absurd values (docs/scenarios.md#bounds): refused by check and run before anything runs.
+for set in plant.sensors.delay_ticks=100000 model.base_mass=1e-9; do
+  expect_rc 1 "$cli" check ok.yaml --set $set
+  contains "$tmp/last.log" "${set%%=*}: must"
+  expect_rc 1 "$cli" run ok.yaml -o rc1 "${quiet[@]}" --set $set
+  [[ ! -e rc1/hold_ok/summary.json ]] || fail "--set $set: a refused scenario ran"
+done
+# A campaign: 0 when its require is demonstrated, 2 when not, 1 for a bad spec.
+printf "name: rc_campaign\nbase: ok.yaml\nruns: 2\n" >camp.yaml
+expect_rc 2 "$cli" campaign camp.yaml -o camp2 "${quiet[@]}" --require 0.99@0.9
+contains camp2/summary.json "NOT MET"
+expect_rc 0 "$cli" campaign camp.yaml -o camp0 "${quiet[@]}" --require 0.5@0.5
+printf "name: rc_campaign\nbase: ok.yaml\nruns: -2\n" >bad_camp.yaml
+expect_rc 1 "$cli" campaign bad_camp.yaml -o camp1 "${quiet[@]}"
+
 # --- names cannot leave --out ------------------------------------------------------------------
 mkdir -p esc/out
 printf "name: '..'\nduration: 0.3\n" >esc/up.yaml
@@ -88,11 +111,11 @@ rc=$?
 grep -q "cannot write" full.log || fail "file-size limit: no 'cannot write' message"
 ! grep -q "PASS" full.log || fail "file-size limit: a run reported PASS"
 
-# --- the compact default log (100 Hz) and --full-log (every 4 kHz tick), each with its units ----
+# --- the compact default log (25 Hz) and --full-log (every 4 kHz tick), each with its units -----
 "$cli" run point_to_point/impedance -o rate "${short[@]}" >/dev/null 2>&1
 "$cli" run point_to_point/impedance -o rate_full --full-log "${short[@]}" >/dev/null 2>&1
 d=point_to_point/impedance
-(($(wc -l <rate/$d/timeseries.csv) == 32)) || fail "default log: not 31 rows + header for 0.3 s"
+(($(wc -l <rate/$d/timeseries.csv) == 10)) || fail "default log: not 9 rows (0, 0.04, ..., 0.28, 0.3) + header for 0.3 s"
 (($(wc -l <rate_full/$d/timeseries.csv) == 1202)) || fail "--full-log: not 1201 rows + header"
 (($(wc -l <rate/$d/timeseries_units.csv) == $(head -1 rate/$d/timeseries.csv | tr ',' '\n' | wc -l) + 1)) ||
   fail "timeseries_units.csv does not list every column"

@@ -146,6 +146,76 @@ TEST(CheckRejectsWhatRunRejects, PlantKeys) {
       LoadBuiltinScenario("point_to_point", {"plant.walls=[{anchor: frame_start}]"}).front()));
 }
 
+// Values that load but make no physical sense are refused by check and run alike, with the bound
+// and its reason (plant_options.hpp, docs/scenarios.md#bounds); a value at the bound passes.
+TEST(CheckRejectsAbsurdValues, MeasurementDelayBeyondTenMilliseconds) {
+  auto [check, run] = CheckAndRunErrors({"plant.sensors.delay_ticks=100000"});
+  ExpectContains(check, "plant.sensors.delay_ticks: must be at most 40 ticks (10 ms at 4000 Hz");
+  EXPECT_EQ(check, run);
+  std::tie(check, run) = CheckAndRunErrors({"plant.sensors.delay_ticks=41"});
+  ExpectContains(check, "got 41");
+  // The bound is in time: at 1 kHz 10 ms are 10 ticks.
+  std::tie(check, run) =
+      CheckAndRunErrors({"controller.rate_hz=1000", "plant.rate_hz=2000", "output.log_rate_hz=25",
+                         "controller.observer_frequency_hz=10", "plant.sensors.delay_ticks=11"});
+  ExpectContains(check, "must be at most 10 ticks (10 ms at 1000 Hz");
+  EXPECT_NO_THROW(CheckScenario(
+      LoadBuiltinScenario("point_to_point", {"plant.sensors.delay_ticks=40"}).front()));
+  // A delay fault: at most 1 s.
+  std::tie(check, run) = CheckAndRunErrors(
+      {"faults=[{kind: delay, channel: theta, joint: 1, delay_ticks: 4001, start: 0.001}]"});
+  ExpectContains(check, "faults[0].delay_ticks: must be at most 4000 ticks (1 s at 4000 Hz");
+  EXPECT_EQ(check, run);
+}
+
+TEST(CheckRejectsAbsurdValues, BaseLighterThanATenthOfTheArm) {
+  // The built-in arm (links 1-7) weighs 25.61 kg: the floor is 2.561 kg.
+  auto [check, run] = CheckAndRunErrors({"model.base_mass=1e-9"});
+  ExpectContains(check,
+                 "model.base_mass: must be at least 0.1 x the arm's mass (2.561 kg for its "
+                 "25.61 kg");
+  EXPECT_EQ(check, run);
+  EXPECT_NO_THROW(
+      CheckScenario(LoadBuiltinScenario("point_to_point", {"model.base_mass=2.6"}).front()));
+  // The same floor for the perturbed plant: base x base_mass_scale against the heaviest arm.
+  std::tie(check, run) =
+      CheckAndRunErrors({"model.base_mass=40", "plant.perturbation.base_mass_scale=0.1",
+                         "plant.perturbation.link_mass_scale=2"});
+  ExpectContains(check,
+                 "plant.perturbation.base_mass_scale: leaves a base of 4 kg for an arm of "
+                 "up to 51.22 kg");
+  EXPECT_EQ(check, run);
+}
+
+TEST(CheckRejectsAbsurdValues, PerturbationScalesBeyondAFactorOfTen) {
+  for (const char* key : {"link_mass_scale", "stiffness_scale", "motor_inertia_scale"}) {
+    for (const char* value : {"1e-9", "11"}) {
+      const auto [check, run] =
+          CheckAndRunErrors({std::string("plant.perturbation.") + key + "=" + value});
+      ExpectContains(check, std::string("plant.perturbation.") + key + ": must be in [0.1, 10]");
+      EXPECT_EQ(check, run);
+    }
+  }
+  const auto [check, run] = CheckAndRunErrors({"plant.perturbation.friction_scale=1e6"});
+  ExpectContains(check, "plant.perturbation.friction_scale: must be in [0, 10]");
+  EXPECT_NO_THROW(CheckScenario(
+      LoadBuiltinScenario("point_to_point", {"plant.perturbation.friction_scale=0"}).front()));
+}
+
+TEST(CheckRejectsAbsurdValues, SensorNoiseThatDrownsTheSignal) {
+  for (const auto& [key, limit] :
+       {std::pair{"theta", "0.01"}, std::pair{"tau", "10"}, std::pair{"base_position", "0.05"},
+        std::pair{"ft_force", "100"}}) {
+    const std::string set = std::string("plant.sensors.") + key + ".noise_stddev=1e3";
+    const auto [check, run] = CheckAndRunErrors({set});
+    ExpectContains(check, std::string("plant.sensors.") + key + ".noise_stddev: must be <= " +
+                              limit + " (the channel would no longer measure");
+    EXPECT_EQ(check, run);
+  }
+  const auto [check, run] = CheckAndRunErrors({"plant.sensors.tau.quantum=50"});
+  ExpectContains(check, "plant.sensors.tau.quantum: must be <= 10");
+}
+
 TEST(CheckRejectsWhatRunRejects, ValidScenariosPassBoth) {
   for (const auto& name : BuiltinScenarioNames())
     for (const auto& s : LoadBuiltinScenario(name)) EXPECT_NO_THROW(CheckScenario(s)) << name;

@@ -413,6 +413,12 @@ TEST(Runner, UnitsSidecarAndFullRateLog) {
   EXPECT_EQ(full.metrics.max_position_error, r.metrics.max_position_error);
   EXPECT_EQ(full.metrics.passivity_margin, r.metrics.passivity_margin);
   EXPECT_EQ(full.metrics.max_torque_ripple, r.metrics.max_torque_ripple);
+  // A duration that is no multiple of the log's period still ends with its last tick.
+  opt.out_dir = (dir / "odd").string();
+  const RunResult odd = RunScenario(Short({"duration=0.605"}), opt);
+  const auto odd_lines = Lines(odd.csv_path);
+  ASSERT_EQ(odd_lines.size(), 63u);  // t = 0, 0.01, ..., 0.6 and 0.605, plus the header
+  EXPECT_EQ(odd_lines.back().substr(0, 6), "0.605,");
 }
 
 TEST(Runner, InterruptLeavesAValidTruncatedCsv) {
