@@ -120,6 +120,15 @@ d=point_to_point/impedance
 (($(wc -l <rate/$d/timeseries_units.csv) == $(head -1 rate/$d/timeseries.csv | tr ',' '\n' | wc -l) + 1)) ||
   fail "timeseries_units.csv does not list every column"
 
+# The output budget of one built-in run (docs/results.md#output-size): point_to_point/impedance,
+# 7 s at 25 Hz, 176 rows; its log at most 320 kB (286 kB measured), the folder without PNGs
+# 450 kB (395 kB: log, replay data, plot script, summaries).
+"$cli" run point_to_point/impedance -o budget --no-plots --quiet >/dev/null 2>&1
+d=budget/point_to_point/impedance
+(($(wc -l <$d/timeseries.csv) == 177)) || fail "budget: $(wc -l <$d/timeseries.csv) lines, not 176 rows + header"
+(($(stat -c %s $d/timeseries.csv) <= 320000)) || fail "budget: timeseries.csv $(stat -c %s $d/timeseries.csv) bytes > 320 kB"
+(($(du -sb $d | cut -f1) <= 450000)) || fail "budget: the run's folder $(du -sb $d | cut -f1) bytes > 450 kB"
+
 # --- --jobs: the same summaries and the same output order as one job ---------------------------
 runs=(step_response/multi_rate step_response/all_4khz point_to_point/impedance tank_depletion)
 "$cli" run "${runs[@]}" -o j1 --jobs 1 --no-plots --set duration=0.3 --set thresholds.allow_unexecutable_motion=true >j1.log 2>j1.err
