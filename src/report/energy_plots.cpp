@@ -32,7 +32,8 @@ PlotSpec TankFlows(const Scenario& s, const std::string& csv) {
   PlotSpec valves = Plot("", "valves", "[-]");
   valves.series.push_back({csv, TimeSeries("tank_gamma"), "gamma (outflow)"});
   valves.series.push_back({csv, TimeSeries("tank_sigma"), "sigma (inflow)", kDashed});
-  valves.extra = "set yrange [-0.05:1.05]\n";
+  // Room above 1 for the key: an open valve (1) would run under it.
+  valves.extra = "set yrange [-0.05:1.45]\n";
   PlotSpec energy = Plot("", "energy in and out, deficit", "[J]");
   energy.series.push_back({csv, TimeSeries("tank_E_in"), "int in"});
   energy.series.push_back({csv, TimeSeries("tank_E_out"), "int out", kDashed});
@@ -81,6 +82,8 @@ PlotSpec EnergyBalance(const Scenario& s, const std::string& csv) {
   terms.series.push_back({csv, TimeSeries("E_actuator_work"), "actuator work", kDashed});
   terms.series.push_back({csv, TimeSeries("E_friction"), "friction dissipation", kDashed});
   terms.series.push_back({csv, TimeSeries("E_external_work"), "external work", kDashed});
+  // The works are cumulative: they end high on the right, where the panels' key would hide them.
+  terms.extra = "set key inside left top opaque\n";
   PlotSpec residual = Plot("", "residual (integration error)", "[J]");
   residual.series.push_back({csv, TimeSeries("E_balance_residual"), "(E - E(0)) - net input"});
   p.panels = {terms, residual};

@@ -88,9 +88,7 @@ void EmitMarks(std::ostream& gp, const std::vector<TimeMark>& marks, bool labels
 void EmitFrame(std::ostream& gp, const std::string& dir, const PlotSpec& p, bool panel,
                const std::vector<TimeMark>& marks, bool labels = true) {
   gp << "unset arrow\nunset label\nset autoscale\n"
-     // A panel's key goes below its frame: inside it hid the curves that end high on the right
-     // (cumulative energies of energy_balance.png).
-     << (panel ? "set key outside below center horizontal\n" : "set key outside right top\n");
+     << (panel ? "set key inside right top opaque\n" : "set key outside right top\n");
   gp << "set title " << Quote(p.title) << "\n";
   gp << "set xlabel " << Quote(p.xlabel) << "\nset ylabel " << Quote(p.ylabel) << "\n";
   for (const ColumnStats& c : p.stats)  // every ::0::0 is the first row after the header

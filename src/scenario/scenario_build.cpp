@@ -61,9 +61,9 @@ Robot BuildRobot(const Scenario& s) {
     // together (same radii of gyration), the COM stays (the mass-ratio study, docs/results.md).
     ORBITANK_THROW_UNLESS(robot.model.floating(), Key(s, "model.base_mass"),
                           ": only a floating base has a base mass");
-    const double arm = bounds::ArmMass(robot.model);
-    ORBITANK_THROW_UNLESS(m.base_mass >= bounds::kMinBaseToArmMass * arm, Key(s, "model.base_mass"),
-                          ": must be at least ", bounds::kMinBaseToArmMass, " x the arm's mass (",
+    const double arm = bounds::ArmMass(robot.model);  // named where it was set (file or --set)
+    ScenarioPath(s).Check(m.base_mass >= bounds::kMinBaseToArmMass * arm, "model.base_mass",
+                          "must be at least ", bounds::kMinBaseToArmMass, " x the arm's mass (",
                           bounds::kMinBaseToArmMass * arm, " kg for its ", arm,
                           " kg; lighter, the arm throws the base around), got ", m.base_mass);
     BodyInertia& b = robot.model.inertia[0];

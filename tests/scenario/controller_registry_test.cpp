@@ -171,6 +171,7 @@ TEST(CheckRejectsAbsurdValues, MeasurementDelayBeyondTenMilliseconds) {
 TEST(CheckRejectsAbsurdValues, BaseLighterThanATenthOfTheArm) {
   // The built-in arm (links 1-7) weighs 25.61 kg: the floor is 2.561 kg.
   auto [check, run] = CheckAndRunErrors({"model.base_mass=1e-9"});
+  ExpectContains(check, "--set model.base_mass=1e-9");  // where it was set
   ExpectContains(check,
                  "model.base_mass: must be at least 0.1 x the arm's mass (2.561 kg for its "
                  "25.61 kg");
