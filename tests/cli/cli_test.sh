@@ -41,8 +41,8 @@ quiet=(--no-plots --quiet)
 expect_rc 0 "$cli" check ok.yaml
 expect_rc 0 "$cli" run ok.yaml -o rc0 "${quiet[@]}"
 contains "$tmp/last.log" "PASS hold_ok"
-expect_rc 2 "$cli" run ok.yaml -o rc2 "${quiet[@]}" --set thresholds.max_position_error=1e-12
-contains "$tmp/last.log" "threshold failed: max_position_error"
+expect_rc 2 "$cli" run ok.yaml -o rc2 "${quiet[@]}" --set thresholds.min_tank_energy=100
+contains "$tmp/last.log" "threshold failed: min_tank_energy"
 # Absurd values (docs/scenarios.md#bounds): refused by check and run before anything runs.
 for set in plant.sensors.delay_ticks=100000 model.base_mass=1e-9; do
   expect_rc 1 "$cli" check ok.yaml --set $set
@@ -53,7 +53,7 @@ done
 # A campaign: 0 when its require is demonstrated, 2 when not, 1 for a bad spec.
 printf "name: rc_campaign\nbase: ok.yaml\nruns: 2\n" >camp.yaml
 expect_rc 2 "$cli" campaign camp.yaml -o camp2 "${quiet[@]}" --require 0.99@0.9
-contains camp2/summary.json "NOT MET"
+contains camp2/summary.md "NOT MET"
 expect_rc 0 "$cli" campaign camp.yaml -o camp0 "${quiet[@]}" --require 0.5@0.5
 printf "name: rc_campaign\nbase: ok.yaml\nruns: -2\n" >bad_camp.yaml
 expect_rc 1 "$cli" campaign bad_camp.yaml -o camp1 "${quiet[@]}"

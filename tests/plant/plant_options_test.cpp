@@ -111,7 +111,7 @@ TEST(PlantOptions, TimingAndPerturbation) {
   EXPECT_NE(PlantError(o).find("plant.substeps: must be in [1, 1000], got 0"), std::string::npos);
   o = PlantOptions{};
   o.perturbation.stiffness_scale = 0.0;
-  EXPECT_NE(PlantError(o).find("plant.perturbation.stiffness_scale: must be > 0, got 0"),
+  EXPECT_NE(PlantError(o).find("plant.perturbation.stiffness_scale: must be in [0.1, 10]"),
             std::string::npos);
   o = PlantOptions{};
   o.base_attitude_control.kd = -1.0;

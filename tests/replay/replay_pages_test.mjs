@@ -197,9 +197,12 @@ async function testPage(browser, file, shoot) {
     .map((h) => [h, firstRow(h, (v) => v === 1)])
     .concat([['supervisor_state', firstRow('supervisor_state', (v) => v !== 0)]])
     .filter(([, r]) => r !== undefined);
+  // The log shows a change at its first row at or after it: within one log period (10 ms at
+  // 100 Hz, 40 ms at the built-in runs' 25 Hz).
+  const period = csv.rows.length > 1 ? csv.rows[1][csv.col('t')] - csv.rows[0][csv.col('t')] : 0;
   for (const [name, r] of expectMarks) {
     const t = r[csv.col('t')];
-    check(failures, events.some((e) => e.fault && Math.abs(e.t - t) <= 0.0101),
+    check(failures, events.some((e) => e.fault && Math.abs(e.t - t) <= Math.max(0.0101, period + 1e-6)),
       `no fault mark at t = ${t} (${name} changes there): ${JSON.stringify(events)}`);
   }
   if (expectMarks.length > 0) {
