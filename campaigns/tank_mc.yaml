@@ -31,7 +31,7 @@ set:
     {kind: ramp, start: 4.3, duration: 0.5, frame: satellite_bus, wrench: [${load*0.6672}, ${load*0.6868}, ${load*0.2888}, ${load*-0.9284}, ${load*0.576}, ${load*0.7744}]}]"
   plant.walls: "[{anchor: frame_start, point: [0.0, ${dy*reach}, 0.0], normal: [0.0, -1.0, 0.0], stiffness: ${k}, damping: 30.0, friction: 0.1}]"
 group_by: [variant, $reach]
-worst: {count: 3, metrics: [interval_margin, true_energy_margin, max_position_error]}
+worst: {count: 3, metrics: [interval_margin, true_energy_with_ports, max_position_error]}
 keep_series: worst
 rates:
   - {name: violation, metric: interval_margin, below: -0.015}

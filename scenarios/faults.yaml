@@ -33,12 +33,15 @@ variants:
   # Impedance mode with a limp joint: safe hold (failure_reaction: hold). The motors are at rest
   # 42 ms after the detection; the links keep a lightly damped elastic swing (< 0.04 rad/s).
   # The task is abandoned: |p - p_d| grows to 0.13 m as the reference goes on (the evidence).
-  # u steps by 14.5 Nm when the hold replaces the law.
+  # u steps by 14.5 Nm when the hold replaces the law. True energy: -0.0389 J, -0.0346 J with
+  # the ports: the torque loop's shaping storage -1/2 dtheta^T (B - B_theta) dtheta ends when the
+  # hold replaces the loop (0.0345 J at 3.041 s, the motors' energy the loop had supplied),
+  # and the hold's damping takes it out within 7 ms (docs/interpretation.md#named-ports).
   limp5_impedance:
     controller: {mode: impedance, supervisor: {failure_reaction: hold}}
     faults: [{kind: limp, joint: 5, start: 3.0}]
     thresholds: {min_position_error: 0.1, min_tank_energy: 0.1, min_passivity_margin: -0.05,
-                 max_torque_jump: 15.0}
+                 max_torque_jump: 15.0, min_true_energy_margin: -0.038}
   # The same with failure_reaction: reconfigure (the default) is NOT safe: the 6-joint law
   # treats the failed joint as fixed, but a limp joint moves; the TCP reaches its goal (2.1 mm
   # at most, 0.3 mm at the end) but the loop is not passive: the tank fills from 2 to its 10 J

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "orbitank/scenario/verdict.hpp"
+
 namespace orbitank {
 
 namespace {
@@ -15,8 +17,11 @@ const std::vector<std::string>& CampaignMetricNames() {
     std::vector<std::string> out;
     for (const auto& m : MetricValues(Metrics{}))
       if (!IsTiming(m.name)) out.emplace_back(m.name);
-    for (const char* extra : {"interval_margin", "true_energy_margin", "tank_deficit_ticks",
-                              "tank_empty_ticks", "saturated_ticks", "joint_limit_ticks"})
+    for (const char* extra : {"interval_margin", "true_energy_margin", "true_energy_with_ports"})
+      out.emplace_back(extra);
+    for (const NamedPortBudget& port : kNamedPortBudgets) out.emplace_back(port.check);
+    for (const char* extra :
+         {"tank_deficit_ticks", "tank_empty_ticks", "saturated_ticks", "joint_limit_ticks"})
       out.emplace_back(extra);
     return out;
   }();
@@ -31,7 +36,8 @@ bool IsCampaignMetric(const std::string& name) {
 bool HigherIsWorse(const std::string& name) {
   // Margins and energies left in the tank are worse when small; a short simulated time means
   // the run stopped early.
-  return !(name.ends_with("_margin") || name.ends_with("tank_energy") || name == "simulated_time");
+  return !(name.ends_with("_margin") || name == "true_energy_with_ports" ||
+           name.ends_with("tank_energy") || name == "simulated_time");
 }
 
 NamedValues CampaignMetrics(const RunResult& r) {
@@ -41,6 +47,10 @@ NamedValues CampaignMetrics(const RunResult& r) {
   const StatusCounts& c = r.status_counts;
   out.emplace_back("interval_margin", r.passivity.ctrl_interval);
   out.emplace_back("true_energy_margin", r.passivity.true_energy);
+  // The verdict's own margin and port generations (verdict.hpp), as `orbitank run` judges them.
+  out.emplace_back("true_energy_with_ports", JudgedTrueEnergyMargin(r.passivity));
+  for (const NamedPortBudget& port : kNamedPortBudgets)
+    out.emplace_back(port.check, r.passivity.*port.generation);
   out.emplace_back("tank_deficit_ticks", static_cast<double>(c.tank_deficit));
   out.emplace_back("tank_empty_ticks", static_cast<double>(c.tank_empty));
   out.emplace_back("saturated_ticks", static_cast<double>(c.saturated));

@@ -82,6 +82,7 @@ void ControlCascade::Sample(TelemetrySample* out) const {
   out->feedforward_wrench = d.F_ff;
   out->nullspace_torque = d.tau_null.size() == n_ ? &d.tau_null : nullptr;
   out->desired_torque = d.tau_d.size() == n_ ? &d.tau_d : nullptr;
+  out->law_active = !d.safe_hold;
 }
 
 void ControlCascade::Log(double* values) const {

@@ -319,6 +319,7 @@ std::uint32_t ControlCascade::SafeHold(const Measurement& m, double dt, Command*
       kControlBadInput | supervisor_.status_bits() | (saturated_.any() ? kControlSaturated : 0u);
   diag_.supervisor = supervisor_.state();
   diag_.model_updated = false;
+  diag_.safe_hold = true;
   FillTankDiagnostics(false);  // the tank keeps its energy through the hold: no flow
   return diag_.status;
 }
@@ -441,6 +442,7 @@ void ControlCascade::FillDiagnostics(const Measurement& m, double w_pos, bool mo
   }
   d.mode_blend = SmoothStep(blend_);
   d.model_updated = model_tick;
+  d.safe_hold = false;
   d.X_WT = s.X_WT;
   d.X_WD = cart_ref_.X_WD;
   // The impedance law computed this error already when it ran this tick (same pose, same

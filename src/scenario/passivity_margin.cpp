@@ -70,6 +70,7 @@ void PassivityBook::Add(const PassivitySample& s) {
   // The named ports that generate outside every storage (passivity_margin.hpp).
   const double ports[WorstInterval::kTags] = {loop_work_, base_work_, null_work_};
   explained_.Add(s.t, true_now_ + loop_work_ + base_work_ + null_work_, ports);
+  for (int i = 0; i < WorstInterval::kTags; ++i) port_gen_[i].Add(s.t, -ports[i]);
   max_residual_ = std::max(max_residual_, std::abs(s.ledger_residual));
 }
 
@@ -91,6 +92,9 @@ PassivityMargins PassivityBook::Result() const {
   r.explained_loop = explained_.tag_change(0);
   r.explained_base = explained_.tag_change(1);
   r.explained_nullspace = explained_.tag_change(2);
+  r.generation_loop = -port_gen_[0].worst();
+  r.generation_base = -port_gen_[1].worst();
+  r.generation_nullspace = -port_gen_[2].worst();
   r.base_reaction_work = base_work_;
   r.feedforward_base_work = ffb_work_;
   r.nullspace_work = null_work_;

@@ -1,6 +1,50 @@
 #include "passivity_probe.hpp"
 
+#include <cstdint>
+#include <vector>
+
 namespace orbitank {
+
+namespace {
+
+/// Bit j set: joint j's drive is limp in the plant's last step (an active limp fault: u_j = 0),
+/// so the torque loop (11) does not act there - neither its shaping storage nor its port.
+std::uint64_t LimpDrives(const Plant& plant, int n) {
+  std::uint64_t limp = 0;
+  const FaultMask active = plant.active_faults();
+  const std::vector<Fault>& faults = plant.faults();
+  for (std::size_t i = 0; i < faults.size(); ++i) {
+    if (faults[i].kind != FaultKind::kLimp || !(active & (FaultMask{1} << i))) continue;
+    const int j = faults[i].joint;
+    limp |= j == 0 ? ~std::uint64_t{0} : std::uint64_t{1} << (j - 1);
+  }
+  return n >= 64 ? limp : limp & ((std::uint64_t{1} << n) - 1);
+}
+
+}  // namespace
+
+void PassivityProbe::LoopStorageAndPower(const Plant& plant, PassivitySample* s) const {
+  const Model& model = plant.model();
+  const int n = model.njoints;
+  const auto dq = plant.state().v.segment(model.joint_v_offset(), n);
+  const auto& dth = plant.state().dtheta;
+  // (11) shapes the motor to B_theta theta_dd + tau + D_s tau_dot = tau_d: the loop itself
+  // supplies the kinetic energy 1/2 dtheta^T (B - B_theta) dtheta, so it is a (negative)
+  // storage of the controller, not generation (docs/interpretation.md, "True energy book").
+  s->torque_loop_storage =
+      -(plant.energy().kinetic_motors - 0.5 * dth.dot(b_theta_.cwiseProduct(dth)));
+  // The link receives -D_s tau_dot, which the rigid model behind V1 does not contain
+  // (docs/controllers.md).
+  const auto tau_dot_k = dth - dq;  // K^-1 tau_dot
+  s->torque_loop_power = -dq.dot(d_s_k_.cwiseProduct(tau_dot_k));
+  // A limp drive has neither: the loop does not act on it.
+  const std::uint64_t limp = LimpDrives(plant, n);
+  for (int j = 0; limp && j < n; ++j) {
+    if (!(limp & (std::uint64_t{1} << j))) continue;
+    s->torque_loop_storage += 0.5 * (b_[j] - b_theta_[j]) * dth[j] * dth[j];
+    s->torque_loop_power += dq[j] * d_s_k_[j] * tau_dot_k[j];
+  }
+}
 
 PassivitySample PassivityProbe::Sample(double t, const TelemetrySample& ts, const Plant& plant,
                                        const Vector6& V_D, double ctrl_port_power,
@@ -18,15 +62,15 @@ PassivitySample PassivityProbe::Sample(double t, const TelemetrySample& ts, cons
   if (!ts.has_storage) return s;
   s.virtual_spring = ts.spring_energy;
   s.tank_energy = ts.has_tank ? ts.tank_energy : 0.0;
-  s.reference_power = ts.task_wrench.dot(V_D);
   const Model& model = plant.model();
   const int n = model.njoints;
-  const auto dq = plant.state().v.segment(model.joint_v_offset(), n);
-  // (11) shapes the motor to B_theta theta_dd + tau + D_s tau_dot = tau_d: the loop itself
-  // supplies the kinetic energy 1/2 dtheta^T (B - B_theta) dtheta, so it is a (negative)
-  // storage of the controller, not generation (docs/interpretation.md, "True energy book").
   const auto& dth = plant.state().dtheta;
-  s.torque_loop_storage = -(E.kinetic_motors - 0.5 * dth.dot(b_theta_.cwiseProduct(dth)));
+  if (ts.law_active) {
+    s.reference_power = ts.task_wrench.dot(V_D);
+    // The loop (11) shapes B to B_theta and adds -D_s tau_dot only while it runs: not in a
+    // safe hold (u = -d theta_dot), not on a limp drive (u_j = 0).
+    LoopStorageAndPower(plant, &s);
+  }
   if (gravity_.active()) {
     // The gravity compensation g(q_hat) (q_hat = theta - K^-1 tau = q) stores
     // -U_g(q) - tau^T K^-1 g + 1/2 g^T K^-1 g: with the plant's U_g and joint springs the arm
@@ -37,10 +81,7 @@ PassivitySample PassivityProbe::Sample(double t, const TelemetrySample& ts, cons
     const double U_g = -plant.data().mass_total * model.gravity.dot(plant.data().com_W);
     s.gravity_storage = -U_g - dtheta_q.dot(g) + 0.5 * g.dot(k_inv_.cwiseProduct(g));
   }
-  // (11) makes the motor B_theta theta_dd + tau + D_s tau_dot = tau_d: the link receives
-  // -D_s tau_dot, which the rigid model behind V1 does not contain (docs/controllers.md).
-  s.torque_loop_power = -dq.dot(d_s_k_.cwiseProduct(plant.state().dtheta - dq));
-  if (base_port_) {
+  if (base_port_ && ts.law_active) {
     // Twist the base motion alone gives the TCP (world axes): the anchor of the virtual spring
     // moves with the base, which the fixed-base law (36) (P.4) leaves out.
     const Isometry3& X_B = plant.data().X_WB[0];
@@ -56,7 +97,7 @@ PassivitySample PassivityProbe::Sample(double t, const TelemetrySample& ts, cons
   }
   // The null-space torque N tau_n of (13a) works on the motors; its posture spring is no
   // storage through the projector N, so its work is a port (passivity_margin.hpp).
-  if (ts.nullspace_torque) s.nullspace_power = ts.nullspace_torque->dot(dth);
+  if (ts.nullspace_torque && ts.law_active) s.nullspace_power = ts.nullspace_torque->dot(dth);
   return s;
 }
 

@@ -10,14 +10,15 @@ namespace orbitank {
 
 class PassivityProbe {
  public:
-  /// b_theta: the torque-shaped motor inertia B_theta = (I + K_T)^-1 B of (11) (n);
-  /// d_s: the torque loop's tau_dot gain D_s = (I + K_T)^-1 K_S [s] (n); k: joint stiffness K.
-  /// plant_model: the plant's model (its gravity; must outlive the probe). world_anchored:
-  /// the law ignores the base motion (36, P.4), so the spring's reaction on a floating base is
-  /// a port; law (27) contains it.
-  PassivityProbe(const Model& plant_model, const VectorX& b_theta, const VectorX& d_s,
-                 const VectorX& k, bool world_anchored)
-      : b_theta_(b_theta),
+  /// b: the plant's motor inertia B (n); b_theta: the torque-shaped motor inertia B_theta = (I +
+  /// K_T)^-1 B of (11) (n); d_s: the torque loop's tau_dot gain D_s = (I + K_T)^-1 K_S [s] (n); k:
+  /// joint stiffness K. plant_model: the plant's model (its gravity; must outlive the probe).
+  /// world_anchored: the law ignores the base motion (36, P.4), so the spring's reaction on a
+  /// floating base is a port; law (27) contains it.
+  PassivityProbe(const Model& plant_model, const VectorX& b, const VectorX& b_theta,
+                 const VectorX& d_s, const VectorX& k, bool world_anchored)
+      : b_(b),
+        b_theta_(b_theta),
         d_s_k_(d_s.cwiseProduct(k)),
         k_inv_(k.cwiseInverse()),
         gravity_(plant_model),
@@ -28,7 +29,10 @@ class PassivityProbe {
                          const Vector6& V_D, double ctrl_port_power, bool reference_jump) const;
 
  private:
-  VectorX b_theta_, d_s_k_, k_inv_;
+  /// The torque loop's shaping storage and its port power into the links (while it runs).
+  void LoopStorageAndPower(const Plant& plant, PassivitySample* s) const;
+
+  VectorX b_, b_theta_, d_s_k_, k_inv_;
   mutable GravityCompensation gravity_;  ///< g(q) of the plant (a cache: Sample is const)
   bool base_port_ = false;
 };

@@ -167,8 +167,8 @@ PassivityProbe MakePassivityProbe(const RunSetup& setup) {
   VectorX k_T = VectorX::Zero(n), k_S = VectorX::Zero(n);  // no torque loop: unshaped drives
   setup.controller->TorqueLoopGains(&k_T, &k_S);
   const VectorX one_plus_kt = VectorX::Ones(n) + k_T;
-  return PassivityProbe(setup.plant->model(),
-                        setup.plant->robot().MotorInertia().cwiseQuotient(one_plus_kt),
+  const VectorX& b = setup.plant->robot().MotorInertia();
+  return PassivityProbe(setup.plant->model(), b, b.cwiseQuotient(one_plus_kt),
                         k_S.cwiseQuotient(one_plus_kt), setup.plant->robot().Stiffness(),
                         setup.controller->IgnoresBaseMotion());
 }

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "orbitank/common/json_text.hpp"
+#include "orbitank/scenario/verdict.hpp"
 
 namespace orbitank {
 
@@ -101,6 +102,10 @@ std::string VerdictJson(const PassivityMargins& p, const StatusCounts& c) {
     << "    \"ports_over_the_interval\": {\"torque_loop\": " << Json(p.explained_loop)
     << ", \"base_reaction\": " << Json(p.explained_base)
     << ", \"nullspace\": " << Json(p.explained_nullspace) << "},\n"
+    << "    \"port_generation\": {\"torque_loop\": " << Json(p.generation_loop)
+    << ", \"base_reaction\": " << Json(p.generation_base)
+    << ", \"nullspace\": " << Json(p.generation_nullspace) << "},\n"
+    << "    \"true_energy_margin_judged\": " << Json(JudgedTrueEnergyMargin(p)) << ",\n"
     << "    \"base_reaction_work\": " << Json(p.base_reaction_work) << ",\n"
     << "    \"feedforward_base_work\": " << Json(p.feedforward_base_work) << ",\n"
     << "    \"nullspace_work\": " << Json(p.nullspace_work) << ",\n"

@@ -6,6 +6,21 @@
 
 namespace orbitank {
 
+namespace {
+
+bool PortWithinBudget(const PassivityMargins& p, const NamedPortBudget& port) {
+  const double g = p.*port.generation;
+  return std::isnan(g) || g <= port.budget;
+}
+
+}  // namespace
+
+double JudgedTrueEnergyMargin(const PassivityMargins& p) {
+  for (const NamedPortBudget& port : kNamedPortBudgets)
+    if (!PortWithinBudget(p, port)) return p.true_energy;
+  return p.true_energy_explained;
+}
+
 void AppendVerdictChecks(const Scenario& s, const PassivityMargins& p, const StatusCounts& c,
                          const Metrics& m, std::vector<Check>* checks) {
   const ThresholdConfig& th = s.thresholds;
@@ -30,11 +45,16 @@ void AppendVerdictChecks(const Scenario& s, const PassivityMargins& p, const Sta
   // named ports (torque loop, base reaction, null space: each generates outside every storage
   // and is reported), by default for every run with a tank; a run that demonstrates an
   // instability is judged by its evidence instead.
-  const double margin = p.true_energy_explained;
-  if (th.min_true_energy_margin) {
-    at_least("true_energy_with_ports", margin, *th.min_true_energy_margin);
-  } else if (tank && !unstable) {
-    at_least("true_energy_with_ports", margin, kTrueEnergyMarginTarget);
+  // Each port's credit is bounded: beyond its budget a port explains nothing, the margin is
+  // the true book's alone, and if that misses the limit the port fails the run by its name.
+  const double margin = JudgedTrueEnergyMargin(p);
+  if (th.min_true_energy_margin || (tank && !unstable)) {
+    const double limit = th.min_true_energy_margin.value_or(kTrueEnergyMarginTarget);
+    at_least("true_energy_with_ports", margin, limit);
+    const bool missed = !checks->back().pass;
+    for (const NamedPortBudget& port : kNamedPortBudgets)
+      if (missed && !PortWithinBudget(p, port))
+        at_most(port.check, p.*port.generation, port.budget);
   }
   // A counterexample (e.g. no tank) shows its generation beyond the named ports: the margin must
   // reach below the limit.

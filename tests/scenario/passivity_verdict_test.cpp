@@ -411,3 +411,96 @@ TEST(Verdict, AStifferWallIsJudgedWithTheBaseReactionAsAPort) {
 
 }  // namespace
 }  // namespace orbitank
+
+namespace orbitank {
+namespace {
+
+// A synthetic run whose only generation is one named port's: `watts` for 1 s after 0.5 s of
+// nothing, the plant's energy growing by the same amount.
+PassivityMargins OnePortGenerating(int port, double watts) {
+  PassivityBook b;
+  for (int k = 0; k <= 150; ++k) {
+    PassivitySample s;
+    s.t = 0.01 * k;
+    const double p = s.t > 0.5 ? watts : 0.0;
+    s.plant_energy = 1.0 + watts * std::max(0.0, s.t - 0.5);
+    (port == 0 ? s.torque_loop_power : port == 1 ? s.base_reaction_power : s.nullspace_power) = p;
+    b.Add(s);
+  }
+  return b.Result();
+}
+
+// Found defect: the ports' sum absorbed any generation, so the torque loop of a limp joint
+// supplying 9.2 J turned a true margin of -7.22 J into -0.006 J. A port beyond its budget
+// explains nothing: the run fails by the port's name, judged on the true book alone.
+TEST(Verdict, APortBeyondItsBudgetFailsByName) {
+  const Scenario sc = Builtin("tank_depletion", "small_tank");
+  for (int port = 0; port < 3; ++port) {
+    const NamedPortBudget& budget = kNamedPortBudgets[port];
+    for (const double factor : {0.5, 20.0}) {       // half the budget, 20 x the budget
+      const double watts = factor * budget.budget;  // over 1 s: the generation [J]
+      const PassivityMargins r = OnePortGenerating(port, watts);
+      EXPECT_NEAR(r.*budget.generation, watts, 0.01 * watts) << budget.check;
+      EXPECT_LT(r.true_energy, -0.4 * watts) << budget.check;  // the true book sees it all
+      // The sum explains it all (but the trapezoid's half tick at the power's step: 0.5 %).
+      EXPECT_GT(r.true_energy_explained, -0.006 * watts) << budget.check;
+      std::vector<Check> checks;
+      AppendVerdictChecks(sc, r, StatusCounts(), Metrics(), &checks);
+      const Check* sum = Find(checks, "true_energy_with_ports");
+      ASSERT_NE(sum, nullptr);
+      const bool within = factor < 1.0;
+      EXPECT_EQ(sum->pass, within) << budget.check << " " << sum->value;
+      EXPECT_DOUBLE_EQ(JudgedTrueEnergyMargin(r), within ? r.true_energy_explained : r.true_energy);
+      const Check* named = Find(checks, budget.check);
+      if (within) {
+        EXPECT_EQ(named, nullptr) << budget.check;
+      } else {
+        ASSERT_NE(named, nullptr) << budget.check;  // the reason names the port
+        EXPECT_FALSE(named->pass);
+        EXPECT_DOUBLE_EQ(named->limit, budget.budget);
+      }
+      for (const NamedPortBudget& other : kNamedPortBudgets) {
+        if (&other != &budget) {
+          EXPECT_EQ(Find(checks, other.check), nullptr) << other.check;
+        }
+      }
+    }
+  }
+}
+
+// A port beyond its budget whose energy the plant dissipated elsewhere (tank_depletion's 8 cm
+// step: torque loop 0.055 J, null space 0.068 J, true book -0.0001 J) needs no explaining: the
+// true book alone passes, and so does the run.
+TEST(Verdict, APortBeyondItsBudgetIsNotNeededWhenTheTrueBookPasses) {
+  const Scenario sc = Builtin("tank_depletion", "small_tank");
+  PassivityMargins r = OnePortGenerating(0, 2.0);  // 2 J through the torque loop ...
+  r.true_energy = -0.001;                          // ... that the plant dissipated
+  std::vector<Check> checks;
+  AppendVerdictChecks(sc, r, StatusCounts(), Metrics(), &checks);
+  const Check* sum = Find(checks, "true_energy_with_ports");
+  ASSERT_NE(sum, nullptr);
+  EXPECT_TRUE(sum->pass);
+  EXPECT_DOUBLE_EQ(sum->value, -0.001);
+  EXPECT_EQ(Find(checks, "torque_loop_generation"), nullptr);
+}
+
+// The case itself: the limp joint 5 under the impedance reconfiguration, judged as an ordinary
+// run (expect_unstable off): the torque-loop port generated joules, the run fails by its name.
+TEST(Verdict, TheLimpJointRunFailsOnItsTorqueLoopPort) {
+  const RunResult r = RunScenario(
+      Builtin("faults", "limp5_impedance_reconfigure", {"thresholds.expect_unstable=false"}));
+  ASSERT_EQ(r.status, RunStatus::kCompleted) << r.message;
+  EXPECT_LT(r.passivity.true_energy, -1.0);
+  EXPECT_GT(r.passivity.generation_loop, 1.0);
+  const Check* loop = Find(r.checks, "torque_loop_generation");
+  ASSERT_NE(loop, nullptr);
+  EXPECT_FALSE(loop->pass);
+  const Check* sum = Find(r.checks, "true_energy_with_ports");
+  ASSERT_NE(sum, nullptr);
+  EXPECT_FALSE(sum->pass);
+  EXPECT_DOUBLE_EQ(sum->value, r.passivity.true_energy);  // the ports' credit withdrawn
+  EXPECT_FALSE(r.passed());
+}
+
+}  // namespace
+}  // namespace orbitank

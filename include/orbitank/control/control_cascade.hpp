@@ -110,6 +110,7 @@ struct CascadeDiagnostics {
   ControlMode mode = ControlMode::kImpedance;
   double mode_blend = 1.0;     ///< 0..1 progress of the last mode switch
   bool model_updated = false;  ///< model terms were recomputed this tick
+  bool safe_hold = false;      ///< u = -d theta_dot: no law, no torque loop (11) this tick
   std::uint32_t status = 0;    ///< ControlStatus bits
   // Pose (as the controller estimates it).
   Isometry3 X_WT = Isometry3::Identity();  ///< TCP pose estimate

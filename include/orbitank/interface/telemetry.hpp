@@ -51,6 +51,9 @@ struct TelemetrySample {
   Vector6 feedforward_wrench = Vector6::Zero();
   /// The part of desired_torque outside J^T F_c (a null-space torque, n), or null [Nm].
   const VectorX* nullspace_torque = nullptr;
+  /// The law and its joint torque loop acted this tick: task_wrench, nullspace_torque and the
+  /// loop's shaping were applied (false in a safe hold, where u = -d theta_dot).
+  bool law_active = true;
 };
 
 class Telemetry {

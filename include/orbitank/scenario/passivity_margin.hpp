@@ -81,6 +81,9 @@ struct PassivityMargins {
   double true_energy_explained = kNaN;
   double true_energy_explained_t1 = kNaN, true_energy_explained_t2 = kNaN;
   double explained_loop = kNaN, explained_base = kNaN, explained_nullspace = kNaN;
+  /// Each named port's largest generation over any interval, max_{t1 <= t2} W(t2) - W(t1)
+  /// [J] (>= 0): what the port supplied at most; the verdict bounds it (verdict.hpp).
+  double generation_loop = kNaN, generation_base = kNaN, generation_nullspace = kNaN;
   double base_reaction_work = kNaN;      ///< int -F_c^T V_base,TCP at the end [J]
   double feedforward_base_work = kNaN;   ///< its feed-forward share at the end [J]
   double nullspace_work = kNaN;          ///< int dtheta^T N tau_n at the end [J]
@@ -106,6 +109,7 @@ class PassivityBook {
   double true_now_ = 0.0;
   bool impedance_ = false;
   WorstInterval ctrl_, ctrl_loop_, true_, explained_;
+  WorstInterval port_gen_[WorstInterval::kTags];  ///< on -W of each port: its generation
   double max_residual_ = 0.0;
 };
 

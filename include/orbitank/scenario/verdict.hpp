@@ -26,6 +26,25 @@ inline constexpr double kTankEpsilonTolerance = 1e-3;
 /// Worst-interval true-energy margin every run with a tank keeps by default (issue 10) [J].
 inline constexpr double kTrueEnergyMarginTarget = -0.005;
 
+/// A named port of the true book (passivity_margin.hpp) and the most it may generate over any
+/// interval for its work to be credited [J]: a port explains a small residual of a stable loop,
+/// it does not license generation (docs/interpretation.md#named-ports).
+struct NamedPortBudget {
+  const char* check;  ///< the check's name in summary.json
+  double budget;      ///< [J]
+  double PassivityMargins::*generation;
+};
+inline constexpr NamedPortBudget kNamedPortBudgets[] = {
+    {"torque_loop_generation", 0.05, &PassivityMargins::generation_loop},
+    {"base_reaction_generation", 1.0, &PassivityMargins::generation_base},
+    {"nullspace_generation", 0.05, &PassivityMargins::generation_nullspace},
+};
+/// The margin the verdict judges (check true_energy_with_ports), also in campaigns: the true book
+/// with the named ports if every port stayed within its budget, else the true book alone (a port
+/// beyond its budget explains nothing; if the true book then misses the limit, a check named
+/// after the port fails the run too). NaN in position mode.
+double JudgedTrueEnergyMargin(const PassivityMargins& p);
+
 /// Appends the verdict's checks (names as in summary.json) to *checks.
 void AppendVerdictChecks(const Scenario& s, const PassivityMargins& p, const StatusCounts& c,
                          const Metrics& m, std::vector<Check>* checks);
