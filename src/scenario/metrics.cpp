@@ -45,9 +45,8 @@ void MetricsAccumulator::Add(const MetricSample& s) {
   if (first_) {
     first_ = false;
     t_prev_ = s.t;
-    port_prev_ = s.port_power;
-    storage0_ = s.storage;
-    storage_prev_ = s.storage;
+    port_.Start(s.port_power);
+    storage_.Start(s.storage);
     q_base0_ = s.q_base;
     p_base0_ = s.p_base;
     if (s.u != nullptr) u_prev_ = *s.u;  // setup-time allocation (first sample only)
@@ -86,12 +85,10 @@ void MetricsAccumulator::Add(const MetricSample& s) {
     m_.final_tank_energy = s.tank_energy;
   }
   const double dt = s.t - t_prev_;
-  port_integral_ += 0.5 * dt * (s.port_power + port_prev_);
-  port_prev_ = s.port_power;
+  port_.Add(s.port_power, dt);
   t_prev_ = s.t;
-  if (s.reference_jump) storage0_ += s.storage - storage_prev_;
-  storage_prev_ = s.storage;
-  margin_now_ = port_integral_ - (s.storage - storage0_);
+  storage_.Add(s.storage, s.reference_jump);
+  margin_now_ = port_.work() - storage_.change();
   m_.passivity_margin = std::min(m_.passivity_margin, margin_now_);
 
   // Torques.

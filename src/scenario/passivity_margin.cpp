@@ -29,47 +29,37 @@ void PassivityBook::Add(const PassivitySample& s) {
     first_ = false;
     t_prev_ = s.t;
     impedance_ = s.impedance;
-    ctrl_port_prev_ = s.ctrl_port_power;
-    ctrl_storage0_ = ctrl_storage_prev_ = s.ctrl_storage;
-    ref_prev_ = s.reference_power;
-    base_prev_ = s.base_reaction_power;
-    loop_prev_ = s.torque_loop_power;
-    ffb_prev_ = s.feedforward_base_power;
-    null_prev_ = s.nullspace_power;
-    true_storage0_ = true_storage_prev_ = true_storage;
+    ctrl_work_.Start(s.ctrl_port_power);
+    ref_work_.Start(s.reference_power);
+    base_work_.Start(s.base_reaction_power);
+    loop_work_.Start(s.torque_loop_power);
+    ffb_work_.Start(s.feedforward_base_power);
+    null_work_.Start(s.nullspace_power);
+    ctrl_storage_.Start(s.ctrl_storage);
+    true_storage_.Start(true_storage);
     port0_ = s.plant_port_work;
   }
-  // Trapezoidal rule over the control tick, as for the port of (39).
   const double dt = s.t - t_prev_;
   t_prev_ = s.t;
-  ctrl_work_ += 0.5 * dt * (s.ctrl_port_power + ctrl_port_prev_);
-  ref_work_ += 0.5 * dt * (s.reference_power + ref_prev_);
-  base_work_ += 0.5 * dt * (s.base_reaction_power + base_prev_);
-  loop_work_ += 0.5 * dt * (s.torque_loop_power + loop_prev_);
-  ffb_work_ += 0.5 * dt * (s.feedforward_base_power + ffb_prev_);
-  null_work_ += 0.5 * dt * (s.nullspace_power + null_prev_);
-  ctrl_port_prev_ = s.ctrl_port_power;
-  ref_prev_ = s.reference_power;
-  base_prev_ = s.base_reaction_power;
-  loop_prev_ = s.torque_loop_power;
-  ffb_prev_ = s.feedforward_base_power;
-  null_prev_ = s.nullspace_power;
-  // A step of x_d puts energy into the storage through the reference, not through a port.
-  if (s.reference_jump) {
-    ctrl_storage0_ += s.ctrl_storage - ctrl_storage_prev_;
-    true_storage0_ += true_storage - true_storage_prev_;
-  }
-  ctrl_storage_prev_ = s.ctrl_storage;
-  true_storage_prev_ = true_storage;
+  ctrl_work_.Add(s.ctrl_port_power, dt);
+  ref_work_.Add(s.reference_power, dt);
+  base_work_.Add(s.base_reaction_power, dt);
+  loop_work_.Add(s.torque_loop_power, dt);
+  ffb_work_.Add(s.feedforward_base_power, dt);
+  null_work_.Add(s.nullspace_power, dt);
+  ctrl_storage_.Add(s.ctrl_storage, s.reference_jump);
+  true_storage_.Add(true_storage, s.reference_jump);
 
-  const double m_ctrl = ctrl_work_ - (s.ctrl_storage - ctrl_storage0_);
-  true_now_ = (s.plant_port_work - port0_) + ref_work_ - (true_storage - true_storage0_);
+  const double m_ctrl = ctrl_work_.work() - ctrl_storage_.change();
+  true_now_ = (s.plant_port_work - port0_) + ref_work_.work() - true_storage_.change();
   ctrl_.Add(s.t, m_ctrl);
-  ctrl_loop_.Add(s.t, m_ctrl + loop_work_);
+  const double loop = loop_work_.work(), base = base_work_.work();
+  const double nullspace = null_work_.work();
+  ctrl_loop_.Add(s.t, m_ctrl + loop);
   true_.Add(s.t, true_now_);
   // The named ports that generate outside every storage (passivity_margin.hpp).
-  const double ports[WorstInterval::kTags] = {loop_work_, base_work_, null_work_};
-  explained_.Add(s.t, true_now_ + loop_work_ + base_work_ + null_work_, ports);
+  const double ports[WorstInterval::kTags] = {loop, base, nullspace};
+  explained_.Add(s.t, true_now_ + loop + base + nullspace, ports);
   for (int i = 0; i < WorstInterval::kTags; ++i) port_gen_[i].Add(s.t, -ports[i]);
   max_residual_ = std::max(max_residual_, std::abs(s.ledger_residual));
 }
@@ -85,7 +75,7 @@ PassivityMargins PassivityBook::Result() const {
   r.true_energy_t1 = true_.t_start();
   r.true_energy_t2 = true_.t_end();
   r.ctrl_interval_loop = ctrl_loop_.worst();
-  r.torque_loop_work = loop_work_;
+  r.torque_loop_work = loop_work_.work();
   r.true_energy_explained = explained_.worst();
   r.true_energy_explained_t1 = explained_.t_start();
   r.true_energy_explained_t2 = explained_.t_end();
@@ -95,10 +85,10 @@ PassivityMargins PassivityBook::Result() const {
   r.generation_loop = -port_gen_[0].worst();
   r.generation_base = -port_gen_[1].worst();
   r.generation_nullspace = -port_gen_[2].worst();
-  r.base_reaction_work = base_work_;
-  r.feedforward_base_work = ffb_work_;
-  r.nullspace_work = null_work_;
-  r.reference_work = ref_work_;
+  r.base_reaction_work = base_work_.work();
+  r.feedforward_base_work = ffb_work_.work();
+  r.nullspace_work = null_work_.work();
+  r.reference_work = ref_work_.work();
   return r;
 }
 

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "orbitank/common/eigen_types.hpp"
+#include "orbitank/scenario/energy_book_terms.hpp"
 #include "orbitank/scenario/scenario.hpp"
 
 namespace orbitank {
@@ -89,7 +90,7 @@ class MetricsAccumulator {
   Metrics Result() const;
   /// Running values at the last sample: integral of e_dot^T F_ext [J] and the margin
   /// W(t) - (V1(t) - V1(0)) [J] (after removing reference jumps).
-  double port_work() const { return port_integral_; }
+  double port_work() const { return port_.work(); }
   double current_margin() const { return margin_now_; }
 
  private:
@@ -97,8 +98,9 @@ class MetricsAccumulator {
   StepInfo step_;
   Metrics m_;
   bool first_ = true;
-  double t_prev_ = 0.0, port_prev_ = 0.0, port_integral_ = 0.0, storage0_ = 0.0;
-  double storage_prev_ = 0.0, margin_now_ = 0.0;
+  double t_prev_ = 0.0, margin_now_ = 0.0;
+  PortWork port_;          ///< int e_dot^T F_ext dt
+  StorageChange storage_;  ///< V1(t) - V1(0)
   double last_jump_ = -1e300;
   double sum_pos2_ = 0.0, sum_rot2_ = 0.0;
   long n_err_ = 0;

@@ -25,6 +25,8 @@
 // Add() allocates nothing.
 #include <limits>
 
+#include "orbitank/scenario/energy_book_terms.hpp"
+
 namespace orbitank {
 
 /// min over t2 of m(t2) - max_{t1 <= t2} m(t1), fed one m(t) per sample; with tags (kTags
@@ -101,11 +103,9 @@ class PassivityBook {
  private:
   bool first_ = true;
   double t_prev_ = 0.0;
-  double ctrl_port_prev_ = 0.0, ctrl_work_ = 0.0, ctrl_storage0_ = 0.0, ctrl_storage_prev_ = 0.0;
-  double ref_prev_ = 0.0, ref_work_ = 0.0;
-  double base_prev_ = 0.0, base_work_ = 0.0, loop_prev_ = 0.0, loop_work_ = 0.0;
-  double ffb_prev_ = 0.0, ffb_work_ = 0.0, null_prev_ = 0.0, null_work_ = 0.0;
-  double true_storage0_ = 0.0, true_storage_prev_ = 0.0, port0_ = 0.0;
+  PortWork ctrl_work_, ref_work_, base_work_, loop_work_, ffb_work_, null_work_;
+  StorageChange ctrl_storage_, true_storage_;
+  double port0_ = 0.0;
   double true_now_ = 0.0;
   bool impedance_ = false;
   WorstInterval ctrl_, ctrl_loop_, true_, explained_;
