@@ -27,17 +27,18 @@ PlotSpec TankEnergy(const Scenario& s, const EnergyTankParams& tank, const std::
 PlotSpec TankFlows(const Scenario& s, const std::string& csv) {
   PlotSpec p = Plot("tank_flows.png", "Energy tank: flows, valves, deficit" + Tag(s), "");
   PlotSpec power = Plot("", "power in and out", "[W]");
-  power.series.push_back({csv, TimeSeries("tank_inflow"), "in: sigma delta P_diss"});
-  power.series.push_back({csv, TimeSeries("tank_outflow"), "out: P_out", kDashed});
+  AddCurves(&power, csv,
+            {{"tank_inflow", "in: sigma delta P_diss"}, {"tank_outflow", "out: P_out", kDashed}});
   PlotSpec valves = Plot("", "valves", "[-]");
-  valves.series.push_back({csv, TimeSeries("tank_gamma"), "gamma (outflow)"});
-  valves.series.push_back({csv, TimeSeries("tank_sigma"), "sigma (inflow)", kDashed});
+  AddCurves(&valves, csv,
+            {{"tank_gamma", "gamma (outflow)"}, {"tank_sigma", "sigma (inflow)", kDashed}});
   // Room above 1 for the key: an open valve (1) would run under it.
   valves.extra = "set yrange [-0.05:1.45]\n";
   PlotSpec energy = Plot("", "energy in and out, deficit", "[J]");
-  energy.series.push_back({csv, TimeSeries("tank_E_in"), "int in"});
-  energy.series.push_back({csv, TimeSeries("tank_E_out"), "int out", kDashed});
-  energy.series.push_back({csv, TimeSeries("tank_deficit"), "deficit (0: passive)"});
+  AddCurves(&energy, csv,
+            {{"tank_E_in", "int in"},
+             {"tank_E_out", "int out", kDashed},
+             {"tank_deficit", "deficit (0: passive)"}});
   p.panels = {power, valves, energy};
   return p;
 }
@@ -66,10 +67,11 @@ PlotSpec Stiffness(const Scenario& s, const std::string& csv) {
   PlotSpec rot = Plot("", "rotation block: principal stiffnesses", "[Nm/rad]");
   AddSeries(&rot, csv, "Kc_rot_", {"1", "2", "3"}, 1.0, "k_");
   PlotSpec whole = Plot("", "6x6 K_c: eigenvalues", "[N/m, Nm/rad]");
-  whole.series.push_back({csv, TimeSeries("Kc_eig_max"), "max eig K_c"});
-  whole.series.push_back({csv, TimeSeries("Kc_eig_min"), "min eig K_c"});
-  whole.series.push_back({csv, TimeSeries("Kc_minus_Kconst_min_eig"),
-                          "min eig (K_c - K_c_const): >= 0, K_c_const below K_c", kDashed});
+  AddCurves(&whole, csv,
+            {{"Kc_eig_max", "max eig K_c"},
+             {"Kc_eig_min", "min eig K_c"},
+             {"Kc_minus_Kconst_min_eig", "min eig (K_c - K_c_const): >= 0, K_c_const below K_c",
+              kDashed}});
   whole.extra = "set key inside right center opaque\n";  // between max and min
   p.panels = {trans, rot, whole};
   return p;
@@ -78,14 +80,15 @@ PlotSpec Stiffness(const Scenario& s, const std::string& csv) {
 PlotSpec EnergyBalance(const Scenario& s, const std::string& csv) {
   PlotSpec p = Plot("energy_balance.png", "Plant energy balance" + Tag(s), "");
   PlotSpec terms = Plot("", "energy and the work on the plant", "[J]");
-  terms.series.push_back({csv, TimeSeries("E_plant"), "E stored (kinetic + potential)"});
-  terms.series.push_back({csv, TimeSeries("E_actuator_work"), "actuator work", kDashed});
-  terms.series.push_back({csv, TimeSeries("E_friction"), "friction dissipation", kDashed});
-  terms.series.push_back({csv, TimeSeries("E_external_work"), "external work", kDashed});
+  AddCurves(&terms, csv,
+            {{"E_plant", "E stored (kinetic + potential)"},
+             {"E_actuator_work", "actuator work", kDashed},
+             {"E_friction", "friction dissipation", kDashed},
+             {"E_external_work", "external work", kDashed}});
   // The works are cumulative: they end high on the right, where the panels' key would hide them.
   terms.extra = "set key inside left top opaque\n";
   PlotSpec residual = Plot("", "residual (integration error)", "[J]");
-  residual.series.push_back({csv, TimeSeries("E_balance_residual"), "(E - E(0)) - net input"});
+  AddCurves(&residual, csv, {{"E_balance_residual", "(E - E(0)) - net input"}});
   p.panels = {terms, residual};
   return p;
 }

@@ -169,6 +169,13 @@ void AddSeries(PlotSpec* plot, const std::string& csv, const std::string& prefix
     plot->series.push_back({csv, TimeSeries(prefix + s, scale), title_prefix + s});
 }
 
+void AddCurves(PlotSpec* plot, const std::string& csv, const std::vector<ColumnCurve>& curves) {
+  for (const auto& c : curves) {
+    plot->series.push_back({csv, TimeSeries(c.column), c.title});
+    if (!c.style.empty()) plot->series.back().style = c.style;
+  }
+}
+
 std::string RenderPlots(const std::string& dir, const std::string& script_name,
                         const std::vector<PlotSpec>& plots, std::vector<std::string>* pngs,
                         const std::vector<TimeMark>& marks) {

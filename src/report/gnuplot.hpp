@@ -46,6 +46,13 @@ void AddSeries(PlotSpec* plot, const std::string& csv, const std::string& prefix
                const std::vector<std::string>& suffixes, double scale,
                const std::string& title_prefix);
 
+/// A curve of one CSV column over time: the column, its title, its style ("" = Series' default).
+struct ColumnCurve {
+  std::string column, title, style = {};
+};
+/// One series TimeSeries(column) of csv per curve.
+void AddCurves(PlotSpec* plot, const std::string& csv, const std::vector<ColumnCurve>& curves);
+
 /// Writes the plots as one gnuplot script dir/script_name, runs it in dir and appends the PNGs
 /// that exist afterwards to *pngs. Returns "" or a warning. Every path in the script is relative
 /// to dir, so `cd dir && gnuplot script_name` redraws the plots where they sit.
