@@ -103,7 +103,7 @@ double MotorStage(const PlantModel& m, PlantData* d) {
     // Power into the friction element minus the rate of the stored bristle energy (LuGre).
     power_friction += tf * w;
     if (friction.law(j) == FrictionLaw::kLuGre) {
-      power_friction -= friction.params(j).sigma0 * d->stage.z[j] * zd;
+      power_friction -= friction.params(j).curve.lugre_sigma0 * d->stage.z[j] * zd;
     }
   }
   return power_friction;
@@ -117,7 +117,7 @@ void BreakAway(const PlantModel& m, double h, PlantData* d) {
     }
     const double tau_j = m.joint.Torque(j, s.theta[j], s.q[m.jq + j], s.dtheta[j], s.v[m.jv + j]);
     const double load = d->u[j] - tau_j;
-    if (std::abs(load) > m.friction.params(j).stiction) {
+    if (std::abs(load) > m.friction.params(j).curve.stiction) {
       s.slip[j] = load > 0.0 ? 1.0 : -1.0;
       ++d->info.slip_events;
     }
@@ -125,7 +125,8 @@ void BreakAway(const PlantModel& m, double h, PlantData* d) {
   for (int j = 0; j < m.n; ++j) {
     if (m.friction.law(j) != FrictionLaw::kLuGre) continue;
     const double w = s.dtheta[j];
-    if (m.friction.params(j).sigma0 * std::abs(w) * h > 2.0 * m.friction.StribeckCurve(j, w)) {
+    if (m.friction.params(j).curve.lugre_sigma0 * std::abs(w) * h >
+        2.0 * m.friction.StribeckCurve(j, w)) {
       d->info.lugre_stiff = true;
     }
   }
@@ -142,7 +143,7 @@ void StickOrSlip(const PlantModel& m, PlantData* d) {
     // The load if the motor were held (dtheta = 0).
     const double tau_j = m.joint.Torque(j, s.theta[j], s.q[m.jq + j], 0.0, s.v[m.jv + j]);
     const double load = d->u[j] - tau_j;
-    if (std::abs(load) <= m.friction.params(j).stiction) {
+    if (std::abs(load) <= m.friction.params(j).curve.stiction) {
       d->ledger.friction_dissipation += 0.5 * m.B[j] * w * w;
       // Removing the motor rate changes the damping torque; its energy is accounted in the
       // next stage evaluations (the state is continuous from here on).

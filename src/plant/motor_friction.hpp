@@ -22,13 +22,8 @@ enum class FrictionLaw { kNone, kStickSlip, kLuGre, kSmooth };
 /// One drive's friction law and parameters (already scaled by the perturbation).
 struct MotorFrictionParams {
   FrictionLaw law = FrictionLaw::kNone;
-  double coulomb = 0.0;
-  double stiction = 0.0;
-  double viscous = 0.0;
-  double stribeck_velocity = 0.02;
-  double sigma0 = 0.0;
-  double sigma1 = 0.0;
-  double smooth_velocity = 1e-3;
+  FrictionParams curve;           ///< the drive's (JointDrive::friction); its kind is not used
+  double smooth_velocity = 1e-3;  ///< v_eps of kSmooth (PlantOptions::smooth_friction_velocity)
 };
 
 class MotorFriction {
