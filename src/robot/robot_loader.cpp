@@ -57,13 +57,7 @@ std::map<std::string, int> SidecarJointIndex(const detail::UrdfTree& tree,
 
 // The sidecar's base: a bus body, the root link's mount pose, gravity and world pose.
 detail::BaseSpec SidecarBase(const detail::Sidecar& side, const std::string& yaml_name) {
-  detail::BaseSpec base;
-  base.type = side.base_type;
-  base.name = side.base_name;
-  base.bus = side.base_inertia;
-  base.X_base_root = side.X_base_mount;
-  base.gravity = side.gravity;
-  base.X_W_base = side.X_W_base;
+  detail::BaseSpec base = side.base;
   base.mass_hint = Concat(", and ", yaml_name, " gives no 'base.mass'");
   return base;
 }

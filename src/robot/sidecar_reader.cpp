@@ -154,28 +154,28 @@ void ReadBase(const Reader& r, const YAML::Node& base, Sidecar& s) {
   const std::string t = r.String(type, "base.type");
   ORBITANK_THROW_UNLESS(t == "floating" || t == "fixed", r.At(type), ": 'base.type' is '", t,
                         "', expected floating or fixed");
-  s.base_type = t == "floating" ? BaseType::kFloating : BaseType::kFixed;
-  if (base["name"]) s.base_name = r.String(base["name"], "base.name");
-  const bool floating = s.base_type == BaseType::kFloating;
+  s.base.type = t == "floating" ? BaseType::kFloating : BaseType::kFixed;
+  s.base.name = base["name"] ? r.String(base["name"], "base.name") : "base";
+  const bool floating = s.base.type == BaseType::kFloating;
   // The bus is optional: without 'mass' the URDF root link alone is the base body.
   if (const YAML::Node m = base["mass"]) {
-    s.base_inertia.mass = r.Number(m, "base.mass");
-    ORBITANK_THROW_UNLESS(s.base_inertia.mass > 0.0, r.At(m), ": 'base.mass' is ",
-                          s.base_inertia.mass, ", must be > 0");
+    s.base.bus.mass = r.Number(m, "base.mass");
+    ORBITANK_THROW_UNLESS(s.base.bus.mass > 0.0, r.At(m), ": 'base.mass' is ",
+                          s.base.bus.mass, ", must be > 0");
   }
   if ((floating && base["mass"]) || base["inertia"]) {
-    s.base_inertia.inertia_com = r.Inertia(r.Require(base, "base", "inertia"), "base.inertia");
+    s.base.bus.inertia_com = r.Inertia(r.Require(base, "base", "inertia"), "base.inertia");
   }
   ORBITANK_THROW_UNLESS(!base["inertia"] || base["mass"], r.At(base["inertia"]),
                         ": 'base.inertia' is given without 'base.mass'");
-  if (base["com"]) s.base_inertia.com = r.Vec3(base["com"], "base.com");
-  if (base["mount"]) s.X_base_mount = r.Pose(base["mount"], "base.mount");
-  if (base["gravity"]) s.gravity = r.Vec3(base["gravity"], "base.gravity");
+  if (base["com"]) s.base.bus.com = r.Vec3(base["com"], "base.com");
+  if (base["mount"]) s.base.X_base_root = r.Pose(base["mount"], "base.mount");
+  if (base["gravity"]) s.base.gravity = r.Vec3(base["gravity"], "base.gravity");
   if (base["world_pose"]) {
     ORBITANK_THROW_UNLESS(!floating, r.At(base["world_pose"]),
                           ": 'base.world_pose' is only allowed with 'type: fixed' (a floating "
                           "base starts where the initial q puts it)");
-    s.X_W_base = r.Pose(base["world_pose"], "base.world_pose");
+    s.base.X_W_base = r.Pose(base["world_pose"], "base.world_pose");
   }
 }
 

@@ -8,6 +8,7 @@
 #include "orbitank/common/eigen_types.hpp"
 #include "orbitank/model/model.hpp"
 #include "orbitank/robot/robot.hpp"
+#include "rigid_model.hpp"
 
 namespace orbitank::detail {
 
@@ -20,15 +21,12 @@ struct SidecarFrame {
 };
 
 struct Sidecar {
-  std::string name;                        ///< optional robot name ("" = use the URDF's)
-  BaseType base_type = BaseType::kFloating;
-  std::string base_name = "base";
-  BodyInertia base_inertia;                ///< the satellite bus alone, base frame
-  Isometry3 X_base_mount = Isometry3::Identity();  ///< pose of the URDF root link in the base frame
-  Vector3 gravity = Vector3::Zero();
-  Isometry3 X_W_base = Isometry3::Identity();      ///< fixed base only
-  std::vector<std::string> joint_names;    ///< order of all per-joint vectors below
-  std::vector<JointDrive> drives;          ///< per joint_names entry
+  std::string name;  ///< optional robot name ("" = use the URDF's)
+  /// base: type, body name ("base" unless given), the satellite bus alone (mass 0: none), the
+  /// mount (pose of the URDF root link in the base frame), gravity, world pose (fixed base only).
+  BaseSpec base;
+  std::vector<std::string> joint_names;  ///< order of all per-joint vectors below
+  std::vector<JointDrive> drives;        ///< per joint_names entry
   SidecarFrame tcp;
   std::optional<SidecarFrame> ft_sensor;
   std::optional<std::vector<double>> q_home;  ///< per joint_names entry [rad or m]
