@@ -29,10 +29,8 @@ ContactForce EvaluateContact(const ContactLaw& law, double penetration, const Ve
 }
 
 ContactForce WallContactForce(const WallContact& wall, const Vector3& p_W, const Vector3& v_W) {
-  const ContactLaw law{wall.stiffness, wall.damping, wall.friction, wall.slip_velocity,
-                       wall.damping_depth};
   const double penetration = -(p_W - wall.point_W).dot(wall.normal_W);
-  return EvaluateContact(law, penetration, wall.normal_W, v_W);
+  return EvaluateContact(wall.law, penetration, wall.normal_W, v_W);
 }
 
 ContactForce SphereContactForce(const ContactLaw& law, double radius, const Vector3& c_W,

@@ -1,5 +1,6 @@
 #pragma once
-// Compliant point contacts that produce the F_ext of eq. (2) (docs/plant.md, "Contact").
+// Compliant point contacts that produce the F_ext of eq. (2) (docs/plant.md, "Contact"), with
+// the parameters of ContactLaw (plant/plant_options.hpp).
 // A contact point (origin of a robot frame) against an obstacle surface with outward unit normal n:
 //   penetration d >= 0, penetration rate d_dot = -n . v_rel (v_rel = robot point - obstacle point)
 //   normal force   F_n = max(0, k d + c s(d) d_dot)     (spring-damper, never pulls)
@@ -13,14 +14,6 @@
 #include "orbitank/plant/plant_options.hpp"
 
 namespace orbitank::plant {
-
-struct ContactLaw {
-  double stiffness = 0.0;
-  double damping = 0.0;
-  double friction = 0.0;
-  double slip_velocity = 1e-3;
-  double damping_depth = 0.0;
-};
 
 struct ContactForce {
   bool active = false;

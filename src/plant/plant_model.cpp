@@ -185,8 +185,7 @@ void PlantModel::InitEnvironment() {
     tb.anchor = ContactAnchor::kWorld;
     tb.attitude.normalize();
     bodies.emplace_back(tb.mass, tb.inertia);
-    const ContactLaw law{tb.stiffness, tb.damping, tb.friction, tb.slip_velocity, tb.damping_depth};
-    spheres.push_back(SphereContact{SiteOf(m, f, &sites), 0, law, tb.radius + tb.tool_radius});
+    spheres.push_back(SphereContact{SiteOf(m, f, &sites), 0, tb.law, tb.radius + tb.tool_radius});
   }
   // The F/T sensor sees the wrenches on frames of its body and of the bodies distal to it.
   ft_frame = options.sensors.wrist_ft ? robot.ft_sensor_frame : -1;

@@ -20,17 +20,15 @@ void CheckFrame(const ParamPath& at, const std::string& frame, const ParamContex
   at.Check(false, "frame", "unknown frame '", frame, "'");
 }
 
-// The contact law of walls and the target: k, c, mu >= 0, slip_velocity > 0, depth >= 0.
-void CheckContactLaw(const ParamPath& at, double stiffness, double damping, double friction,
-                     double slip_velocity, double damping_depth) {
+}  // namespace
+
+void ContactLaw::Validate(const ParamPath& at, const ParamContext&) const {
   at.CheckAtLeast("stiffness", stiffness, 0.0);
   at.CheckAtLeast("damping", damping, 0.0);
   at.CheckAtLeast("friction", friction, 0.0);
   at.CheckPositive("slip_velocity", slip_velocity);
   at.CheckAtLeast("damping_depth", damping_depth, 0.0);
 }
-
-}  // namespace
 
 void ExternalWrenchScript::Validate(const ParamPath& at, const ParamContext& ctx) const {
   CheckFrame(at, frame, ctx);
@@ -45,7 +43,7 @@ void WallContact::Validate(const ParamPath& at, const ParamContext& ctx) const {
   CheckFrame(at, frame, ctx);
   at.Check(point_W.allFinite(), "point", "must be finite");
   at.Check(normal_W.allFinite() && normal_W.norm() > 1e-9, "normal", "must not be zero");
-  CheckContactLaw(at, stiffness, damping, friction, slip_velocity, damping_depth);
+  law.Validate(at, ctx);
 }
 
 void TargetBody::Validate(const ParamPath& at, const ParamContext& ctx) const {
@@ -62,7 +60,7 @@ void TargetBody::Validate(const ParamPath& at, const ParamContext& ctx) const {
   at.Check(twist.allFinite(), "twist", "must be finite");
   at.CheckPositive("radius", radius);
   at.CheckAtLeast("tool_radius", tool_radius, 0.0);
-  CheckContactLaw(at, stiffness, damping, friction, slip_velocity, damping_depth);
+  law.Validate(at, ctx);
 }
 
 void BaseAttitudeControlOptions::Validate(const ParamPath& at, const ParamContext&) const {

@@ -22,9 +22,9 @@ TEST(Contact, WallAtRestGivesStiffnessTimesPenetration) {
   wall.frame = "tcp";
   wall.point_W = Vector3(0.1, 0.0, 0.0);
   wall.normal_W = Vector3(-1.0, 0.0, 0.0);
-  wall.stiffness = 5e3;
-  wall.damping = 150.0;
-  wall.friction = 0.3;
+  wall.law.stiffness = 5e3;
+  wall.law.damping = 150.0;
+  wall.law.friction = 0.3;
   options.walls.push_back(wall);
   Plant plant(robot, options);
   PlantState s = plant.RestState(VectorX::Constant(1, 0.09));
@@ -40,11 +40,11 @@ TEST(Contact, WallAtRestGivesStiffnessTimesPenetration) {
   ASSERT_GT(penetration, 0.0);
   const Vector6 F = plant.ExternalWrenchOnTcp();
   // Static force of the stiffness: |F| = k d, along the normal; it balances the push.
-  EXPECT_NEAR(F[0], -wall.stiffness * penetration, 1e-9 * push);
+  EXPECT_NEAR(F[0], -wall.law.stiffness * penetration, 1e-9 * push);
   EXPECT_NEAR(F[0], -push, 1e-6 * push);
   EXPECT_NEAR(F.tail<5>().norm(), 0.0, 1e-12);
-  EXPECT_NEAR(plant.energy().contact_potential, 0.5 * wall.stiffness * penetration * penetration,
-              1e-12);
+  EXPECT_NEAR(plant.energy().contact_potential,
+              0.5 * wall.law.stiffness * penetration * penetration, 1e-12);
   EXPECT_TRUE(plant.step_info().contact);
   EXPECT_LE(std::abs(plant.energy().Residual()), 1e-6 * plant.energy().actuator_work);
 }
@@ -79,9 +79,9 @@ void CheckTargetMomentum(PlantIntegrator integrator, double momentum_tolerance) 
   t.attitude = Quaternion(Eigen::AngleAxisd(0.3, Vector3::UnitY()));
   t.twist.head<3>() = t.attitude.conjugate() * (-0.2 * dir);  // body axes
   t.twist.tail<3>() << 0.1, -0.2, 0.3;
-  t.stiffness = 2e4;
-  t.damping = 50.0;
-  t.friction = 0.4;
+  t.law.stiffness = 2e4;
+  t.law.damping = 50.0;
+  t.law.friction = 0.4;
   Plant plant(robot, options);
   plant.Reset(plant.RestState(robot.q_home));
   const Vector6 h0 = plant.TotalMomentum();

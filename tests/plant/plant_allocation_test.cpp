@@ -45,7 +45,7 @@ void RunAllocationFree(FrictionModel friction, PlantIntegrator integrator = Plan
   wall.frame = "tcp";
   wall.point_W = tcp - Vector3(0.001, 0, 0);  // tcp 1 mm inside
   wall.normal_W = -Vector3::UnitX();
-  wall.friction = 0.2;
+  wall.law.friction = 0.2;
   o.walls.push_back(wall);
   o.target.enabled = true;
   o.target.frame = "tcp";

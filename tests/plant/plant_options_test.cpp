@@ -32,7 +32,7 @@ PlantOptions WithWall(double stiffness) {
   PlantOptions o;
   WallContact w;
   w.frame = "tcp";
-  w.stiffness = stiffness;
+  w.law.stiffness = stiffness;
   o.walls.push_back(w);
   return o;
 }
@@ -154,10 +154,11 @@ TEST(PlantOptions, AnchoredContactsStartAtTheFrameAndAnEmptyFrameIsTheTcp) {
 }
 
 TEST(PlantOptions, OneContactDefaultForWallsAndTarget) {
-  EXPECT_EQ(WallContact{}.stiffness, TargetBody{}.stiffness);
-  EXPECT_EQ(WallContact{}.damping, TargetBody{}.damping);
-  EXPECT_EQ(WallContact{}.stiffness, 2000.0);
-  EXPECT_EQ(WallContact{}.damping, 50.0);
+  // Both hold the one ContactLaw; its defaults are the documented ones.
+  EXPECT_EQ(WallContact{}.law.stiffness, TargetBody{}.law.stiffness);
+  EXPECT_EQ(WallContact{}.law.damping, TargetBody{}.law.damping);
+  EXPECT_EQ(WallContact{}.law.stiffness, 2000.0);
+  EXPECT_EQ(WallContact{}.law.damping, 50.0);
 }
 
 TEST(PlantOptions, RandomPerturbationIsSeededAndWithinItsRange) {

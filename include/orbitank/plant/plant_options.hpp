@@ -86,16 +86,11 @@ struct ExternalWrenchScript {
 inline constexpr double kDefaultContactStiffness = 2000.0;
 inline constexpr double kDefaultContactDamping = 50.0;
 
-/// A compliant wall (half space) touched by one point of the robot: the origin of `frame`.
-/// Penetration d = (point - p_W) . (-n_W) > 0 gives the normal force max(0, k d + c s(d) d_dot)
-/// along n_W, s(d) = min(1, d / damping_depth), plus regularized Coulomb friction mu * F_n
-/// opposing the tangential slip velocity.
-struct WallContact {
-  std::string frame;  ///< robot frame whose origin touches the wall; empty: the TCP
-  ContactAnchor anchor = ContactAnchor::kWorld;  ///< how point_W is given
-  Vector3 point_W = Vector3::Zero();  ///< a point on the wall surface [m] (world after Plant)
-  Vector3 normal_W =
-      Vector3::UnitX();  ///< outward unit normal (points from the wall into free space)
+/// The compliant contact law of walls and the target (docs/plant.md, "Contact"; the force in
+/// plant/contact.hpp): normal force max(0, k d + c s(d) d_dot), s(d) = min(1, d / damping_depth),
+/// plus regularized Coulomb friction mu F_n opposing the tangential slip velocity. Visited inline:
+/// its keys stand beside the wall's and the target's own.
+struct ContactLaw {
   double stiffness = kDefaultContactStiffness;  ///< k [N/m]
   double damping = kDefaultContactDamping;      ///< c [N s/m]
   double friction = 0.0;                        ///< mu [-]
@@ -103,16 +98,33 @@ struct WallContact {
   double damping_depth = 1e-3;  ///< damping ramps in over this penetration [m] (continuous force)
 
   void Visit(ParamVisitor& v) {
-    v("frame", frame, "", "robot frame whose origin touches the wall; empty = the TCP");
-    v("anchor", anchor, "",
-      "point in world coordinates, or frame_start: offset from the frame's start position");
-    v("point", point_W, "m", "a point on the wall surface (world axes, see anchor)");
-    v("normal", normal_W, "", "outward unit normal, world (normalized by the plant)");
     v("stiffness", stiffness, "N/m", "contact stiffness k");
     v("damping", damping, "N s/m", "contact damping c");
     v("friction", friction, "", "Coulomb friction coefficient mu");
     v("slip_velocity", slip_velocity, "m/s", "regularization of the friction direction");
     v("damping_depth", damping_depth, "m", "damping ramps in over this penetration");
+  }
+  /// k, c, mu >= 0, slip_velocity > 0, damping_depth >= 0.
+  void Validate(const ParamPath& at, const ParamContext& ctx = {}) const;
+};
+
+/// A compliant wall (half space) touched by one point of the robot: the origin of `frame`.
+/// Penetration d = (point - p_W) . (-n_W) > 0 gives the force of the contact law along n_W.
+struct WallContact {
+  std::string frame;  ///< robot frame whose origin touches the wall; empty: the TCP
+  ContactAnchor anchor = ContactAnchor::kWorld;  ///< how point_W is given
+  Vector3 point_W = Vector3::Zero();  ///< a point on the wall surface [m] (world after Plant)
+  Vector3 normal_W =
+      Vector3::UnitX();  ///< outward unit normal (points from the wall into free space)
+  ContactLaw law;
+
+  void Visit(ParamVisitor& v) {
+    v("frame", frame, "", "robot frame whose origin touches the wall; empty = the TCP");
+    v("anchor", anchor, "",
+      "point in world coordinates, or frame_start: offset from the frame's start position");
+    v("point", point_W, "m", "a point on the wall surface (world axes, see anchor)");
+    v("normal", normal_W, "", "outward unit normal, world (normalized by the plant)");
+    law.Visit(v);
   }
   void Validate(const ParamPath& at, const ParamContext& ctx = {}) const;
 };
@@ -131,11 +143,7 @@ struct TargetBody {
   Vector6 twist = Vector6::Zero();               ///< initial [v_T; omega_T] in target body axes
   double radius = 0.3;                           ///< contact sphere radius [m]
   double tool_radius = 0.0;                      ///< radius of the robot's contact point [m]
-  double stiffness = kDefaultContactStiffness;   ///< [N/m]
-  double damping = kDefaultContactDamping;       ///< [N s/m]
-  double friction = 0.0;                         ///< mu [-]
-  double slip_velocity = 1e-3;                   ///< [m/s]
-  double damping_depth = 1e-3;                   ///< [m], as WallContact::damping_depth
+  ContactLaw law;                                ///< as a wall's
 
   void Visit(ParamVisitor& v) {
     v("enabled", enabled, "", "simulate the floating target");
@@ -151,11 +159,7 @@ struct TargetBody {
     v("twist", twist, "m/s, rad/s", "initial [v_T; omega_T], target body axes");
     v("radius", radius, "m", "contact sphere radius");
     v("tool_radius", tool_radius, "m", "radius of the robot's contact point");
-    v("stiffness", stiffness, "N/m", "contact stiffness");
-    v("damping", damping, "N s/m", "contact damping");
-    v("friction", friction, "", "Coulomb friction coefficient mu");
-    v("slip_velocity", slip_velocity, "m/s", "regularization of the friction direction");
-    v("damping_depth", damping_depth, "m", "damping ramps in over this penetration");
+    law.Visit(v);
   }
   /// Checked only when enabled.
   void Validate(const ParamPath& at, const ParamContext& ctx = {}) const;
