@@ -34,23 +34,35 @@ double MassRatio(const Robot& nominal, const Robot& plant, int from, int to) {
   return a > 0.0 ? b / a : kNaN;
 }
 
+/// An enum as the index of its name in the schema's list of names (EnumNamesOf).
+template <NamedEnum E>
+double NameIndex(E value) {
+  constexpr auto table = EnumNamesOf(E{});
+  for (std::size_t i = 0; i < table.size(); ++i)
+    if (table[i].second == value) return static_cast<double>(i);
+  return kNaN;
+}
+
 }  // namespace
 
 const std::vector<std::string>& AppliedValueNames() {
-  static const std::vector<std::string> names = {"plant.link_mass_scale",
-                                                 "plant.base_mass_scale",
-                                                 "plant.stiffness_scale",
-                                                 "plant.motor_inertia_scale",
-                                                 "plant.friction_scale",
-                                                 "plant.substeps",
-                                                 "sensors.delay_ticks",
-                                                 "sensors.theta_noise",
-                                                 "sensors.tau_noise",
-                                                 "sensors.base_attitude_noise",
-                                                 "contact.stiffness",
-                                                 "wrench.start",
-                                                 "wrench.force",
-                                                 "controller.impedance",
+  // The key paths of the scenario schema (docs/scenarios.md), list elements as in its messages.
+  static const std::vector<std::string> names = {"plant.perturbation.link_mass_scale",
+                                                 "plant.perturbation.base_mass_scale",
+                                                 "plant.perturbation.stiffness_scale",
+                                                 "plant.perturbation.motor_inertia_scale",
+                                                 "plant.perturbation.friction_scale",
+                                                 "plant.rate_hz",
+                                                 "plant.sensors.delay_ticks",
+                                                 "plant.sensors.theta.noise_stddev",
+                                                 "plant.sensors.tau.noise_stddev",
+                                                 "plant.sensors.base_attitude.noise_stddev",
+                                                 "plant.walls[0].stiffness",
+                                                 "plant.wrenches[0].start",
+                                                 "plant.wrenches[0].wrench[0]",
+                                                 "plant.wrenches[0].wrench[1]",
+                                                 "plant.wrenches[0].wrench[2]",
+                                                 "controller.mode",
                                                  "controller.tank.enabled",
                                                  "controller.tank.epsilon",
                                                  "controller.tank.initial_energy"};
@@ -64,21 +76,24 @@ std::vector<std::pair<std::string, double>> AppliedValues(const Robot& nominal, 
   const SensorOptions& s = o.sensors;
   const auto* cascade = dynamic_cast<const ControlCascade*>(&controller);
   const EnergyTankParams* tank = cascade ? &cascade->params().impedance.tank : nullptr;
+  const bool wrench = !o.wrenches.empty();
   const std::vector<double> v = {
       MassRatio(nominal, p, 1, nominal.model.nbodies),
       MassRatio(nominal, p, 0, 1),
       DriveRatio(nominal, p, [](const JointDrive& d) { return d.stiffness; }),
       DriveRatio(nominal, p, [](const JointDrive& d) { return d.motor_inertia; }),
       DriveRatio(nominal, p, [](const JointDrive& d) { return d.friction.coulomb; }),
-      static_cast<double>(plant.substeps()),
+      o.control_rate * plant.substeps(),
       static_cast<double>(s.delay_ticks),
       s.theta.noise_stddev,
       s.tau.noise_stddev,
       s.base_attitude.noise_stddev,
       o.walls.empty() ? kNaN : o.walls.front().law.stiffness,
-      o.wrenches.empty() ? kNaN : o.wrenches.front().start,
-      o.wrenches.empty() ? kNaN : o.wrenches.front().wrench.head<3>().norm(),
-      cascade ? (cascade->params().initial_mode == ControlMode::kImpedance ? 1.0 : 0.0) : kNaN,
+      wrench ? o.wrenches.front().start : kNaN,
+      wrench ? o.wrenches.front().wrench[0] : kNaN,
+      wrench ? o.wrenches.front().wrench[1] : kNaN,
+      wrench ? o.wrenches.front().wrench[2] : kNaN,
+      cascade ? NameIndex(cascade->params().initial_mode) : kNaN,
       tank ? (tank->enabled ? 1.0 : 0.0) : kNaN,
       tank ? tank->epsilon : kNaN,
       tank ? tank->initial_energy : kNaN};

@@ -16,10 +16,12 @@ namespace orbitank {
 /// The names AppliedValues returns, always all of them in this order (NaN where not defined).
 const std::vector<std::string>& AppliedValueNames();
 
-/// plant.*_scale: mass-weighted ratios of the links (and the base), means over the joints of
-/// stiffness, motor inertia and friction; sensors.*: the plant's sensor options; contact and
-/// wrench: the first wall's stiffness and the first scripted wrench's start and force; tank and
-/// mode: the cascade's parameters (NaN for another controller).
+/// Each named by the scenario key it reads back (its path in docs/scenarios.md): the
+/// perturbation scales as mass-weighted ratios of the links (and the base) and means over the
+/// joints of stiffness, motor inertia and Coulomb friction; plant.rate_hz as the plant runs it
+/// (after max_omega_h); the sensor options; the first wall's stiffness and the first scripted
+/// wrench's start and force; the cascade's mode (the index of its name: 0 impedance, 1
+/// position) and tank parameters (NaN for another controller).
 std::vector<std::pair<std::string, double>> AppliedValues(const Robot& nominal, const Plant& plant,
                                                           const Controller& controller);
 
